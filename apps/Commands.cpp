@@ -1,0 +1,137 @@
+#include "apps/Commands.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "framework/core/Catalog.hpp"
+#include "framework/core/Errors.hpp"
+#include "framework/kernels/Kernels.hpp"
+#include "framework/run/Simulation.hpp"
+#include "framework/time/ButcherTables.hpp"
+#include "physics/PhysicsBuiltins.hpp"
+
+namespace pecm {
+
+namespace {
+
+struct Loaded {
+  std::unique_ptr<Catalog> catalog;
+  std::unique_ptr<Scene> scene;
+};
+
+Loaded load(const CommandOptions& options) {
+  if (options.scene.empty()) throw InputError("no scene file given (pecm run SCENE.toml)");
+  std::vector<std::string> overrides;
+  if (!options.method.empty()) overrides.push_back("run.method=\"" + options.method + "\"");
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  auto document = SceneDocument::load(options.scene, overrides);
+  Loaded l;
+  l.scene = std::make_unique<Scene>(Scene::parse(document));
+  l.catalog = std::make_unique<Catalog>();
+  registerBuiltins(*l.catalog);
+  const auto dir = std::filesystem::absolute(options.scene).parent_path();
+  for (const auto& p : l.scene->plugins) {
+    l.catalog->loadPlugin(p, dir, l.scene->root.location("plugins") + ": plugins");
+  }
+  return l;
+}
+
+std::string formatSeconds(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  return buf;
+}
+
+}  // namespace
+
+int commandRun(const CommandOptions& options) {
+  Loaded l = load(options);
+  RunOptions run;
+  run.outDir = options.outDir;
+  run.interrupt = options.interrupt;
+  auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  if (options.progress) {
+    run.progress = [&](const Progress& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - lastPrint < std::chrono::milliseconds(200) && p.t < p.tEnd) return;
+      lastPrint = now;
+      const double eta = p.t > 0 ? p.wallSeconds * (p.tEnd - p.t) / p.t : 0.0;
+      std::fprintf(stderr, "\r  t = %.4e s (%5.1f%%)  step %ld  dt = %.3e s  ETA %s   ", p.t,
+                   100.0 * p.t / p.tEnd, p.step, p.dt, formatSeconds(eta).c_str());
+      std::fflush(stderr);
+    };
+  }
+  RunSummary s = runScene(*l.scene, *l.catalog, run);
+  if (options.progress) std::fprintf(stderr, "\r%*s\r", 78, "");
+
+  const double massDrift = std::abs(s.final.mass - s.initial.mass) / s.initial.mass;
+  double dp = 0.0;
+  for (int d = 0; d < 3; ++d) dp += std::pow(s.final.momentum[d] - s.initial.momentum[d], 2);
+  const double momentumDrift = s.momentumScale > 0 ? std::sqrt(dp) / s.momentumScale : 0.0;
+  const double energyDrift = (s.final.total - s.initial.total) / std::abs(s.initial.total);
+  std::string modules;
+  for (const auto& m : s.modules) modules += (modules.empty() ? "" : ", ") + m;
+  std::printf("scene %s: %zu particles, D = %d, modules: %s\n", options.scene.c_str(), s.particles,
+              l.scene->dimension, modules.c_str());
+  std::printf("  %-8s %10s %10s %12s %12s %14s %14s\n", "method", "steps", "rhs evals", "wall [s]",
+              "mass drift", "momentum drift", "energy drift");
+  std::printf("  %-8s %10ld %10ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
+              s.rhsEvaluations, s.wallSeconds, massDrift, momentumDrift, energyDrift);
+  if (!s.h5File.empty()) {
+    std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
+  }
+  std::printf("result: method=%s steps=%ld wall_s=%.4f mass_drift=%.3e momentum_drift=%.3e "
+              "energy_drift=%.3e\n",
+              s.method.c_str(), s.steps, s.wallSeconds, massDrift, momentumDrift, energyDrift);
+  return 0;
+}
+
+int commandCheck(const CommandOptions& options) {
+  Loaded l = load(options);
+  RunOptions run;
+  run.writeOutput = false;
+  runScene(*l.scene, *l.catalog, run, /*run=*/false);
+  std::printf("%s: ok (D = %d, method %s, %zu matter tables)\n", options.scene.c_str(),
+              l.scene->dimension, l.scene->method.c_str(), l.scene->matters.size());
+  return 0;
+}
+
+int commandList(const CommandOptions& options) {
+  std::unique_ptr<Catalog> catalog;
+  if (!options.scene.empty()) {
+    catalog = std::move(load(options).catalog);
+  } else {
+    catalog = std::make_unique<Catalog>();
+    registerBuiltins(*catalog);
+  }
+  for (const auto& p : options.plugins) {
+    catalog->loadPlugin(p, std::filesystem::current_path(), "--plugin");
+  }
+  auto section = [](const auto& registry, const char* title) {
+    std::printf("%s:\n", title);
+    for (const auto* e : registry.entries()) {
+      std::printf("  %-24s %s%s\n", e->name.c_str(), e->description.c_str(),
+                  e->origin == "built-in" ? "" : (" [" + e->origin + "]").c_str());
+    }
+  };
+  section(catalog->matterClasses(), "matter classes");
+  section(catalog->eos(), "equations of state");
+  section(catalog->methods(), "methods");
+  section(catalog->modules(), "physics modules");
+  section(catalog->boundaries(), "boundaries");
+  std::printf("kernels:\n");
+  for (const auto& k : kernelNames()) std::printf("  %s\n", k.c_str());
+  std::printf("integrator tables:\n");
+  for (const auto& t : butcherTableNames()) std::printf("  %s\n", t.c_str());
+  std::printf("plugins loaded:%s\n", catalog->plugins().empty() ? " none" : "");
+  for (const auto& p : catalog->plugins()) {
+    std::printf("  %s\n", p.file.c_str());
+    for (const auto& r : p.registered) std::printf("    %s\n", r.c_str());
+  }
+  return 0;
+}
+
+}  // namespace pecm

@@ -1,0 +1,85 @@
+// The pecm command line program (contract: ARCHITECTURE.md section 3).
+//   pecm run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]
+//   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
+//   pecm list [SCENE.toml] [--plugin FILE]...
+// Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "apps/Commands.hpp"
+#include "framework/core/Errors.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+
+volatile std::sig_atomic_t gInterrupted = 0;
+extern "C" void onSignal(int) { gInterrupted = 1; }
+
+const char* kUsage =
+    "usage: pecm <command> [options]\n"
+    "commands:\n"
+    "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]\n"
+    "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
+    "  list [SCENE.toml] [--plugin FILE]...\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  pecm::CommandOptions options;
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help")(
+      "method", po::value<std::string>(&options.method), "method (overrides run.method)")(
+      "set", po::value<std::vector<std::string>>(&options.overrides)->composing(),
+      "override a scene key: --set discretization.dx=2.5e-4")(
+      "out", po::value<std::string>(&options.outDir)->default_value("results"),
+      "output directory")("quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
+      "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  try {
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(),
+              vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << kUsage << desc;
+      return 0;
+    }
+  } catch (const po::error& e) {
+    std::cerr << "pecm " << command << ": " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  options.progress = !options.quiet && isatty(STDERR_FILENO);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  options.interrupt = &gInterrupted;
+
+  try {
+    if (command == "run") return pecm::commandRun(options);
+    if (command == "check") return pecm::commandCheck(options);
+    if (command == "list") return pecm::commandList(options);
+    std::cerr << "pecm: unknown command '" << command << "'. Valid commands: check, list, run\n"
+              << kUsage;
+    return 2;
+  } catch (const pecm::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const pecm::UnstableError& e) {
+    std::cerr << "unstable: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+add_library(pecm_framework SHARED
+  core/Catalog.cpp
+  core/FrameworkBuiltins.cpp
+  core/ModularizingFactors.cpp
+  core/SubstantialMatter.cpp
+  io/Hdf5Writer.cpp
+  io/XdmfWriter.cpp
+  kernels/Kernels.cpp
+  neighbors/NeighborList.cpp
+  run/EosModule.cpp
+  run/Fields.cpp
+  run/Scheduler.cpp
+  run/Simulation.cpp
+  run/SimulationRun.cpp
+  scene/Scene.cpp
+  scene/SceneDocument.cpp
+  scene/SceneNode.cpp
+  time/ArkodeIntegrator.cpp
+  time/ButcherTables.cpp
+)
+target_include_directories(pecm_framework PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pecm_framework PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(pecm_framework
+  PUBLIC Eigen3::Eigen SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+         tomlplusplus::tomlplusplus Boost::filesystem ${CMAKE_DL_LIBS}
+  PRIVATE HDF5::HDF5 pecm_warnings)

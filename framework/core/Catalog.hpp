@@ -1,0 +1,111 @@
+#pragma once
+// The per-run catalog of extension points: matter classes, EOS, methods, physics modules and
+// boundaries, each a Registry of named factories. Built-ins are added by one registration
+// function per library; shared-library plugins are loaded with Boost.DLL and call
+// pecm_plugin_register (see PluginApi.hpp).
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <boost/dll/shared_library.hpp>
+
+#include "framework/core/Eos.hpp"
+#include "framework/core/Matter.hpp"
+#include "framework/core/Registry.hpp"
+#include "framework/run/Boundary.hpp"
+#include "framework/run/PhysicsModule.hpp"
+#include "framework/run/RunSetup.hpp"
+
+namespace pecm {
+
+class Catalog;
+
+struct BuildContext {
+  const Catalog& catalog;
+  int dimension = 1;
+  double referenceDensity = 0.0;  // the zone's initial density (rho0 of a Mie-Grueneisen EOS)
+};
+
+// One factory per dimension for dimension-templated products (modules, boundaries).
+template <template <int> class Product, template <int> class Arg>
+struct PerDimension {
+  template <int D>
+  using Fn = std::function<std::unique_ptr<Product<D>>(const Arg<D>&)>;
+  Fn<1> d1;
+  Fn<2> d2;
+  Fn<3> d3;
+  template <int D>
+  const Fn<D>& get() const {
+    if constexpr (D == 1) return d1;
+    else if constexpr (D == 2) return d2;
+    else return d3;
+  }
+  // Factories for a class template Impl<D> constructible from Arg<D>.
+  template <template <int> class Impl>
+  static PerDimension of() {
+    return {[](const Arg<1>& a) { return std::make_unique<Impl<1>>(a); },
+            [](const Arg<2>& a) { return std::make_unique<Impl<2>>(a); },
+            [](const Arg<3>& a) { return std::make_unique<Impl<3>>(a); }};
+  }
+};
+
+using MatterFactory =
+    std::function<std::unique_ptr<Matter>(const SceneNode&, const BuildContext&)>;
+using EosFactory = std::function<std::unique_ptr<Eos>(const SceneNode&, const BuildContext&)>;
+// A method names the modules of its right-hand side, in order.
+using MethodFactory = std::function<std::vector<std::string>(const MethodRequirements&)>;
+using ModuleFactory = PerDimension<PhysicsModule, RunSetup>;
+using BoundaryFactory = PerDimension<Boundary, BoundarySetup>;
+
+class Catalog {
+ public:
+  Catalog();
+  ~Catalog();
+  Catalog(const Catalog&) = delete;
+  Catalog& operator=(const Catalog&) = delete;
+
+  void addMatterClass(std::string name, std::string description, MatterFactory f);
+  void addEos(std::string name, std::string description, EosFactory f);
+  void addMethod(std::string name, std::string description, MethodFactory f);
+  void addModule(std::string name, std::string description, ModuleFactory f);
+  void addBoundary(std::string name, std::string description, BoundaryFactory f);
+
+  const Registry<MatterFactory>& matterClasses() const { return matters_; }
+  const Registry<EosFactory>& eos() const { return eos_; }
+  const Registry<MethodFactory>& methods() const { return methods_; }
+  const Registry<ModuleFactory>& modules() const { return modules_; }
+  const Registry<BoundaryFactory>& boundaries() const { return boundaries_; }
+
+  // Loads a plugin by file name or path. Relative names are searched in `sceneDir`, then in
+  // each directory of PECM_PLUGIN_PATH, then in the build's plugin directory; "name" also
+  // matches "libname.so" and "name.so". `where` prefixes errors (file:line: key).
+  void loadPlugin(const std::string& spec, const std::filesystem::path& sceneDir,
+                  const std::string& where);
+
+  struct PluginInfo {
+    std::filesystem::path file;
+    std::vector<std::string> registered;
+  };
+  const std::vector<PluginInfo>& plugins() const { return plugins_; }
+
+ private:
+  std::string origin() const { return origin_; }
+  void note(const std::string& kind, const std::string& name);
+
+  // Declared first so that libraries are unloaded after every factory they registered.
+  std::vector<boost::dll::shared_library> libraries_;
+  std::vector<PluginInfo> plugins_;
+  std::string origin_ = "built-in";
+  Registry<MatterFactory> matters_{"matter class"};
+  Registry<EosFactory> eos_{"EOS"};
+  Registry<MethodFactory> methods_{"method"};
+  Registry<ModuleFactory> modules_{"module"};
+  Registry<BoundaryFactory> boundaries_{"boundary"};
+};
+
+// Registers the framework's own modules (eos, kinematics) and boundaries.
+void registerFrameworkBuiltins(Catalog& catalog);
+
+}  // namespace pecm

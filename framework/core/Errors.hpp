@@ -1,0 +1,20 @@
+#pragma once
+// Exceptions that map onto the command line's exit codes (contract: 2 bad input, 3 unstable run).
+#include <stdexcept>
+#include <string>
+
+namespace pecm {
+
+// Bad input: a scene, an option or a plugin. Exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The run became unstable or non-physical (NaN, negative density, ...). Exit code 3.
+class UnstableError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace pecm

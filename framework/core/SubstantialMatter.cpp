@@ -1,0 +1,119 @@
+#include "framework/core/SubstantialMatter.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "framework/core/Catalog.hpp"
+#include "framework/core/Errors.hpp"
+#include "framework/scene/SceneNode.hpp"
+
+namespace pecm {
+
+namespace {
+
+const char* kAxes[3] = {"x", "y", "z"};
+
+Region readRegion(const SceneNode& matter, int dimension) {
+  const SceneNode r = matter.table("region");
+  Region region;
+  region.dimension = dimension;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= dimension) {
+      if (r.has(kAxes[a])) r.fail(kAxes[a], "the scene has dimension " + std::to_string(dimension));
+      continue;
+    }
+    const auto bounds = r.numbers(kAxes[a]);
+    if (bounds.size() != 2) r.fail(kAxes[a], "expected [low, high]");
+    if (!(bounds[1] > bounds[0])) {
+      std::ostringstream s;
+      s << "empty region: [" << bounds[0] << ", " << bounds[1] << "] needs low < high";
+      r.fail(kAxes[a], s.str());
+    }
+    region.lo[a] = bounds[0];
+    region.hi[a] = bounds[1];
+  }
+  return region;
+}
+
+void readFactor(const SceneNode& f, const char* key, double& value) {
+  value = f.positive(key, value, /*allowZero=*/true);
+}
+
+}  // namespace
+
+SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& context)
+    : Matter(node.string("name"), node.string("class")) {
+  if (name().empty()) node.fail("name", "must not be empty");
+  region_ = readRegion(node, context.dimension);
+  rho0_ = node.positive("rho");
+
+  const int dim = context.dimension;
+  if (node.has("v")) {
+    std::vector<double> v;
+    try {
+      v = {node.number("v")};
+    } catch (const InputError&) {
+      v = node.numbers("v");
+    }
+    if (static_cast<int>(v.size()) != dim) {
+      node.fail("v", "expected " + std::to_string(dim) + " component(s), got " +
+                         std::to_string(v.size()));
+    }
+    for (int d = 0; d < dim; ++d) v0_[d] = v[d];
+  }
+
+  BuildContext eosContext{context.catalog, context.dimension, rho0_};
+  const SceneNode eosNode = node.table("eos");
+  const std::string type = eosNode.string("type");
+  const auto& entry = context.catalog.eos().at(type, eosNode.location("type") + ": " +
+                                                         eosNode.keyPath("type"));
+  eos_ = entry.create(eosNode, eosContext);
+
+  const bool hasE = node.has("e");
+  const bool hasP = node.has("p");
+  if (hasE == hasP) {
+    throw InputError(node.location() + ": [" + node.path() +
+                     "] needs exactly one of 'e' (J/kg) and 'p' (Pa) for the initial state");
+  }
+  if (hasE) {
+    e0_ = node.number("e");
+  } else {
+    e0_ = eos_->energyFromPressure(rho0_, node.number("p"));
+  }
+  if (!std::isfinite(e0_) || e0_ < 0.0) {
+    node.fail(hasE ? "e" : "p", "gives a negative or non-finite specific internal energy (" +
+                                    std::to_string(e0_) + " J/kg)");
+  }
+  const double c0 = eos_->soundSpeed(rho0_, e0_);
+  if (!(c0 >= 0.0) || !std::isfinite(c0)) {
+    node.fail("eos", "the initial state has no real sound speed (rho = " + std::to_string(rho0_) +
+                         ", e = " + std::to_string(e0_) + ")");
+  }
+
+  if (auto f = node.optionalTable("factors")) {
+    readFactor(*f, "alpha", factors_.alpha);
+    readFactor(*f, "beta", factors_.beta);
+    readFactor(*f, "eps", factors_.eps);
+    readFactor(*f, "g1", factors_.g1);
+    readFactor(*f, "g2", factors_.g2);
+    readFactor(*f, "eta", factors_.eta);
+    readFactor(*f, "delta", factors_.delta);
+    readFactor(*f, "theta", factors_.theta);
+  }
+}
+
+std::string SubstantialMatter::describe() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << className() << " '" << name() << "': rho0=" << rho0_ << " e0=" << e0_
+    << " p0=" << initialPressure() << "; eos: " << eos_->describe()
+    << "; factors: " << factors_.describe();
+  return s.str();
+}
+
+void SubstantialMatter::updateState(std::span<const double> rho, std::span<const double> e,
+                                    std::span<double> p, std::span<double> c) const {
+  eos_->evaluate(rho, e, p, c);
+}
+
+}  // namespace pecm

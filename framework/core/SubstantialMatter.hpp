@@ -1,0 +1,71 @@
+#pragma once
+// SubstantialMatter: matter with mass, represented by a contiguous range of particles of the one
+// cloud that all substantial matters share (no contact algorithm, PECM principles 1 and 3).
+// It owns its EOS and its modularizing factors (principle 2). Derived classes add what is
+// special to a kind of matter (a fluid's cavitation rule, a solid's strength, ...).
+//
+// Usage (one [[matter]] table of a scene):
+//   [[matter]]
+//   name = "metal"              class = "fluid"
+//   region = { x = [-1.0, 0.0] }            # y = [..], z = [..] in 2D/3D
+//   rho = 15750.0                           # kg/m^3
+//   p = 1.0e6                               # Pa; or e = 15.87 (J/kg), exactly one of the two
+//   v = 0.0                                 # m/s; an array of D numbers in 2D/3D
+//   eos = { type = "linear-mie-gruneisen", c0 = 1290.0, gamma = 5.0 }
+//   factors = { alpha = 1.0, beta = 2.0, eps = 0.01, g1 = 0.1, g2 = 0.2, eta = 0.01,
+//               delta = 0.5, theta = 0.01 }  # optional: the paper's Table 3 by default
+#include <array>
+#include <memory>
+#include <span>
+
+#include "framework/core/Eos.hpp"
+#include "framework/core/Matter.hpp"
+#include "framework/core/ModularizingFactors.hpp"
+#include "framework/core/Region.hpp"
+#include "framework/core/Types.hpp"
+
+namespace pecm {
+
+class SceneNode;
+struct BuildContext;
+
+class SubstantialMatter : public Matter {
+ public:
+  SubstantialMatter(const SceneNode& node, const BuildContext& context);
+  bool isSubstantial() const final { return true; }
+  std::string describe() const override;
+
+  const Eos& eos() const { return *eos_; }
+  const ModularizingFactors& factors() const { return factors_; }
+  const Region& region() const { return region_; }
+  double initialDensity() const { return rho0_; }
+  double initialEnergy() const { return e0_; }
+  double initialPressure() const { return eos_->pressure(rho0_, e0_); }
+  const std::array<double, 3>& initialVelocity() const { return v0_; }
+
+  // The particles [begin, end) of the shared cloud that belong to this matter.
+  Index begin() const { return begin_; }
+  Index end() const { return end_; }
+  void setParticleRange(Index begin, Index end) {
+    begin_ = begin;
+    end_ = end;
+  }
+
+  // Pressure and sound speed of this matter's particles; the EOS by default.
+  virtual void updateState(std::span<const double> rho, std::span<const double> e,
+                           std::span<double> p, std::span<double> c) const;
+
+ protected:
+  std::unique_ptr<Eos> eos_;
+  ModularizingFactors factors_;
+
+ private:
+  Region region_;
+  double rho0_ = 0.0;
+  double e0_ = 0.0;
+  std::array<double, 3> v0_{0.0, 0.0, 0.0};
+  Index begin_ = 0;
+  Index end_ = 0;
+};
+
+}  // namespace pecm

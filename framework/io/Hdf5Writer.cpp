@@ -1,0 +1,356 @@
+#include "framework/io/Hdf5Writer.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace pecm::io {
+
+static_assert(std::is_same_v<H5Handle::Id, hid_t>, "H5Handle::Id must match hid_t");
+static_assert(std::is_same_v<int, herr_t>, "H5Handle::Closer must return herr_t");
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kPartialName = ".partial";
+constexpr const char* kHistoryNames[] = {"time",    "mass",     "momentum",
+                                         "kinetic", "internal", "total"};
+constexpr std::size_t kMomentum = 2;  // index of the momentum dataset in kHistoryNames
+constexpr hsize_t kHistoryChunkRows = 256;
+constexpr hsize_t kZerosMaxChunkRows = 65536;
+
+// Suppresses HDF5's automatic error printing while alive; errors are reported by exceptions.
+class ErrorPrintSilencer {
+ public:
+  ErrorPrintSilencer() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ErrorPrintSilencer(const ErrorPrintSilencer&) = delete;
+  ErrorPrintSilencer& operator=(const ErrorPrintSilencer&) = delete;
+  ~ErrorPrintSilencer() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+herr_t innermostError(unsigned n, const H5E_error2_t* err, void* out) {
+  if (n == 0 && err != nullptr) {
+    auto* text = static_cast<std::string*>(out);
+    *text = std::string(err->func_name ? err->func_name : "?") + ": " +
+            (err->desc ? err->desc : "unknown error");
+  }
+  return 0;
+}
+
+// Returns status unchanged, or throws naming the file and the HDF5 call if it signals failure.
+template <class T>
+T check(T status, const char* call, const fs::path& file) {
+  if (status >= 0) return status;
+  std::string detail;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermostError, &detail);
+  H5Eclear2(H5E_DEFAULT);
+  std::string message = "HDF5 call " + std::string(call) + " failed for '" + file.string() + "'";
+  if (!detail.empty()) message += " (" + detail + ")";
+  throw std::runtime_error(message);
+}
+
+H5Handle dataspace(const std::vector<hsize_t>& dims, const fs::path& file,
+                   const std::vector<hsize_t>& maxDims = {}) {
+  if (dims.empty()) return H5Handle(check(H5Screate(H5S_SCALAR), "H5Screate", file), H5Sclose);
+  const hsize_t* maxPtr = maxDims.empty() ? nullptr : maxDims.data();
+  const auto rank = static_cast<int>(dims.size());
+  return H5Handle(check(H5Screate_simple(rank, dims.data(), maxPtr), "H5Screate_simple", file),
+                  H5Sclose);
+}
+
+H5Handle utf8StringType(const fs::path& file) {
+  H5Handle type(check(H5Tcopy(H5T_C_S1), "H5Tcopy", file), H5Tclose);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", file);
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", file);
+  return type;
+}
+
+void writeAttribute(hid_t object, const char* name, hid_t fileType, hid_t memType,
+                    const void* value, const fs::path& file) {
+  H5Handle space = dataspace({}, file);
+  H5Handle attr(check(H5Acreate2(object, name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      "H5Acreate2", file),
+                H5Aclose);
+  check(H5Awrite(attr.get(), memType, value), "H5Awrite", file);
+}
+
+void writeStringAttribute(hid_t object, const char* name, const std::string& value,
+                          const fs::path& file) {
+  H5Handle type = utf8StringType(file);
+  const char* text = value.c_str();
+  writeAttribute(object, name, type.get(), type.get(), &text, file);
+}
+
+void writeDataset(hid_t group, const char* name, hid_t fileType, hid_t memType, const void* data,
+                  const std::vector<hsize_t>& dims, const fs::path& file) {
+  H5Handle space = dataspace(dims, file);
+  H5Handle dset(
+      check(H5Dcreate2(group, name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            "H5Dcreate2", file),
+      H5Dclose);
+  if (dims[0] > 0) {
+    check(H5Dwrite(dset.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite", file);
+  }
+}
+
+// Shape of an extendible dataset: `rows` followed by the fixed `rowShape` ({} gives a 1-D set).
+std::vector<hsize_t> withRows(hsize_t rows, const std::vector<hsize_t>& rowShape) {
+  std::vector<hsize_t> dims{rows};
+  dims.insert(dims.end(), rowShape.begin(), rowShape.end());
+  return dims;
+}
+
+// Creates a chunked float64 dataset with zero rows and an unlimited first dimension.
+H5Handle createExtendible(hid_t group, const char* name, const std::vector<hsize_t>& rowShape,
+                          hsize_t chunkRows, const fs::path& file) {
+  H5Handle space = dataspace(withRows(0, rowShape), file, withRows(H5S_UNLIMITED, rowShape));
+  H5Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate", file), H5Pclose);
+  const std::vector<hsize_t> chunk = withRows(chunkRows, rowShape);
+  check(H5Pset_chunk(props.get(), static_cast<int>(chunk.size()), chunk.data()), "H5Pset_chunk",
+        file);
+  return H5Handle(check(H5Dcreate2(group, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                                   props.get(), H5P_DEFAULT),
+                        "H5Dcreate2", file),
+                  H5Dclose);
+}
+
+// Grows an extendible dataset to `newRows` and writes rows [oldRows, newRows) from `values`.
+void appendRows(hid_t dset, hsize_t oldRows, hsize_t newRows, const std::vector<hsize_t>& rowShape,
+                const double* values, const fs::path& file) {
+  check(H5Dset_extent(dset, withRows(newRows, rowShape).data()), "H5Dset_extent", file);
+  H5Handle fileSpace(check(H5Dget_space(dset), "H5Dget_space", file), H5Sclose);
+  std::vector<hsize_t> offset(rowShape.size() + 1, 0);
+  offset[0] = oldRows;
+  const std::vector<hsize_t> count = withRows(newRows - oldRows, rowShape);
+  check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(),
+                            nullptr),
+        "H5Sselect_hyperslab", file);
+  H5Handle memSpace = dataspace(count, file);
+  check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, memSpace.get(), fileSpace.get(), H5P_DEFAULT, values),
+        "H5Dwrite", file);
+}
+
+std::vector<hsize_t> historyRowShape(std::size_t k, int dimension) {
+  if (k == kMomentum) return {static_cast<hsize_t>(dimension)};
+  return {};
+}
+
+bool linkExists(hid_t group, const char* name, const fs::path& file) {
+  return check(H5Lexists(group, name, H5P_DEFAULT), "H5Lexists", file) > 0;
+}
+
+void validateMatterName(const std::string& name, const fs::path& file) {
+  if (name.empty() || name == "." || name.find('/') != std::string::npos) {
+    throw std::runtime_error("invalid matter name '" + name + "' for '" + file.string() +
+                             "': must be non-empty and must not contain '/'");
+  }
+}
+
+void validateSnapshot(const SnapshotView& s, const fs::path& file) {
+  if (s.n == 0) return;
+  const void* fields[] = {s.x, s.v, s.rho, s.e, s.p, s.c, s.h, s.m, s.matter, s.id};
+  if (std::any_of(std::begin(fields), std::end(fields), [](const void* f) { return !f; })) {
+    throw std::runtime_error("writeSnapshot for '" + file.string() +
+                             "': a field pointer is null while n > 0");
+  }
+}
+
+std::string snapshotName(std::size_t index) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%06zu", index);
+  return buffer;
+}
+
+}  // namespace
+
+H5Handle::H5Handle(H5Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) {
+  other.id_ = -1;
+}
+
+H5Handle& H5Handle::operator=(H5Handle&& other) noexcept {
+  if (this != &other) {
+    reset();
+    id_ = std::exchange(other.id_, -1);
+    closer_ = other.closer_;
+  }
+  return *this;
+}
+
+H5Handle::Id H5Handle::release() noexcept {
+  return std::exchange(id_, -1);
+}
+
+void H5Handle::reset() noexcept {
+  if (id_ >= 0 && closer_ != nullptr) closer_(id_);
+  id_ = -1;
+}
+
+Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
+    : path_(file), dimension_(info.dimension) {
+  if (dimension_ < 1 || dimension_ > 3) {
+    throw std::runtime_error("Hdf5Writer for '" + path_.string() + "': dimension " +
+                             std::to_string(dimension_) + " is not 1, 2 or 3");
+  }
+  for (const MatterInfo& matter : info.matters) validateMatterName(matter.name, path_);
+
+  ErrorPrintSilencer silencer;
+  file_ = H5Handle(
+      check(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate", path_),
+      H5Fclose);
+  const hid_t root = file_.get();
+  const std::int32_t dimension = dimension_;
+  writeStringAttribute(root, "pecm_version", info.version, path_);
+  writeStringAttribute(root, "method", info.method, path_);
+  writeAttribute(root, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT32, &dimension, path_);
+  writeStringAttribute(root, "units", "SI", path_);
+  writeStringAttribute(root, "scene", info.sceneText, path_);
+
+  auto createGroup = [this](hid_t parent, const char* name) {
+    return H5Handle(
+        check(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2", path_),
+        H5Gclose);
+  };
+  H5Handle matters = createGroup(root, "matters");
+  for (const MatterInfo& matter : info.matters) {
+    H5Handle group = createGroup(matters.get(), matter.name.c_str());
+    const std::int32_t id = matter.id;
+    writeAttribute(group.get(), "id", H5T_STD_I32LE, H5T_NATIVE_INT32, &id, path_);
+    writeStringAttribute(group.get(), "class", matter.className, path_);
+    writeStringAttribute(group.get(), "eos", matter.eosText, path_);
+  }
+  snapshots_ = createGroup(root, "snapshots");
+
+  H5Handle history = createGroup(root, "history");
+  static_assert(std::size(kHistoryNames) == std::tuple_size_v<decltype(history_)>);
+  for (std::size_t k = 0; k < history_.size(); ++k) {
+    history_[k] = createExtendible(history.get(), kHistoryNames[k], historyRowShape(k, dimension_),
+                                   kHistoryChunkRows, path_);
+  }
+  check(H5Fflush(root, H5F_SCOPE_LOCAL), "H5Fflush", path_);
+}
+
+Hdf5Writer::~Hdf5Writer() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::cerr << "pecm: error while closing output: " << e.what() << '\n';
+  }
+}
+
+void Hdf5Writer::requireOpen(const char* operation) const {
+  if (!file_) {
+    throw std::runtime_error(std::string(operation) + " on closed output file '" + path_.string() +
+                             "'");
+  }
+}
+
+void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
+  requireOpen("writeSnapshot");
+  validateSnapshot(s, path_);
+  ErrorPrintSilencer silencer;
+  const hid_t snapshots = snapshots_.get();
+  if (linkExists(snapshots, kPartialName, path_)) {  // left over from a failed earlier attempt
+    check(H5Ldelete(snapshots, kPartialName, H5P_DEFAULT), "H5Ldelete", path_);
+  }
+  {
+    H5Handle group(check(H5Gcreate2(snapshots, kPartialName, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         "H5Gcreate2", path_),
+                   H5Gclose);
+    const hid_t g = group.get();
+    const std::int64_t step = s.step;
+    writeAttribute(g, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &s.time, path_);
+    writeAttribute(g, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, path_);
+
+    const hsize_t n = s.n;
+    const std::vector<hsize_t> vectorDims{n, static_cast<hsize_t>(dimension_)};
+    const std::vector<hsize_t> scalarDims{n};
+    auto writeDoubles = [&](const char* name, const double* data, const std::vector<hsize_t>& d) {
+      writeDataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, d, path_);
+    };
+    writeDoubles("x", s.x, vectorDims);
+    writeDoubles("v", s.v, vectorDims);
+    writeDoubles("rho", s.rho, scalarDims);
+    writeDoubles("e", s.e, scalarDims);
+    writeDoubles("p", s.p, scalarDims);
+    writeDoubles("c", s.c, scalarDims);
+    writeDoubles("h", s.h, scalarDims);
+    writeDoubles("m", s.m, scalarDims);
+    writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_);
+    writeDataset(g, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, s.id, scalarDims, path_);
+  }
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+  const std::string name = snapshotName(snapshotCount_);
+  check(H5Lmove(snapshots, kPartialName, snapshots, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "H5Lmove", path_);
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+  ++snapshotCount_;
+}
+
+void Hdf5Writer::appendHistory(const HistoryRow& row) {
+  requireOpen("appendHistory");
+  ErrorPrintSilencer silencer;
+  const double* values[] = {&row.time,    &row.mass,     row.momentum.data(),
+                            &row.kinetic, &row.internal, &row.total};
+  static_assert(std::size(values) == std::tuple_size_v<decltype(history_)>);
+  const hsize_t rows = historyRows_;
+  for (std::size_t k = 0; k < history_.size(); ++k) {
+    appendRows(history_[k].get(), rows, rows + 1, historyRowShape(k, dimension_), values[k], path_);
+  }
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+  ++historyRows_;
+}
+
+void Hdf5Writer::writeZeros(std::size_t n) {
+  requireOpen("writeZeros");
+  ErrorPrintSilencer silencer;
+  if (!zeros_) {
+    H5Handle group(check(H5Gcreate2(file_.get(), "xdmf", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         "H5Gcreate2", path_),
+                   H5Gclose);
+    const hsize_t chunkRows = std::clamp<hsize_t>(n, 1, kZerosMaxChunkRows);
+    zeros_ = createExtendible(group.get(), "zeros", {1}, chunkRows, path_);
+  } else if (n <= zerosRows_) {
+    return;
+  }
+  if (n > zerosRows_) {
+    const std::vector<double> zeros(n - zerosRows_, 0.0);
+    appendRows(zeros_.get(), zerosRows_, n, {1}, zeros.data(), path_);
+  }
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+  zerosRows_ = std::max(zerosRows_, n);
+}
+
+void Hdf5Writer::flush() {
+  requireOpen("flush");
+  ErrorPrintSilencer silencer;
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+}
+
+void Hdf5Writer::close() {
+  if (!file_) return;
+  ErrorPrintSilencer silencer;
+  zeros_.reset();
+  for (H5Handle& dset : history_) dset.reset();
+  snapshots_.reset();
+  const hid_t file = file_.release();
+  check(H5Fclose(file), "H5Fclose", path_);
+}
+
+}  // namespace pecm::io

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+
+#include "framework/io/OutputTypes.hpp"
+
+namespace pecm::io {
+
+// Owns one HDF5 identifier and releases it with the matching H5*close function.
+// Uses the fixed-width types behind hid_t/herr_t so that this header does not need hdf5.h.
+class H5Handle {
+ public:
+  using Id = std::int64_t;     // hid_t
+  using Closer = int (*)(Id);  // H5Fclose, H5Gclose, H5Dclose, ...
+
+  H5Handle() = default;
+  H5Handle(Id id, Closer closer) noexcept : id_(id), closer_(closer) {}
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  H5Handle(H5Handle&& other) noexcept;
+  H5Handle& operator=(H5Handle&& other) noexcept;
+  ~H5Handle() { reset(); }
+
+  Id get() const noexcept { return id_; }
+  explicit operator bool() const noexcept { return id_ >= 0; }
+  Id release() noexcept;  // gives up ownership without closing
+  void reset() noexcept;  // closes now, ignoring errors
+
+ private:
+  Id id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+// Owns one output file for a run: run metadata, atomic snapshots and the extendible history.
+// Layout and guarantees are documented in docs/output-format.md.
+class Hdf5Writer {
+ public:
+  Hdf5Writer(const std::filesystem::path& file, const RunInfo& info);  // truncates/creates
+  Hdf5Writer(const Hdf5Writer&) = delete;
+  Hdf5Writer& operator=(const Hdf5Writer&) = delete;
+  Hdf5Writer(Hdf5Writer&&) noexcept = default;
+  Hdf5Writer& operator=(Hdf5Writer&&) noexcept = default;
+  ~Hdf5Writer();
+
+  // Creates /snapshots/NNNNNN (6-digit zero-padded counter 0, 1, 2, ...), atomically.
+  void writeSnapshot(const SnapshotView& s);
+  void appendHistory(const HistoryRow& row);
+  // Ensures /xdmf/zeros (rows x 1 float64) has at least n rows; used by XDMF for D = 1.
+  void writeZeros(std::size_t n);
+  void flush();
+  void close();  // idempotent; the destructor calls it
+
+  const std::filesystem::path& path() const { return path_; }
+  std::size_t snapshotCount() const { return snapshotCount_; }
+
+ private:
+  void requireOpen(const char* operation) const;
+
+  std::filesystem::path path_;
+  int dimension_ = 1;
+  std::size_t snapshotCount_ = 0;
+  std::size_t historyRows_ = 0;
+  std::size_t zerosRows_ = 0;
+  H5Handle file_;
+  H5Handle snapshots_;
+  std::array<H5Handle, 6> history_;  // time, mass, momentum, kinetic, internal, total
+  H5Handle zeros_;
+};
+
+}  // namespace pecm::io

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pecm::io {
+
+// Description of one material, stored as a group under /matters.
+struct MatterInfo {
+  std::string name;
+  int id = 0;
+  std::string className;
+  std::string eosText;
+};
+
+// Run-wide metadata written once, as attributes of the root group.
+struct RunInfo {
+  std::string version;    // pecm_version attribute
+  std::string method;     // e.g. "sph"
+  int dimension = 1;      // 1, 2 or 3
+  std::string sceneText;  // full scene TOML text
+  std::vector<MatterInfo> matters;
+};
+
+// One snapshot of n particles; vectors are particle-major: x[i*D + d].
+// The pointed-to arrays are not owned and must stay valid during writeSnapshot.
+struct SnapshotView {
+  double time = 0;
+  long step = 0;
+  std::size_t n = 0;
+  const double* x = nullptr;
+  const double* v = nullptr;
+  const double* rho = nullptr;
+  const double* e = nullptr;
+  const double* p = nullptr;
+  const double* c = nullptr;
+  const double* h = nullptr;
+  const double* m = nullptr;
+  const std::int32_t* matter = nullptr;
+  const std::int64_t* id = nullptr;
+};
+
+// Global conserved quantities at one output time; only the first D momentum components are stored.
+struct HistoryRow {
+  double time = 0;
+  double mass = 0;
+  std::array<double, 3> momentum{};
+  double kinetic = 0;
+  double internal = 0;
+  double total = 0;
+};
+
+}  // namespace pecm::io

@@ -1,0 +1,120 @@
+#include "framework/neighbors/NeighborList.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace pecm {
+
+template <int D>
+void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners, std::size_t nAll,
+                            double range, double skin) {
+  range_ = range;
+  skin_ = skin;
+  ++builds_;
+  const double cut = range + skin;
+  const double cut2 = cut * cut;
+
+  std::array<double, D> lo, hi;
+  lo.fill(kInfinity);
+  hi.fill(-kInfinity);
+  for (std::size_t i = 0; i < nAll; ++i) {
+    for (int d = 0; d < D; ++d) {
+      lo[d] = std::min(lo[d], x[D * i + d]);
+      hi[d] = std::max(hi[d], x[D * i + d]);
+    }
+  }
+  // Cells at least `cut` wide; widen them if the box would need far more cells than points
+  // (particles that fly far apart must not allocate a huge grid).
+  double cell = cut;
+  std::array<std::size_t, D> dims;
+  for (;;) {
+    std::size_t total = 1;
+    for (int d = 0; d < D; ++d) {
+      dims[d] = nAll == 0 ? 1 : static_cast<std::size_t>((hi[d] - lo[d]) / cell) + 1;
+      total *= dims[d];
+    }
+    if (total <= 4 * nAll + 64) break;
+    cell *= 2.0;
+  }
+  std::size_t totalCells = 1;
+  for (int d = 0; d < D; ++d) totalCells *= dims[d];
+
+  auto coord = [&](std::size_t i, int d) {
+    return std::min(dims[d] - 1, static_cast<std::size_t>((x[D * i + d] - lo[d]) / cell));
+  };
+  cellOf_.resize(nAll);
+  cellStart_.assign(totalCells + 1, 0);
+  for (std::size_t i = 0; i < nAll; ++i) {
+    std::size_t c = 0;
+    for (int d = D - 1; d >= 0; --d) c = c * dims[d] + coord(i, d);
+    cellOf_[i] = c;
+    ++cellStart_[c + 1];
+  }
+  for (std::size_t c = 0; c < totalCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  sorted_.resize(nAll);
+  {
+    std::vector<Index> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < nAll; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<Index>(i);
+  }
+
+  offsets_.assign(nOwners + 1, 0);
+  neighbors_.clear();
+  for (std::size_t i = 0; i < nOwners; ++i) {
+    std::array<long, D> ci;
+    for (int d = 0; d < D; ++d) ci[d] = static_cast<long>(coord(i, d));
+    // Visit the 3^D cells around ci.
+    std::array<long, D> off;
+    off.fill(-1);
+    for (;;) {
+      bool inside = true;
+      std::size_t c = 0;
+      for (int d = D - 1; d >= 0; --d) {
+        const long k = ci[d] + off[d];
+        if (k < 0 || k >= static_cast<long>(dims[d])) inside = false;
+        c = c * dims[d] + static_cast<std::size_t>(std::max(0L, k));
+      }
+      if (inside) {
+        for (Index s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
+          const Index j = sorted_[s];
+          if (static_cast<std::size_t>(j) == i) continue;
+          double r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            const double dx = x[D * i + d] - x[D * j + d];
+            r2 += dx * dx;
+          }
+          if (r2 < cut2) neighbors_.push_back(j);
+        }
+      }
+      int d = 0;
+      while (d < D && ++off[d] > 1) off[d++] = -1;
+      if (d == D) break;
+    }
+    // Sorted lists make the pair order (and so round-off) independent of the cell layout.
+    std::sort(neighbors_.begin() + offsets_[i], neighbors_.end());
+    offsets_[i + 1] = static_cast<Index>(neighbors_.size());
+  }
+  builtPositions_.assign(x.begin(), x.begin() + D * nOwners);
+}
+
+template <int D>
+bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
+                                   double range) const {
+  if (builds_ == 0 || nOwners != ownerCount() || range > range_) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < nOwners; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      const double dx = x[D * i + d] - builtPositions_[D * i + d];
+      r2 += dx * dx;
+    }
+    if (r2 > limit2) return true;
+  }
+  return false;
+}
+
+template class NeighborList<1>;
+template class NeighborList<2>;
+template class NeighborList<3>;
+
+}  // namespace pecm

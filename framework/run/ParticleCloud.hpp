@@ -1,0 +1,54 @@
+#pragma once
+// The one particle cloud that all substantial matters share, as named structure-of-arrays
+// fields. The integrated state (x, v, rho, e) is one contiguous buffer laid out
+// [x (D n) | v (D n) | rho (n) | e (n)], vectors particle-major, which ARKODE's N_Vector wraps in
+// place. Constant and derived per-particle arrays hold the real particles, then the ghosts.
+#include <cstdint>
+#include <vector>
+
+#include "framework/run/GhostSet.hpp"
+
+namespace pecm {
+
+template <int D>
+struct StateLayout {
+  std::size_t n = 0;
+  std::size_t size() const { return (2 * D + 2) * n; }
+  double* x(double* y) const { return y; }
+  double* v(double* y) const { return y + D * n; }
+  double* rho(double* y) const { return y + 2 * D * n; }
+  double* e(double* y) const { return y + (2 * D + 1) * n; }
+  const double* x(const double* y) const { return y; }
+  const double* v(const double* y) const { return y + D * n; }
+  const double* rho(const double* y) const { return y + 2 * D * n; }
+  const double* e(const double* y) const { return y + (2 * D + 1) * n; }
+};
+
+template <int D>
+struct ParticleCloud {
+  StateLayout<D> layout;
+  std::vector<double> state;  // the integrated state, layout above
+
+  // Per particle, real then ghost.
+  std::vector<double> m;             // mass, kg
+  std::vector<double> h;             // smoothing length, m
+  std::vector<std::int32_t> matter;  // matter id
+  std::vector<double> p;             // pressure, Pa (derived)
+  std::vector<double> c;             // sound speed, m/s (derived)
+  // Real particles only.
+  std::vector<std::int64_t> id;      // stable particle id
+
+  GhostSet<D> ghosts;
+
+  std::size_t size() const { return layout.n; }
+  double* x() { return layout.x(state.data()); }
+  double* v() { return layout.v(state.data()); }
+  double* rho() { return layout.rho(state.data()); }
+  double* e() { return layout.e(state.data()); }
+  const double* x() const { return layout.x(state.data()); }
+  const double* v() const { return layout.v(state.data()); }
+  const double* rho() const { return layout.rho(state.data()); }
+  const double* e() const { return layout.e(state.data()); }
+};
+
+}  // namespace pecm

@@ -1,0 +1,68 @@
+#include "framework/run/Scheduler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pecm {
+
+template <int D>
+Scheduler<D>::Scheduler(std::vector<std::unique_ptr<PhysicsModule<D>>> modules) {
+  // Kahn's algorithm, always taking the earliest ready module so that the method's order is
+  // kept wherever the data flow allows it.
+  const std::size_t n = modules.size();
+  std::vector<std::vector<std::size_t>> after(n);
+  std::vector<int> pending(n, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b) {
+      if (a != b && modules[a]->writes().intersects(modules[b]->reads()) &&
+          !(modules[b]->writes().intersects(modules[a]->reads()) && b < a)) {
+        after[a].push_back(b);
+        ++pending[b];
+      }
+    }
+  }
+  std::vector<bool> done(n, false);
+  for (std::size_t placed = 0; placed < n; ++placed) {
+    std::size_t pick = n;
+    for (std::size_t k = 0; k < n && pick == n; ++k) {
+      if (!done[k] && pending[k] == 0) pick = k;
+    }
+    if (pick == n) {
+      std::string names;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!done[k]) names += " " + modules[k]->name();
+      }
+      throw std::logic_error("physics modules depend on each other in a cycle:" + names);
+    }
+    done[pick] = true;
+    for (std::size_t b : after[pick]) --pending[b];
+    modules_.push_back(std::move(modules[pick]));
+  }
+}
+
+template <int D>
+double Scheduler<D>::stableTimeStep() const {
+  double dt = kInfinity;
+  for (const auto& m : modules_) dt = std::min(dt, m->stableTimeStep());
+  return dt;
+}
+
+template <int D>
+FieldSet Scheduler<D>::written() const {
+  FieldSet s;
+  for (const auto& m : modules_) s = s | m->writes();
+  return s;
+}
+
+template <int D>
+std::vector<std::string> Scheduler<D>::moduleNames() const {
+  std::vector<std::string> names;
+  for (const auto& m : modules_) names.push_back(m->name());
+  return names;
+}
+
+template class Scheduler<1>;
+template class Scheduler<2>;
+template class Scheduler<3>;
+
+}  // namespace pecm

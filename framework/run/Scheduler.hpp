@@ -1,0 +1,35 @@
+#pragma once
+// The scheduler couples the physics modules of a run: it orders them so that every module runs
+// after the modules that write the fields it reads (a stable topological order), evaluates the
+// right-hand side in one pass per stage, and combines the modules' stable time steps.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/run/PhysicsModule.hpp"
+
+namespace pecm {
+
+template <int D>
+class Scheduler {
+ public:
+  explicit Scheduler(std::vector<std::unique_ptr<PhysicsModule<D>>> modules);
+
+  // Runs every module once; the rates in `stage` must have been zeroed.
+  void evaluate(StageContext<D>& stage) const {
+    for (const auto& m : modules_) m->evaluate(stage);
+  }
+  double stableTimeStep() const;
+  // Union of the fields written by the modules.
+  FieldSet written() const;
+  std::vector<std::string> moduleNames() const;
+
+ private:
+  std::vector<std::unique_ptr<PhysicsModule<D>>> modules_;
+};
+
+extern template class Scheduler<1>;
+extern template class Scheduler<2>;
+extern template class Scheduler<3>;
+
+}  // namespace pecm

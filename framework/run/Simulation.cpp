@@ -1,0 +1,277 @@
+#include "framework/run/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/core/Errors.hpp"
+#include "framework/time/ArkodeIntegrator.hpp"
+
+namespace pecm {
+
+namespace {
+
+const char* kAxes[3] = {"x", "y", "z"};
+
+}  // namespace
+
+template <int D>
+Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
+    : scene_(scene), catalog_(catalog) {
+  if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
+  makeKernel(scene.kernel, kernel_);
+  buildMatters();
+  buildBoundaries();
+  buildParticles();
+  buildModules();
+  scene.document->checkUnknownKeys();
+}
+
+template <int D>
+Simulation<D>::~Simulation() = default;
+
+template <int D>
+void Simulation<D>::buildMatters() {
+  for (const SceneNode& node : scene_.matters) {
+    const std::string cls = node.string("class");
+    const auto& entry =
+        catalog_.matterClasses().at(cls, node.location("class") + ": " + node.keyPath("class"));
+    BuildContext context{catalog_, D, 0.0};
+    auto matter = entry.create(node, context);
+    for (const auto& other : matters_) {
+      if (other->name() == matter->name()) {
+        node.fail("name", "two matters are called '" + matter->name() + "'");
+      }
+    }
+    matter->setId(static_cast<int>(matters_.size()));
+    matters_.push_back(std::move(matter));
+  }
+  for (const auto& m : matters_) {
+    if (auto* s = dynamic_cast<const SubstantialMatter*>(m.get())) matterView_.push_back(s);
+  }
+  if (matterView_.empty()) {
+    throw InputError(scene_.root.location() + ": the scene has no substantial matter");
+  }
+  for (std::size_t a = 0; a < matterView_.size(); ++a) {
+    for (std::size_t b = a + 1; b < matterView_.size(); ++b) {
+      if (matterView_[a]->region().overlaps(matterView_[b]->region())) {
+        const SceneNode& node = scene_.matters[b];
+        node.fail("region", "overlaps the region of matter '" + matterView_[a]->name() +
+                                "'; regions may touch but not intersect");
+      }
+    }
+  }
+  domain_ = matterView_.front()->region();
+  for (const auto* m : matterView_) {
+    for (int a = 0; a < D; ++a) {
+      domain_.lo[a] = std::min(domain_.lo[a], m->region().lo[a]);
+      domain_.hi[a] = std::max(domain_.hi[a], m->region().hi[a]);
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::buildBoundaries() {
+  const std::string where = scene_.document->file().string() + ": boundary.";
+  for (int a = 0; a < D; ++a) {
+    const auto& kinds = scene_.boundary[a];
+    if ((kinds[0] == "periodic") != (kinds[1] == "periodic")) {
+      throw InputError(where + kAxes[a] + ": periodic must be set on both faces of an axis (got [\"" +
+                       kinds[0] + "\", \"" + kinds[1] + "\"])");
+    }
+    for (int side = 0; side < 2; ++side) {
+      if (side == 1 && kinds[1] == "periodic") break;  // one object handles the axis
+      const auto& entry = catalog_.boundaries().at(kinds[side], where + kAxes[a]);
+      BoundarySetup<D> setup{scene_, a, side, domain_};
+      boundaries_.push_back(entry.create.template get<D>()(setup));
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::buildParticles() {
+  // Lattice spacing per matter: dx everywhere ("equal-volume", the paper's choice), or dx for the
+  // densest matter and dx (rho_max / rho)^(1/D) for the others ("equal-mass").
+  const SceneNode disc = scene_.root.table("discretization");
+  const bool equalMass =
+      disc.choice("spacing", "equal-volume", {"equal-volume", "equal-mass"}) == "equal-mass";
+  double rhoMax = 0.0;
+  for (const auto* m : matterView_) rhoMax = std::max(rhoMax, m->initialDensity());
+  std::vector<double> spacing;
+  for (const auto* m : matterView_) {
+    spacing.push_back(equalMass ? scene_.dx * std::pow(rhoMax / m->initialDensity(), 1.0 / D)
+                                : scene_.dx);
+  }
+  const double dx = *std::max_element(spacing.begin(), spacing.end());
+  std::vector<Region> fill;
+  for (const auto* m : matterView_) fill.push_back(m->region());
+  range_ = kernelSupport(kernel_) * scene_.hOverDx * dx;
+  skin_ = disc.positive("skin", 0.25) * range_;
+  for (const auto& b : boundaries_) b->extendRegions(matterView_, fill, dx, range_);
+
+  struct Lattice {
+    std::array<long, 3> count{1, 1, 1};
+    std::array<double, 3> spacing{1.0, 1.0, 1.0};
+    long total = 1;
+  };
+  std::vector<Lattice> lattices(fill.size());
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    for (int a = 0; a < D; ++a) {
+      lattices[k].count[a] = std::max(1L, std::lround(fill[k].length(a) / spacing[k]));
+      lattices[k].spacing[a] = fill[k].length(a) / static_cast<double>(lattices[k].count[a]);
+      lattices[k].total *= lattices[k].count[a];
+    }
+    n += static_cast<std::size_t>(lattices[k].total);
+  }
+  cloud_.layout.n = n;
+  cloud_.state.assign(cloud_.layout.size(), 0.0);
+  cloud_.m.resize(n);
+  cloud_.h.resize(n);
+  cloud_.matter.resize(n);
+  cloud_.p.resize(n);
+  cloud_.c.resize(n);
+  cloud_.id.resize(n);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    SubstantialMatter* m = const_cast<SubstantialMatter*>(matterView_[k]);
+    const Lattice& L = lattices[k];
+    double volume = 1.0;
+    for (int a = 0; a < D; ++a) volume *= L.spacing[a];
+    m->setParticleRange(static_cast<Index>(i), static_cast<Index>(i + L.total));
+    for (long q = 0; q < L.total; ++q, ++i) {
+      long rest = q;
+      for (int a = 0; a < D; ++a) {
+        const long ia = rest % L.count[a];
+        rest /= L.count[a];
+        cloud_.x()[D * i + a] = fill[k].lo[a] + (static_cast<double>(ia) + 0.5) * L.spacing[a];
+        cloud_.v()[D * i + a] = m->initialVelocity()[a];
+      }
+      cloud_.rho()[i] = m->initialDensity();
+      cloud_.e()[i] = m->initialEnergy();
+      cloud_.m[i] = m->initialDensity() * volume;
+      cloud_.h[i] = scene_.hOverDx * spacing[k];
+      cloud_.matter[i] = m->id();
+      cloud_.id[i] = static_cast<std::int64_t>(i);
+    }
+  }
+  scratchRates_.assign(cloud_.layout.size(), 0.0);
+}
+
+template <int D>
+void Simulation<D>::buildModules() {
+  MethodRequirements req;
+  for (const auto* m : matterView_) {
+    req.viscosity |= m->factors().viscosityOn();
+    req.heatFlux |= m->factors().heatFluxOn();
+    req.velocityAdjustment |= m->factors().velocityAdjustmentOn();
+  }
+  const SceneNode run = scene_.root.table("run");
+  const auto& method = catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
+  RunSetup<D> setup{scene_, catalog_, matterView_, kernel_};
+  std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
+  for (const std::string& name : method.create(req)) {
+    const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");
+    modules.push_back(entry.create.template get<D>()(setup));
+  }
+  scheduler_ = std::make_unique<Scheduler<D>>(std::move(modules));
+  derived_.assign(static_cast<int>(Field::Count), {});
+  const FieldSet written = scheduler_->written();
+  for (Field f : {Field::VelocityDivergence}) {
+    if (written.contains(f)) derived_[static_cast<int>(f)].resize(cloud_.size());
+  }
+}
+
+template <int D>
+void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const double* rho,
+                                     const double* e) {
+  const std::size_t n = cloud_.size();
+  auto& ghosts = cloud_.ghosts;
+  ghosts.clear();
+  ghosts.update(x, v, rho, e, n);
+  for (const auto& b : boundaries_) {
+    b->makeGhosts(x, n, range_ + skin_, ghosts);
+    ghosts.update(x, v, rho, e, n);
+  }
+  const std::size_t all = n + ghosts.size();
+  cloud_.m.resize(all);
+  cloud_.h.resize(all);
+  cloud_.matter.resize(all);
+  cloud_.p.resize(all);
+  cloud_.c.resize(all);
+  ghosts.copyToGhosts(cloud_.m.data(), n);
+  ghosts.copyToGhosts(cloud_.h.data(), n);
+  ghosts.copyToGhosts(cloud_.matter.data(), n);
+  for (auto& f : derived_) {
+    if (!f.empty()) f.resize(all);
+  }
+  allPositions_.assign(x, x + D * n);
+  allPositions_.insert(allPositions_.end(), ghosts.x(), ghosts.x() + D * ghosts.size());
+  neighbors_.build(allPositions_, n, all, range_, skin_);
+}
+
+template <int D>
+void Simulation<D>::prepareStage(double t, const double* y) {
+  const auto& L = cloud_.layout;
+  const std::size_t n = L.n;
+  if (neighbors_.needsRebuild({L.x(y), D * n}, n, range_)) {
+    rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
+  } else {
+    cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);
+  }
+  StageContext<D>& s = stage_;
+  s.t = t;
+  s.n = n;
+  s.nAll = n + cloud_.ghosts.size();
+  s.x = L.x(y);
+  s.v = L.v(y);
+  s.rho = L.rho(y);
+  s.e = L.e(y);
+  s.ghosts = &cloud_.ghosts;
+  s.m = cloud_.m.data();
+  s.h = cloud_.h.data();
+  s.matter = cloud_.matter.data();
+  s.p = cloud_.p.data();
+  s.c = cloud_.c.data();
+  for (int f = 0; f < static_cast<int>(Field::Count); ++f) {
+    s.derived[f] = derived_[f].empty() ? nullptr : derived_[f].data();
+  }
+  s.neighbors = &neighbors_;
+  s.kernel = kernel_;
+}
+
+template <int D>
+void Simulation<D>::rhs(double t, const double* y, double* ydot) {
+  prepareStage(t, y);
+  const auto& L = cloud_.layout;
+  std::fill(ydot, ydot + L.size(), 0.0);
+  stage_.dx = L.x(ydot);
+  stage_.dv = L.v(ydot);
+  stage_.drho = L.rho(ydot);
+  stage_.de = L.e(ydot);
+  scheduler_->evaluate(stage_);
+  haveRates_ = true;
+}
+
+template <int D>
+double Simulation<D>::stableStep(double t, const double* y) {
+  if (!haveRates_) rhs(t, y, scratchRates_.data());
+  return scheduler_->stableTimeStep();
+}
+
+template <int D>
+void Simulation<D>::updateDerived() {
+  prepareStage(stage_.t, cloud_.state.data());
+  for (const auto* m : matterView_) {
+    const std::size_t b = static_cast<std::size_t>(m->begin());
+    const std::size_t len = static_cast<std::size_t>(m->end() - m->begin());
+    m->updateState({cloud_.rho() + b, len}, {cloud_.e() + b, len}, {cloud_.p.data() + b, len},
+                   {cloud_.c.data() + b, len});
+  }
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace pecm

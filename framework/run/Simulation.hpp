@@ -1,0 +1,108 @@
+#pragma once
+// A run of one scene in D dimensions: builds the matters (through the catalog), the particle
+// cloud, the boundaries, the method's modules and the scheduler, then integrates with ARKODE
+// and writes snapshots, history and the XDMF index. Construction validates everything, so
+// `pecm check` is constructing a Simulation and not running it.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "framework/core/Catalog.hpp"
+#include "framework/core/SubstantialMatter.hpp"
+#include "framework/io/OutputTypes.hpp"
+#include "framework/neighbors/NeighborList.hpp"
+#include "framework/run/ParticleCloud.hpp"
+#include "framework/run/Scheduler.hpp"
+#include "framework/scene/Scene.hpp"
+
+namespace pecm {
+
+struct Progress {
+  double t, tEnd, dt, wallSeconds;
+  long step;
+};
+
+struct RunOptions {
+  std::filesystem::path outDir = "results";
+  bool writeOutput = true;
+  std::function<void(const Progress&)> progress;  // called after every step
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // set by a signal handler: stop cleanly
+};
+
+struct RunSummary {
+  std::string method;
+  long steps = 0;
+  long rhsEvaluations = 0;
+  long neighborBuilds = 0;
+  double wallSeconds = 0.0;
+  double endTime = 0.0;
+  std::size_t particles = 0;
+  io::HistoryRow initial, final;
+  double momentumScale = 0.0;  // sum m |v| at the end (or start, if larger)
+  std::filesystem::path h5File, xdmfFile;
+  std::vector<std::string> modules;
+};
+
+class ArkodeIntegrator;
+
+template <int D>
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const Catalog& catalog);
+  ~Simulation();
+
+  RunSummary run(const RunOptions& options);
+
+  // Evaluates the right-hand side for state y (same layout as the cloud's state).
+  void rhs(double t, const double* y, double* ydot);
+  // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.
+  double stableStep(double t, const double* y);
+
+  const ParticleCloud<D>& cloud() const { return cloud_; }
+  ParticleCloud<D>& cloud() { return cloud_; }
+  const std::vector<const SubstantialMatter*>& matters() const { return matterView_; }
+  const Scheduler<D>& scheduler() const { return *scheduler_; }
+  const NeighborList<D>& neighbors() const { return neighbors_; }
+  // Updates p and c of the cloud's current state (for output and diagnostics).
+  void updateDerived();
+
+ private:
+  void buildMatters();
+  void buildBoundaries();
+  void buildParticles();
+  void buildModules();
+  void prepareStage(double t, const double* y);
+  void rebuildNeighbors(const double* x, const double* v, const double* rho, const double* e);
+  io::SnapshotView snapshot(double t, long step) const;
+
+  const Scene& scene_;
+  const Catalog& catalog_;
+  std::vector<std::unique_ptr<Matter>> matters_;
+  std::vector<const SubstantialMatter*> matterView_;
+  std::vector<std::unique_ptr<Boundary<D>>> boundaries_;
+  Region domain_;
+  KernelVariant kernel_;
+  double range_ = 0.0;  // kernel support radius times the largest h
+  double skin_ = 0.0;
+  ParticleCloud<D> cloud_;
+  NeighborList<D> neighbors_;
+  std::unique_ptr<Scheduler<D>> scheduler_;
+  std::vector<std::vector<double>> derived_;  // derived fields by Field index (empty if unused)
+  StageContext<D> stage_;
+  std::vector<double> allPositions_;
+  std::vector<double> scratchRates_;
+  bool haveRates_ = false;
+};
+
+// Builds and runs (or, with run = false, only builds) the scene in its dimension.
+RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions& options,
+                    bool run = true);
+
+extern template class Simulation<1>;
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace pecm

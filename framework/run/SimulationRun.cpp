@@ -1,0 +1,141 @@
+// The time loop of a Simulation: steps with ARKODE, snapshots at every output time, history
+// rows, periodic wrapping, progress and clean stops on signals.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "framework/core/Errors.hpp"
+#include "framework/io/Hdf5Writer.hpp"
+#include "framework/io/XdmfWriter.hpp"
+#include "framework/run/Conservation.hpp"
+#include "framework/run/EosModule.hpp"
+#include "framework/run/Simulation.hpp"
+#include "framework/time/ArkodeIntegrator.hpp"
+
+namespace pecm {
+
+template <int D>
+io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
+  io::SnapshotView s;
+  s.time = t;
+  s.step = step;
+  s.n = cloud_.size();
+  s.x = cloud_.x();
+  s.v = cloud_.v();
+  s.rho = cloud_.rho();
+  s.e = cloud_.e();
+  s.p = cloud_.p.data();
+  s.c = cloud_.c.data();
+  s.h = cloud_.h.data();
+  s.m = cloud_.m.data();
+  s.matter = cloud_.matter.data();
+  s.id = cloud_.id.data();
+  return s;
+}
+
+template <int D>
+RunSummary Simulation<D>::run(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  RunSummary summary;
+  summary.method = scene_.method;
+  summary.particles = cloud_.size();
+  summary.modules = scheduler_->moduleNames();
+
+  std::unique_ptr<io::Hdf5Writer> h5;
+  std::unique_ptr<io::XdmfWriter> xdmf;
+  if (options.writeOutput) {
+    std::filesystem::create_directories(options.outDir);
+    summary.h5File = options.outDir / (scene_.stem() + ".h5");
+    summary.xdmfFile = options.outDir / (scene_.stem() + ".xdmf");
+    io::RunInfo info;
+    info.version = PECM_VERSION;
+    info.method = scene_.method;
+    info.dimension = D;
+    info.sceneText = scene_.document->text();
+    for (const auto& m : matters_) {
+      info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
+    }
+    h5 = std::make_unique<io::Hdf5Writer>(summary.h5File, info);
+    if (D == 1) h5->writeZeros(cloud_.size());
+    xdmf = std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
+  }
+  auto output = [&](double t, long step) {
+    updateDerived();
+    const io::HistoryRow row = conservationTotals(cloud_, t);
+    if (h5) {
+      h5->writeSnapshot(snapshot(t, step));
+      h5->appendHistory(row);
+      char name[16];
+      std::snprintf(name, sizeof name, "%06zu", h5->snapshotCount() - 1);
+      xdmf->addSnapshot(name, t, cloud_.size());
+    }
+    return row;
+  };
+
+  double t = 0.0;
+  summary.initial = output(t, 0);
+  const double scale0 = momentumScale(cloud_);
+  ArkodeIntegrator integrator(
+      cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
+      [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
+      [this](double tt, const double* y) { return stableStep(tt, y); });
+
+  const double tEnd = scene_.tEnd;
+  const double every = scene_.outputEvery;
+  long nextOutput = 1;
+  const double tolerance = 1e-12 * tEnd;
+  while (t < tEnd - tolerance) {
+    const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
+    t = integrator.step(tOut);
+    bool wrapped = false;
+    for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
+    if (wrapped) integrator.reset();
+    prepareStage(t, cloud_.state.data());
+    checkPhysicalState(stage_, matterView_);
+    if (options.progress) {
+      options.progress({t, tEnd, integrator.lastStep(), wall(), integrator.steps()});
+    }
+    if (t >= tOut - tolerance) {
+      output(t, integrator.steps());
+      ++nextOutput;
+    }
+    if (options.interrupt && *options.interrupt) {
+      if (t < tOut - tolerance) output(t, integrator.steps());
+      std::ostringstream s;
+      s << "interrupted at t = " << t << " s after " << integrator.steps() << " steps";
+      if (h5) s << "; " << summary.h5File.string() << " holds every snapshot written so far";
+      throw std::runtime_error(s.str());
+    }
+  }
+  summary.final = conservationTotals(cloud_, t);
+  summary.momentumScale = std::max(scale0, momentumScale(cloud_));
+  summary.steps = integrator.steps();
+  summary.rhsEvaluations = integrator.rhsEvaluations();
+  summary.neighborBuilds = neighbors_.buildCount();
+  summary.endTime = t;
+  if (h5) h5->close();
+  summary.wallSeconds = wall();
+  return summary;
+}
+
+RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions& options,
+                    bool run) {
+  auto go = [&](auto simulation) {
+    return run ? simulation->run(options) : RunSummary{};
+  };
+  switch (scene.dimension) {
+    case 1: return go(std::make_unique<Simulation<1>>(scene, catalog));
+    case 2: return go(std::make_unique<Simulation<2>>(scene, catalog));
+    default: return go(std::make_unique<Simulation<3>>(scene, catalog));
+  }
+}
+
+// The members defined in this file; the others are instantiated in Simulation.cpp.
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace pecm

@@ -1,0 +1,68 @@
+#pragma once
+// Everything a physics module sees during one right-hand-side evaluation: the stage state (read
+// in place from ARKODE's stage vector for real particles, from the ghost set for ghosts), the
+// per-particle constants and derived fields, the neighbour lists, the kernel, and the rates
+// that modules add to (zeroed by the scheduler before the first module runs).
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "framework/core/Types.hpp"
+#include "framework/kernels/Kernels.hpp"
+#include "framework/neighbors/NeighborList.hpp"
+#include "framework/run/Fields.hpp"
+#include "framework/run/GhostSet.hpp"
+
+namespace pecm {
+
+template <int D>
+struct StageContext {
+  double t = 0.0;
+  std::size_t n = 0;     // real particles
+  std::size_t nAll = 0;  // real + ghosts
+
+  // Stage state of the real particles (views into the stage vector).
+  const double* x = nullptr;
+  const double* v = nullptr;
+  const double* rho = nullptr;
+  const double* e = nullptr;
+  const GhostSet<D>* ghosts = nullptr;
+
+  // Per particle, real then ghost.
+  const double* m = nullptr;
+  const double* h = nullptr;
+  const std::int32_t* matter = nullptr;
+  double* p = nullptr;
+  double* c = nullptr;
+  // Derived scalar fields (null unless a module writes them), real then ghost.
+  std::array<double*, static_cast<int>(Field::Count)> derived{};
+
+  const NeighborList<D>* neighbors = nullptr;
+  KernelVariant kernel;
+
+  // Rates of the real particles; modules add to them.
+  double* dx = nullptr;
+  double* dv = nullptr;
+  double* drho = nullptr;
+  double* de = nullptr;
+
+  Eigen::Map<const Vec<D>> position(Index j) const {
+    const std::size_t k = static_cast<std::size_t>(j);
+    return Eigen::Map<const Vec<D>>(k < n ? x + D * k : ghosts->x() + D * (k - n));
+  }
+  Eigen::Map<const Vec<D>> velocity(Index j) const {
+    const std::size_t k = static_cast<std::size_t>(j);
+    return Eigen::Map<const Vec<D>>(k < n ? v + D * k : ghosts->v() + D * (k - n));
+  }
+  double density(Index j) const {
+    const std::size_t k = static_cast<std::size_t>(j);
+    return k < n ? rho[k] : ghosts->rho()[k - n];
+  }
+  double energy(Index j) const {
+    const std::size_t k = static_cast<std::size_t>(j);
+    return k < n ? e[k] : ghosts->e()[k - n];
+  }
+  double* field(Field f) const { return derived[static_cast<int>(f)]; }
+};
+
+}  // namespace pecm

@@ -1,0 +1,53 @@
+#pragma once
+// The framework-level settings of a scene ([run], [discretization], [integrator], [output],
+// [boundary], plugins) and the [[matter]] tables, which the matter classes read themselves.
+//
+//   plugins = ["libpecm_stiffened_gas.so"]     # optional
+//   [run]            t_end = 5.0e-5   method = "sph"   dimension = 1
+//   [discretization] dx = 5.0e-4  h_over_dx = 1.5  kernel = "cubic_spline"
+//   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
+//                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)
+//   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
+//   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
+//                    buffer_safety = 1.25
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/scene/SceneNode.hpp"
+
+namespace pecm {
+
+struct IntegratorSettings {
+  std::string type = "arkode_erk";
+  std::string table = "ssprk3";
+  double cfl = 0.5;             // tau of the paper: fraction of the stable step
+  std::string step = "cfl";     // "cfl": fixed step cfl * stable step; "adaptive"
+  double rtol = 1e-4;
+  double atol = 1e-8;
+  long maxSteps = 50'000'000;
+};
+
+struct Scene {
+  std::shared_ptr<SceneDocument> document;
+  SceneNode root;
+  double tEnd = 0.0;
+  std::string method;
+  int dimension = 1;
+  double dx = 0.0;
+  double hOverDx = 1.5;
+  std::string kernel = "cubic_spline";
+  IntegratorSettings integrator;
+  double outputEvery = 0.0;
+  std::array<std::array<std::string, 2>, 3> boundary;  // [axis][side]
+  double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels
+  std::vector<std::string> plugins;
+  std::vector<SceneNode> matters;
+
+  // Reads and validates the framework-level keys (matter tables are validated when built).
+  static Scene parse(std::shared_ptr<SceneDocument> document);
+  std::string stem() const;
+};
+
+}  // namespace pecm

@@ -1,0 +1,127 @@
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "framework/core/Errors.hpp"
+#include "framework/scene/SceneNode.hpp"
+
+namespace pecm {
+
+namespace {
+
+std::vector<std::string> splitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream s(path);
+  std::string part;
+  while (std::getline(s, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool isIndex(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// Parses an override value as TOML ("1e-4", "[0.0, 1.0]", "\"sph\""); a bare word is a string.
+toml::table parseValue(const std::string& value) {
+  try {
+    return toml::parse("value = " + value);
+  } catch (const toml::parse_error&) {
+    toml::table t;
+    t.insert("value", value);
+    return t;
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<SceneDocument> SceneDocument::load(const std::filesystem::path& file,
+                                                   const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return fromString(text.str(), file, overrides);
+}
+
+std::shared_ptr<SceneDocument> SceneDocument::fromString(const std::string& text,
+                                                         const std::filesystem::path& name,
+                                                         const std::vector<std::string>& overrides) {
+  auto doc = std::shared_ptr<SceneDocument>(new SceneDocument());
+  doc->file_ = name;
+  doc->text_ = text;
+  try {
+    doc->table_ = toml::parse(text, name.string());
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(name.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                     ": TOML syntax error: " + std::string(e.description()));
+  }
+  for (const auto& o : overrides) doc->applyOverride(o);
+  return doc;
+}
+
+void SceneDocument::applyOverride(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. --set run.t_end=1e-5");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const auto parts = splitPath(key);
+  toml::node* node = &table_;
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    const std::string& part = parts[k];
+    if (auto* t = node->as_table()) {
+      toml::node* child = t->get(part);
+      if (!child) child = &t->insert(part, toml::table{}).first->second;
+      node = child;
+    } else if (auto* a = node->as_array()) {
+      toml::node* pick = nullptr;
+      if (isIndex(part) && std::stoul(part) < a->size()) {
+        pick = a->get(std::stoul(part));
+      } else {
+        for (auto& el : *a) {
+          if (auto* t = el.as_table(); t && t->get("name") && t->get("name")->value<std::string>() == part)
+            pick = &el;
+        }
+      }
+      if (!pick) {
+        throw InputError("--set " + key + ": '" + part +
+                         "' is neither an index nor the name of an element of the array");
+      }
+      node = pick;
+    } else {
+      throw InputError("--set " + key + ": '" + part + "' is not a table");
+    }
+  }
+  auto* target = node->as_table();
+  if (!target) throw InputError("--set " + key + ": the parent of the last key is not a table");
+  toml::table parsed = parseValue(assignment.substr(eq + 1));
+  target->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
+  // Overridden values carry no source position; SceneNode::location names the --set instead.
+}
+
+SceneNode SceneDocument::root() const { return SceneNode(shared_from_this(), &table_, ""); }
+
+void SceneDocument::checkUnknownKeys() const {
+  for (const auto& [table, known] : known_) {
+    for (const auto& [key, value] : *table) {
+      const std::string k(key.str());
+      if (known.keys.count(k)) continue;
+      std::vector<std::string> valid(known.keys.begin(), known.keys.end());
+      const std::string near = closestMatch(k, valid);
+      std::string where = known.path.empty() ? "at the top level" : "in [" + known.path + "]";
+      std::string list;
+      for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+      const auto& b = value.source().begin;
+      const std::string loc = b.line > 0 ? file_.string() + ":" + std::to_string(b.line) + ":" +
+                                               std::to_string(b.column)
+                                         : file_.string() + " (--set)";
+      throw InputError(loc + ": unknown key '" + (known.path.empty() ? k : known.path + "." + k) +
+                       "' " + where + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                       " Valid keys: " + list);
+    }
+  }
+}
+
+}  // namespace pecm

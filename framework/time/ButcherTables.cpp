@@ -1,0 +1,43 @@
+#include "framework/time/ButcherTables.hpp"
+
+#include <arkode/arkode_butcher_erk.h>
+
+namespace pecm {
+
+namespace {
+
+const char* kArkodeTables[] = {
+    "ARKODE_HEUN_EULER_2_1_2",      "ARKODE_BOGACKI_SHAMPINE_4_2_3", "ARKODE_ARK324L2SA_ERK_4_2_3",
+    "ARKODE_ZONNEVELD_5_3_4",       "ARKODE_ARK436L2SA_ERK_6_3_4",   "ARKODE_SAYFY_ABURUB_6_3_4",
+    "ARKODE_CASH_KARP_6_4_5",       "ARKODE_FEHLBERG_6_4_5",         "ARKODE_DORMAND_PRINCE_7_4_5",
+    "ARKODE_ARK548L2SA_ERK_8_4_5",  "ARKODE_VERNER_8_5_6",           "ARKODE_FEHLBERG_13_7_8",
+    "ARKODE_KNOTH_WOLKE_3_3",       "ARKODE_ARK437L2SA_ERK_7_3_4",   "ARKODE_ARK548L2SAb_ERK_8_4_5"};
+
+// A table without embedding; A is row-major s x s.
+ARKodeButcherTable explicitTable(int s, int q, std::vector<double> c, std::vector<double> A,
+                                 std::vector<double> b) {
+  return ARKodeButcherTable_Create(s, q, 0, c.data(), A.data(), b.data(), nullptr);
+}
+
+}  // namespace
+
+std::vector<std::string> butcherTableNames() {
+  std::vector<std::string> names{"forward-euler", "ssprk2", "ssprk3"};
+  for (const char* n : kArkodeTables) names.emplace_back(n);
+  return names;
+}
+
+ARKodeButcherTable makeButcherTable(const std::string& name) {
+  if (name == "forward-euler") return explicitTable(1, 1, {0.0}, {0.0}, {1.0});
+  if (name == "ssprk2") return explicitTable(2, 2, {0.0, 1.0}, {0.0, 0.0, 1.0, 0.0}, {0.5, 0.5});
+  if (name == "ssprk3") {
+    return explicitTable(3, 3, {0.0, 1.0, 0.5}, {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.25, 0.25, 0.0},
+                         {1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0});
+  }
+  for (const char* n : kArkodeTables) {
+    if (name == n) return ARKodeButcherTable_LoadERKByName(n);
+  }
+  return nullptr;
+}
+
+}  // namespace pecm

@@ -1,0 +1,7 @@
+add_library(pecm_materials SHARED
+  Fluid.cpp
+  IdealGasEos.cpp
+  LinearMieGruneisenEos.cpp
+  MaterialsBuiltins.cpp
+)
+target_link_libraries(pecm_materials PUBLIC pecm_framework PRIVATE pecm_warnings)

@@ -1,0 +1,20 @@
+#include "materials/MaterialsBuiltins.hpp"
+
+#include "materials/Fluid.hpp"
+#include "materials/IdealGasEos.hpp"
+#include "materials/LinearMieGruneisenEos.hpp"
+
+namespace pecm {
+
+void registerBuiltinMaterials(Catalog& catalog) {
+  catalog.addMatterClass(
+      "fluid", "substantial matter without strength: EOS, modularizing factors, cavitation",
+      [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
+        return std::make_unique<Fluid>(node, context);
+      });
+  catalog.addEos("ideal-gas", "p = (gamma - 1) rho e", &IdealGasEos::fromScene);
+  catalog.addEos("linear-mie-gruneisen", "p = c0^2 (rho - rho0) + (gamma - 1) rho e",
+                 &LinearMieGruneisenEos::fromScene);
+}
+
+}  // namespace pecm

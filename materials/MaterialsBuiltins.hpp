@@ -1,0 +1,9 @@
+#pragma once
+#include "framework/core/Catalog.hpp"
+
+namespace pecm {
+
+// Registers the built-in matter classes and EOS.
+void registerBuiltinMaterials(Catalog& catalog);
+
+}  // namespace pecm

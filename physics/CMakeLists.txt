@@ -1,0 +1,8 @@
+add_library(pecm_physics SHARED
+  PhysicsBuiltins.cpp
+  boundaries/BufferBoundary.cpp
+  boundaries/MirrorBoundaries.cpp
+  common/VelocityDivergence.cpp
+  sph/SphHydro.cpp
+)
+target_link_libraries(pecm_physics PUBLIC pecm_materials PRIVATE pecm_warnings)

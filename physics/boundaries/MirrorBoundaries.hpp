@@ -1,0 +1,45 @@
+#pragma once
+// Ghost-particle boundaries.
+//   "wall":     a reflecting wall at the face: each particle within the interaction range has a
+//               mirror image (position reflected, normal velocity reversed, same rho, e, p), so
+//               the wall pushes back with the particle's own pressure and nothing crosses it.
+//   "periodic": the axis is periodic with the domain's length L: particles near one face have
+//               images shifted by L beyond the other, and particles leaving the box re-enter.
+//   "free":     nothing beyond the face (a free surface, vacuum outside).
+#include "framework/run/Boundary.hpp"
+
+namespace pecm {
+
+template <int D>
+class WallBoundary final : public Boundary<D> {
+ public:
+  explicit WallBoundary(const BoundarySetup<D>& setup);
+  std::string name() const override { return "wall"; }
+  void makeGhosts(const double* x, std::size_t n, double range, GhostSet<D>& ghosts) const override;
+
+ private:
+  int axis_, side_;
+  double face_;
+};
+
+template <int D>
+class PeriodicBoundary final : public Boundary<D> {
+ public:
+  explicit PeriodicBoundary(const BoundarySetup<D>& setup);
+  std::string name() const override { return "periodic"; }
+  void makeGhosts(const double* x, std::size_t n, double range, GhostSet<D>& ghosts) const override;
+  bool wrap(double* x, std::size_t n) const override;
+
+ private:
+  int axis_;
+  double lo_, hi_;
+};
+
+template <int D>
+class FreeBoundary final : public Boundary<D> {
+ public:
+  explicit FreeBoundary(const BoundarySetup<D>&) {}
+  std::string name() const override { return "free"; }
+};
+
+}  // namespace pecm

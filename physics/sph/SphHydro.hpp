@@ -1,0 +1,55 @@
+#pragma once
+// Module "sph-hydro": standard SPH, the paper's eqs. (1)-(3) (Ma & Zhao 2017, section 1):
+//   drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   dv_i/dt   = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+//   de_i/dt   = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij + heat flux
+// with W_ij = W(r_ij, h_ij), h_ij = (h_i + h_j)/2, Monaghan's viscosity Pi_ij and the artificial
+// heat flux (physics/common). The pair force is antisymmetric: momentum and total energy are
+// conserved by the semi-discrete equations. A viscosity or heat flux whose coefficients are
+// zero in every matter is not evaluated (the pair loop is instantiated without it).
+// Option [sph] energy_form: "symmetric" (default, eq. 3 as printed) or "own-pressure":
+//   de_i/dt = sum_j m_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij + heat flux (Monaghan 1992),
+// which conserves total energy as well, and where a particle's energy changes by its own
+// pressure only (with eq. 3 a cold particle next to a hot high-pressure one is driven to
+// negative energy as soon as the pair separates: the paper's example 4 at its interface).
+// Option [sph] continuity: "mass" (default, eq. 1 as printed: sum_j m_j v_ij . grad W) or
+// "volume": drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij (the form of the paper's PECM mass
+// equation), in which a light particle next to heavy ones does not get their masses' weight.
+// Time step (Monaghan 1989): dt_i = h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)), and
+// sqrt(h_i / |a_i|).
+#include <vector>
+
+#include "framework/core/ModularizingFactors.hpp"
+#include "framework/run/PhysicsModule.hpp"
+#include "framework/run/RunSetup.hpp"
+
+namespace pecm {
+
+template <int D>
+class SphHydro final : public PhysicsModule<D> {
+ public:
+  explicit SphHydro(const RunSetup<D>& setup);
+  std::string name() const override { return "sph-hydro"; }
+  FieldSet reads() const override;
+  FieldSet writes() const override {
+    return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
+  }
+  void evaluate(StageContext<D>& s) override;
+  double stableTimeStep() const override { return stableStep_; }
+
+ private:
+  template <class K, bool Viscosity, bool Heat>
+  void sweep(StageContext<D>& s);
+
+  std::size_t matterCount_ = 0;
+  std::vector<ModularizingFactors> own_;   // per matter
+  std::vector<ModularizingFactors> pair_;  // per matter pair, matterCount_^2
+  bool viscosity_ = false;
+  bool heat_ = false;
+  bool ownPressure_ = false;
+  bool volumeContinuity_ = false;
+  std::vector<double> zeta_;  // heat diffusivity per particle, real then ghost
+  double stableStep_ = kInfinity;
+};
+
+}  // namespace pecm

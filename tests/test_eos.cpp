@@ -1,0 +1,82 @@
+// EOS conformance: thermodynamic consistency of the sound speed by finite differences,
+// c^2 = dp/drho|_e + p/rho^2 dp/de|_rho, inversion e(rho, p), and the paper's reference states.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "materials/IdealGasEos.hpp"
+#include "materials/LinearMieGruneisenEos.hpp"
+
+using namespace pecm;
+
+namespace {
+
+double consistentC2(const Eos& eos, double rho, double e) {
+  const double dr = 1e-6 * rho, de = 1e-6 * std::max(1.0, e);
+  const double dpdrho = (eos.pressure(rho + dr, e) - eos.pressure(rho - dr, e)) / (2 * dr);
+  const double dpde = (eos.pressure(rho, e + de) - eos.pressure(rho, e - de)) / (2 * de);
+  return dpdrho + eos.pressure(rho, e) / (rho * rho) * dpde;
+}
+
+void checkConsistent(const Eos& eos, double rho, double e) {
+  const double c = eos.soundSpeed(rho, e);
+  EXPECT_NEAR(c * c, consistentC2(eos, rho, e), 1e-6 * c * c) << eos.describe();
+  const double p = eos.pressure(rho, e);
+  EXPECT_NEAR(eos.energyFromPressure(rho, p), e, 1e-9 * std::max(1.0, e));
+}
+
+}  // namespace
+
+TEST(Eos, IdealGasIsConsistent) {
+  IdealGasEos gas(1.4);
+  for (double rho : {0.125, 1.0, 2400.0}) {
+    for (double e : {0.5, 2.5, 6.0e6}) checkConsistent(gas, rho, e);
+  }
+  std::vector<double> rho{1.0, 2.0}, e{2.5, 1.0}, p(2), c(2);
+  gas.evaluate(rho, e, p, c);
+  EXPECT_DOUBLE_EQ(p[0], 1.0);
+  EXPECT_DOUBLE_EQ(c[1], std::sqrt(1.4 * 0.4 * 1.0));
+}
+
+TEST(Eos, LinearMieGruneisenConsistentOption) {
+  LinearMieGruneisenEos metal(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  for (double rho : {15000.0, 15750.0, 20000.0}) {
+    for (double e : {15.87, 1.0e4, 1.0e6}) checkConsistent(metal, rho, e);
+  }
+  // Table 2's formula c = sqrt(c0^2 + (g - 1)(e + p / rho)) is the consistent one.
+  const double p = metal.pressure(17000.0, 2.0e5);
+  EXPECT_NEAR(metal.soundSpeed(17000.0, 2.0e5), std::sqrt(1290.0 * 1290.0 + 4.0 * (2.0e5 + p / 17000.0)),
+              1e-9);
+}
+
+TEST(Eos, LinearMieGruneisenGammaLawOptionIsNotConsistent) {
+  LinearMieGruneisenEos products(6520.0, 3.0, 2470.0, LinearMieGruneisenEos::SoundSpeed::GammaLaw);
+  // At the reference state the Table 2 formula gives c0 = sqrt(g (g - 1) e) = 6520 m/s, but the
+  // EOS's true sound speed is sqrt(c0^2 + (g - 1)(e + p / rho)) = 9221 m/s.
+  EXPECT_NEAR(products.soundSpeed(2470.0, 7.085e6), 6520.0, 0.5);
+  EXPECT_NEAR(std::sqrt(consistentC2(products, 2470.0, 7.085e6)), 9221.0, 1.0);
+}
+
+TEST(Eos, PaperReferenceStates) {
+  IdealGasEos ex1(3.0);
+  EXPECT_NEAR(ex1.pressure(2400.0, 6.0e6), 2.88e10, 1.0);
+  EXPECT_NEAR(ex1.soundSpeed(2400.0, 6.0e6), 6000.0, 1e-9);
+  LinearMieGruneisenEos ex4left(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  EXPECT_NEAR(ex4left.pressure(15750.0, 15.87), 9.998e5, 10.0);  // Table 1 rounds to 1.0e6
+  EXPECT_NEAR(ex4left.energyFromPressure(15750.0, 1.0e6), 15.873, 1e-3);
+  LinearMieGruneisenEos ex4right(6520.0, 3.0, 2470.0, LinearMieGruneisenEos::SoundSpeed::GammaLaw);
+  EXPECT_NEAR(ex4right.pressure(2470.0, 7.085e6), 3.5e10, 1e-4 * 3.5e10);
+  LinearMieGruneisenEos ex5right(2520.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::GammaLaw);
+  EXPECT_NEAR(ex5right.pressure(15750.0, 3.175e5), 2.00025e10, 1e4);
+  EXPECT_NEAR(ex5right.soundSpeed(15750.0, 3.175e5), 2520.0, 1.0);
+  LinearMieGruneisenEos ex5left(760.0, 1.4, 1.575, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  EXPECT_EQ(ex5left.pressure(1.575, 0.0), 0.0);
+  EXPECT_NEAR(ex5left.soundSpeed(1.575, 0.0), 760.0, 1e-9);
+}
+
+TEST(Eos, NoRealSoundSpeedIsNaN) {
+  LinearMieGruneisenEos metal(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  // c^2 = c0^2 (1 + (g - 1)(1 - rho0 / rho)) + g (g - 1) e < 0 for rho < rho0 (g - 1) / g at e = 0.
+  EXPECT_TRUE(std::isnan(metal.soundSpeed(0.7 * 15750.0, 0.0)));
+  EXPECT_FALSE(std::isnan(metal.soundSpeed(0.9 * 15750.0, 0.0)));
+}

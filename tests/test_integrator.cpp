@@ -1,0 +1,78 @@
+// The ARKODE wrapper on y' = lambda y (known solution y0 exp(lambda t)): each Butcher table
+// converges at its order with fixed CFL steps, and the adaptive mode meets its tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "framework/core/Errors.hpp"
+#include "framework/time/ArkodeIntegrator.hpp"
+
+using namespace pecm;
+
+namespace {
+
+// Error at t = 1 of y' = -y, y(0) = 1, with steps dt (stable step dt / cfl at cfl = 0.5).
+double errorWithStep(const std::string& table, double dt) {
+  std::vector<double> y{1.0, 2.0};
+  IntegratorSettings s;
+  s.table = table;
+  s.cfl = 0.5;
+  ArkodeIntegrator integ(
+      y.data(), y.size(), 0.0, s,
+      [](double, const double* u, double* du) {
+        du[0] = -u[0];
+        du[1] = -u[1];
+      },
+      [dt](double, const double*) { return dt / 0.5; });
+  while (integ.time() < 1.0 - 1e-14) integ.step(1.0);
+  EXPECT_NEAR(integ.time(), 1.0, 1e-14);
+  EXPECT_NEAR(integ.lastStep(), dt, 1e-12);  // the stop time falls on a step boundary
+  return std::abs(y[0] - std::exp(-1.0));
+}
+
+}  // namespace
+
+TEST(ArkodeIntegrator, TablesConvergeAtTheirOrder) {
+  for (auto [table, order] : std::vector<std::pair<std::string, int>>{
+           {"forward-euler", 1}, {"ssprk2", 2}, {"ssprk3", 3},
+           {"ARKODE_BOGACKI_SHAMPINE_4_2_3", 3}}) {
+    const double e1 = errorWithStep(table, 1.0 / 16);
+    const double e2 = errorWithStep(table, 1.0 / 32);
+    const double observed = std::log2(e1 / e2);
+    EXPECT_NEAR(observed, order, 0.15) << table << ": errors " << e1 << ", " << e2;
+  }
+}
+
+TEST(ArkodeIntegrator, AdaptiveMeetsTolerance) {
+  std::vector<double> y{1.0};
+  IntegratorSettings s;
+  s.table = "ARKODE_BOGACKI_SHAMPINE_4_2_3";
+  s.step = "adaptive";
+  s.rtol = 1e-8;
+  s.atol = 1e-12;
+  ArkodeIntegrator integ(
+      y.data(), 1, 0.0, s, [](double, const double* u, double* du) { du[0] = -u[0]; },
+      [](double, const double*) { return 1e9; });
+  while (integ.time() < 1.0 - 1e-14) integ.step(1.0);
+  EXPECT_NEAR(y[0], std::exp(-1.0), 1e-6);
+  EXPECT_GT(integ.steps(), 10);
+}
+
+TEST(ArkodeIntegrator, RejectsBadSettings) {
+  std::vector<double> y{1.0};
+  IntegratorSettings s;
+  s.table = "ssprk3";
+  s.step = "adaptive";  // ssprk3 has no embedding
+  auto rhs = [](double, const double* u, double* du) { du[0] = -u[0]; };
+  auto stable = [](double, const double*) { return 1.0; };
+  EXPECT_THROW(ArkodeIntegrator(y.data(), 1, 0.0, s, rhs, stable), InputError);
+  s.step = "cfl";
+  s.table = "no-such-table";
+  EXPECT_THROW(ArkodeIntegrator(y.data(), 1, 0.0, s, rhs, stable), InputError);
+  // A callback exception crosses ARKODE and comes back.
+  s.table = "ssprk3";
+  ArkodeIntegrator integ(
+      y.data(), 1, 0.0, s, [](double, const double*, double*) { throw UnstableError("boom"); },
+      stable);
+  EXPECT_THROW(integ.step(1.0), UnstableError);
+}

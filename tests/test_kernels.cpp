@@ -1,0 +1,95 @@
+// Kernel normalisation and derivative tests: Gauss-Legendre quadrature on each polynomial piece
+// of the radial profile is exact, so the integrals must hold to round-off in 1D, 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "framework/kernels/Kernels.hpp"
+
+using namespace pecm;
+
+namespace {
+
+// Integral over [a, b] of f with 8-point Gauss-Legendre (exact for degree <= 15).
+template <class F>
+double gauss(F f, double a, double b) {
+  static const double x[] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                             0.9602898564975363};
+  static const double w[] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                             0.1012285362903763};
+  double s = 0.0;
+  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+  for (int k = 0; k < 4; ++k) s += w[k] * (f(m + r * x[k]) + f(m - r * x[k]));
+  return s * r;
+}
+
+// Integral over the kernel's support of f(r) times the surface of the unit sphere in D dims.
+template <class K, int D, class F>
+double radial(F f) {
+  const double surface = D == 1 ? 2.0 : (D == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
+  double s = 0.0;
+  for (int piece = 0; piece < static_cast<int>(K::kSupport); ++piece) {
+    s += gauss([&](double r) { return f(r) * std::pow(r, D - 1); }, piece, piece + 1.0);
+  }
+  return surface * s;
+}
+
+template <class K, int D>
+void checkKernel() {
+  const double h = 1.0;
+  const double integral = radial<K, D>([&](double r) { return kernelValue<K, D>(r, h); });
+  EXPECT_NEAR(integral, 1.0, 1e-10) << K::kName << " D=" << D;
+  // grad W integrates to zero: its x-component is odd in x. With integration by parts the first
+  // moment int x . grad W dV = -D int W dV tests the derivative's normalisation as well.
+  const double moment =
+      radial<K, D>([&](double r) { return r * kernelDerivative<K, D>(r, h); });
+  EXPECT_NEAR(moment, -static_cast<double>(D), 1e-10) << K::kName << " D=" << D;
+  // d/dx W(|x|) along one axis, integrated over each polynomial piece on both sides.
+  double odd = 0.0;
+  for (int piece = 0; piece < static_cast<int>(K::kSupport); ++piece) {
+    auto dWdx = [&](double x) { return kernelDerivative<K, D>(std::abs(x), h) * (x > 0 ? 1 : -1); };
+    odd += gauss(dWdx, piece, piece + 1.0) + gauss(dWdx, -piece - 1.0, -piece);
+  }
+  EXPECT_NEAR(odd, 0.0, 1e-10);
+  // dW/dr against a centred difference of W, away from the piece boundaries.
+  for (double r : {0.3, 0.8, 1.4, 1.7, 2.5}) {
+    if (r >= K::kSupport) continue;
+    const double d = 1e-6;
+    const double fd = (kernelValue<K, D>(r + d, h) - kernelValue<K, D>(r - d, h)) / (2 * d);
+    const double dW = kernelDerivative<K, D>(r, h);
+    EXPECT_NEAR(dW, fd, 1e-7 * std::max(1.0, std::abs(fd)));
+  }
+  // Scaling with h: W(r, h) = W(r/h, 1) / h^D.
+  const double scaled = kernelValue<K, D>(0.6, 2.0);
+  const double unit = kernelValue<K, D>(0.3, 1.0) / std::pow(2.0, D);
+  EXPECT_NEAR(scaled, unit, 1e-14);
+}
+
+}  // namespace
+
+TEST(Kernels, CubicSplineNormalised) {
+  checkKernel<CubicSplineKernel, 1>();
+  checkKernel<CubicSplineKernel, 2>();
+  checkKernel<CubicSplineKernel, 3>();
+}
+
+TEST(Kernels, WendlandC2Normalised) {
+  checkKernel<WendlandC2Kernel, 1>();
+  checkKernel<WendlandC2Kernel, 2>();
+  checkKernel<WendlandC2Kernel, 3>();
+}
+
+TEST(Kernels, QuinticSplineNormalised) {
+  checkKernel<QuinticSplineKernel, 1>();
+  checkKernel<QuinticSplineKernel, 2>();
+  checkKernel<QuinticSplineKernel, 3>();
+}
+
+TEST(Kernels, ByName) {
+  KernelVariant k;
+  for (const auto& n : kernelNames()) EXPECT_TRUE(makeKernel(n, k)) << n;
+  EXPECT_FALSE(makeKernel("gaussian", k));
+  ASSERT_TRUE(makeKernel("quintic_spline", k));
+  EXPECT_EQ(kernelSupport(k), 3.0);
+}

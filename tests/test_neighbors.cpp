@@ -1,0 +1,87 @@
+// Neighbour lists from the cell list against brute force on random clouds in 1D, 2D and 3D,
+// before and after particles move within and beyond the Verlet skin.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "framework/neighbors/NeighborList.hpp"
+
+using namespace pecm;
+
+namespace {
+
+template <int D>
+std::set<std::pair<int, int>> bruteForce(const std::vector<double>& x, std::size_t n, double r) {
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) r2 += std::pow(x[D * i + d] - x[D * j + d], 2);
+      if (r2 < r * r) pairs.insert({static_cast<int>(i), static_cast<int>(j)});
+    }
+  }
+  return pairs;
+}
+
+template <int D>
+std::set<std::pair<int, int>> fromList(const NeighborList<D>& list, const std::vector<double>& x,
+                                       std::size_t n, double r) {
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (Index j : list.neighbors(i)) {
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) r2 += std::pow(x[D * i + d] - x[D * j + d], 2);
+      if (r2 < r * r) pairs.insert({static_cast<int>(i), j});
+    }
+  }
+  return pairs;
+}
+
+template <int D>
+void checkCloud() {
+  std::mt19937 rng(42 + D);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = D == 1 ? 300 : (D == 2 ? 600 : 1200);
+  const double range = D == 1 ? 0.02 : (D == 2 ? 0.08 : 0.15);
+  const double skin = 0.25 * range;
+  std::vector<double> x(D * n);
+  for (auto& xi : x) xi = u(rng);
+  // A far-away particle must not blow up the grid.
+  x[0] = 1e6;
+  NeighborList<D> list;
+  list.build(x, n, n, range, skin);
+  const auto exact = bruteForce<D>(x, n, range);
+  EXPECT_GT(exact.size(), n);
+  EXPECT_EQ(fromList(list, x, n, range), exact);
+
+  // Move every particle by less than skin / 2: no rebuild needed, lists still complete.
+  std::uniform_real_distribution<double> small(-0.45 * skin / std::sqrt(D), 0.45 * skin / std::sqrt(D));
+  for (auto& xi : x) xi += small(rng);
+  EXPECT_FALSE(list.needsRebuild(x, n, range));
+  EXPECT_EQ(fromList(list, x, n, range), bruteForce<D>(x, n, range));
+
+  // Move one particle beyond the skin: a rebuild is due and restores the exact lists.
+  x[D * 5] += 1.0 * skin;
+  EXPECT_TRUE(list.needsRebuild(x, n, range));
+  list.build(x, n, n, range, skin);
+  EXPECT_EQ(fromList(list, x, n, range), bruteForce<D>(x, n, range));
+  EXPECT_TRUE(list.needsRebuild(x, n, 1.1 * range));  // a larger range needs a rebuild too
+}
+
+}  // namespace
+
+TEST(NeighborList, MatchesBruteForce1D) { checkCloud<1>(); }
+TEST(NeighborList, MatchesBruteForce2D) { checkCloud<2>(); }
+TEST(NeighborList, MatchesBruteForce3D) { checkCloud<3>(); }
+
+TEST(NeighborList, GhostsAreNeighborsButNotOwners) {
+  std::vector<double> x{0.0, 0.5, 1.0, -0.4};  // 3 owners and 1 ghost
+  NeighborList<1> list;
+  list.build(x, 3, 4, 0.6, 0.0);
+  ASSERT_EQ(list.ownerCount(), 3u);
+  EXPECT_EQ(std::vector<Index>(list.neighbors(0).begin(), list.neighbors(0).end()),
+            (std::vector<Index>{1, 3}));
+  EXPECT_EQ(list.neighbors(2).size(), 1u);
+}
