@@ -40,8 +40,10 @@ Loaded load(const CommandOptions& options) {
 
 std::string formatSeconds(double s) {
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
-  else std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
   return buf;
 }
 
@@ -83,9 +85,10 @@ int commandRun(const CommandOptions& options) {
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }
-  std::printf("result: method=%s steps=%ld wall_s=%.4f mass_drift=%.3e momentum_drift=%.3e "
-              "energy_drift=%.3e\n",
-              s.method.c_str(), s.steps, s.wallSeconds, massDrift, momentumDrift, energyDrift);
+  std::printf(
+      "result: method=%s steps=%ld wall_s=%.4f mass_drift=%.3e momentum_drift=%.3e "
+      "energy_drift=%.3e\n",
+      s.method.c_str(), s.steps, s.wallSeconds, massDrift, momentumDrift, energyDrift);
   return 0;
 }
 

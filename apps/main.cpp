@@ -18,7 +18,9 @@ namespace po = boost::program_options;
 namespace {
 
 volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onSignal(int) { gInterrupted = 1; }
+extern "C" void onSignal(int) {
+  gInterrupted = 1;
+}
 
 const char* kUsage =
     "usage: pecm <command> [options]\n"
@@ -37,20 +39,20 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   pecm::CommandOptions options;
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")(
-      "method", po::value<std::string>(&options.method), "method (overrides run.method)")(
+  desc.add_options()("help,h", "show this help")("method", po::value<std::string>(&options.method),
+                                                 "method (overrides run.method)")(
       "set", po::value<std::vector<std::string>>(&options.overrides)->composing(),
       "override a scene key: --set discretization.dx=2.5e-4")(
-      "out", po::value<std::string>(&options.outDir)->default_value("results"),
-      "output directory")("quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "out", po::value<std::string>(&options.outDir)->default_value("results"), "output directory")(
+      "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
   positional.add("scene", 1);
   try {
     po::variables_map vm;
-    po::store(po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(),
-              vm);
+    po::store(
+        po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(), vm);
     po::notify(vm);
     if (vm.count("help")) {
       std::cout << kUsage << desc;

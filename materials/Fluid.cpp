@@ -25,8 +25,8 @@ std::string Fluid::describe() const {
   return s.str();
 }
 
-void Fluid::updateState(std::span<const double> rho, std::span<const double> e,
-                        std::span<double> p, std::span<double> c) const {
+void Fluid::updateState(std::span<const double> rho, std::span<const double> e, std::span<double> p,
+                        std::span<double> c) const {
   SubstantialMatter::updateState(rho, e, p, c);
   if (!cavitate_) return;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -22,7 +22,8 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     ModuleFactory::of<VelocityDivergence>());
   catalog.addBoundary("buffer", "particles continuing the end state beyond the face",
                       BoundaryFactory::of<BufferBoundary>());
-  catalog.addBoundary("wall", "reflecting wall (mirror ghosts)", BoundaryFactory::of<WallBoundary>());
+  catalog.addBoundary("wall", "reflecting wall (mirror ghosts)",
+                      BoundaryFactory::of<WallBoundary>());
   catalog.addBoundary("periodic", "periodic axis (shifted ghosts, wrapping)",
                       BoundaryFactory::of<PeriodicBoundary>());
   catalog.addBoundary("free", "free surface: nothing beyond the face",

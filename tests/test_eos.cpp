@@ -45,8 +45,8 @@ TEST(Eos, LinearMieGruneisenConsistentOption) {
   }
   // Table 2's formula c = sqrt(c0^2 + (g - 1)(e + p / rho)) is the consistent one.
   const double p = metal.pressure(17000.0, 2.0e5);
-  EXPECT_NEAR(metal.soundSpeed(17000.0, 2.0e5), std::sqrt(1290.0 * 1290.0 + 4.0 * (2.0e5 + p / 17000.0)),
-              1e-9);
+  EXPECT_NEAR(metal.soundSpeed(17000.0, 2.0e5),
+              std::sqrt(1290.0 * 1290.0 + 4.0 * (2.0e5 + p / 17000.0)), 1e-9);
 }
 
 TEST(Eos, LinearMieGruneisenGammaLawOptionIsNotConsistent) {
@@ -61,7 +61,8 @@ TEST(Eos, PaperReferenceStates) {
   IdealGasEos ex1(3.0);
   EXPECT_NEAR(ex1.pressure(2400.0, 6.0e6), 2.88e10, 1.0);
   EXPECT_NEAR(ex1.soundSpeed(2400.0, 6.0e6), 6000.0, 1e-9);
-  LinearMieGruneisenEos ex4left(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  LinearMieGruneisenEos ex4left(1290.0, 5.0, 15750.0,
+                                LinearMieGruneisenEos::SoundSpeed::Consistent);
   EXPECT_NEAR(ex4left.pressure(15750.0, 15.87), 9.998e5, 10.0);  // Table 1 rounds to 1.0e6
   EXPECT_NEAR(ex4left.energyFromPressure(15750.0, 1.0e6), 15.873, 1e-3);
   LinearMieGruneisenEos ex4right(6520.0, 3.0, 2470.0, LinearMieGruneisenEos::SoundSpeed::GammaLaw);

@@ -33,9 +33,11 @@ double errorWithStep(const std::string& table, double dt) {
 }  // namespace
 
 TEST(ArkodeIntegrator, TablesConvergeAtTheirOrder) {
-  for (auto [table, order] : std::vector<std::pair<std::string, int>>{
-           {"forward-euler", 1}, {"ssprk2", 2}, {"ssprk3", 3},
-           {"ARKODE_BOGACKI_SHAMPINE_4_2_3", 3}}) {
+  for (auto [table, order] :
+       std::vector<std::pair<std::string, int>>{{"forward-euler", 1},
+                                                {"ssprk2", 2},
+                                                {"ssprk3", 3},
+                                                {"ARKODE_BOGACKI_SHAMPINE_4_2_3", 3}}) {
     const double e1 = errorWithStep(table, 1.0 / 16);
     const double e2 = errorWithStep(table, 1.0 / 32);
     const double observed = std::log2(e1 / e2);

@@ -42,8 +42,7 @@ void checkKernel() {
   EXPECT_NEAR(integral, 1.0, 1e-10) << K::kName << " D=" << D;
   // grad W integrates to zero: its x-component is odd in x. With integration by parts the first
   // moment int x . grad W dV = -D int W dV tests the derivative's normalisation as well.
-  const double moment =
-      radial<K, D>([&](double r) { return r * kernelDerivative<K, D>(r, h); });
+  const double moment = radial<K, D>([&](double r) { return r * kernelDerivative<K, D>(r, h); });
   EXPECT_NEAR(moment, -static_cast<double>(D), 1e-10) << K::kName << " D=" << D;
   // d/dx W(|x|) along one axis, integrated over each polynomial piece on both sides.
   double odd = 0.0;

@@ -57,7 +57,8 @@ void checkCloud() {
   EXPECT_EQ(fromList(list, x, n, range), exact);
 
   // Move every particle by less than skin / 2: no rebuild needed, lists still complete.
-  std::uniform_real_distribution<double> small(-0.45 * skin / std::sqrt(D), 0.45 * skin / std::sqrt(D));
+  std::uniform_real_distribution<double> small(-0.45 * skin / std::sqrt(D),
+                                               0.45 * skin / std::sqrt(D));
   for (auto& xi : x) xi += small(rng);
   EXPECT_FALSE(list.needsRebuild(x, n, range));
   EXPECT_EQ(fromList(list, x, n, range), bruteForce<D>(x, n, range));
@@ -72,9 +73,15 @@ void checkCloud() {
 
 }  // namespace
 
-TEST(NeighborList, MatchesBruteForce1D) { checkCloud<1>(); }
-TEST(NeighborList, MatchesBruteForce2D) { checkCloud<2>(); }
-TEST(NeighborList, MatchesBruteForce3D) { checkCloud<3>(); }
+TEST(NeighborList, MatchesBruteForce1D) {
+  checkCloud<1>();
+}
+TEST(NeighborList, MatchesBruteForce2D) {
+  checkCloud<2>();
+}
+TEST(NeighborList, MatchesBruteForce3D) {
+  checkCloud<3>();
+}
 
 TEST(NeighborList, GhostsAreNeighborsButNotOwners) {
   std::vector<double> x{0.0, 0.5, 1.0, -0.4};  // 3 owners and 1 ghost

@@ -52,8 +52,10 @@ TEST(Plugins, StiffenedGasLoadsAndRuns) {
   EXPECT_EQ(eos.typeName(), "stiffened-gas");
   // c^2 = dp/drho|_e + p/rho^2 dp/de|_rho by finite differences.
   const double rho = 1100.0, e = 9.0e5, d = 1e-4;
-  const double dpdr = (eos.pressure(rho * (1 + d), e) - eos.pressure(rho * (1 - d), e)) / (2 * d * rho);
-  const double dpde = (eos.pressure(rho, e * (1 + d)) - eos.pressure(rho, e * (1 - d))) / (2 * d * e);
+  const double dpdr =
+      (eos.pressure(rho * (1 + d), e) - eos.pressure(rho * (1 - d), e)) / (2 * d * rho);
+  const double dpde =
+      (eos.pressure(rho, e * (1 + d)) - eos.pressure(rho, e * (1 - d))) / (2 * d * e);
   const double c = eos.soundSpeed(rho, e);
   EXPECT_NEAR(c * c, dpdr + eos.pressure(rho, e) / (rho * rho) * dpde, 1e-6 * c * c);
   EXPECT_NEAR(eos.pressure(1000.0, sim.matters()[0]->initialEnergy()), 1.0e9, 1e-3);

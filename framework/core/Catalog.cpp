@@ -21,7 +21,8 @@ Catalog::~Catalog() {
 }
 
 void Catalog::note(const std::string& kind, const std::string& name) {
-  if (origin_ != "built-in" && !plugins_.empty()) plugins_.back().registered.push_back(kind + " " + name);
+  if (origin_ != "built-in" && !plugins_.empty())
+    plugins_.back().registered.push_back(kind + " " + name);
 }
 
 void Catalog::addMatterClass(std::string name, std::string description, MatterFactory f) {

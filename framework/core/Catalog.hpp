@@ -38,9 +38,12 @@ struct PerDimension {
   Fn<3> d3;
   template <int D>
   const Fn<D>& get() const {
-    if constexpr (D == 1) return d1;
-    else if constexpr (D == 2) return d2;
-    else return d3;
+    if constexpr (D == 1)
+      return d1;
+    else if constexpr (D == 2)
+      return d2;
+    else
+      return d3;
   }
   // Factories for a class template Impl<D> constructible from Arg<D>.
   template <template <int> class Impl>
@@ -51,8 +54,7 @@ struct PerDimension {
   }
 };
 
-using MatterFactory =
-    std::function<std::unique_ptr<Matter>(const SceneNode&, const BuildContext&)>;
+using MatterFactory = std::function<std::unique_ptr<Matter>(const SceneNode&, const BuildContext&)>;
 using EosFactory = std::function<std::unique_ptr<Eos>(const SceneNode&, const BuildContext&)>;
 // A method names the modules of its right-hand side, in order.
 using MethodFactory = std::function<std::vector<std::string>(const MethodRequirements&)>;

@@ -65,8 +65,8 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
   BuildContext eosContext{context.catalog, context.dimension, rho0_};
   const SceneNode eosNode = node.table("eos");
   const std::string type = eosNode.string("type");
-  const auto& entry = context.catalog.eos().at(type, eosNode.location("type") + ": " +
-                                                         eosNode.keyPath("type"));
+  const auto& entry =
+      context.catalog.eos().at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"));
   eos_ = entry.create(eosNode, eosContext);
 
   const bool hasE = node.has("e");

@@ -7,10 +7,14 @@ std::vector<std::string> kernelNames() {
 }
 
 bool makeKernel(const std::string& name, KernelVariant& out) {
-  if (name == CubicSplineKernel::kName) out = CubicSplineKernel{};
-  else if (name == WendlandC2Kernel::kName) out = WendlandC2Kernel{};
-  else if (name == QuinticSplineKernel::kName) out = QuinticSplineKernel{};
-  else return false;
+  if (name == CubicSplineKernel::kName)
+    out = CubicSplineKernel{};
+  else if (name == WendlandC2Kernel::kName)
+    out = WendlandC2Kernel{};
+  else if (name == QuinticSplineKernel::kName)
+    out = QuinticSplineKernel{};
+  else
+    return false;
   return true;
 }
 

@@ -55,15 +55,19 @@ struct WendlandC2Kernel {
   static double shape(double q) {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    if constexpr (D == 1) return t * t * t * (1.5 * q + 1.0);
-    else return t * t * t * t * (2.0 * q + 1.0);
+    if constexpr (D == 1)
+      return t * t * t * (1.5 * q + 1.0);
+    else
+      return t * t * t * t * (2.0 * q + 1.0);
   }
   template <int D>
   static double shapeDerivative(double q) {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    if constexpr (D == 1) return -1.5 * t * t * (1.5 * q + 1.0) + 1.5 * t * t * t;
-    else return -5.0 * q * t * t * t;
+    if constexpr (D == 1)
+      return -1.5 * t * t * (1.5 * q + 1.0) + 1.5 * t * t * t;
+    else
+      return -5.0 * q * t * t * t;
   }
 };
 
@@ -90,8 +94,10 @@ struct QuinticSplineKernel {
 
 template <int N>
 inline double intPow(double x) {
-  if constexpr (N == 0) return 1.0;
-  else return x * intPow<N - 1>(x);
+  if constexpr (N == 0)
+    return 1.0;
+  else
+    return x * intPow<N - 1>(x);
 }
 
 // W(r, h) for kernel K in D dimensions.

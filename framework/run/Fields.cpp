@@ -4,18 +4,30 @@ namespace pecm {
 
 const char* fieldName(Field f) {
   switch (f) {
-    case Field::Position: return "position";
-    case Field::Velocity: return "velocity";
-    case Field::Density: return "density";
-    case Field::Energy: return "energy";
-    case Field::Pressure: return "pressure";
-    case Field::SoundSpeed: return "sound-speed";
-    case Field::VelocityDivergence: return "velocity-divergence";
-    case Field::PositionRate: return "position-rate";
-    case Field::Acceleration: return "acceleration";
-    case Field::DensityRate: return "density-rate";
-    case Field::EnergyRate: return "energy-rate";
-    default: return "?";
+    case Field::Position:
+      return "position";
+    case Field::Velocity:
+      return "velocity";
+    case Field::Density:
+      return "density";
+    case Field::Energy:
+      return "energy";
+    case Field::Pressure:
+      return "pressure";
+    case Field::SoundSpeed:
+      return "sound-speed";
+    case Field::VelocityDivergence:
+      return "velocity-divergence";
+    case Field::PositionRate:
+      return "position-rate";
+    case Field::Acceleration:
+      return "acceleration";
+    case Field::DensityRate:
+      return "density-rate";
+    case Field::EnergyRate:
+      return "energy-rate";
+    default:
+      return "?";
   }
 }
 

@@ -36,7 +36,7 @@ struct ParticleCloud {
   std::vector<double> p;             // pressure, Pa (derived)
   std::vector<double> c;             // sound speed, m/s (derived)
   // Real particles only.
-  std::vector<std::int64_t> id;      // stable particle id
+  std::vector<std::int64_t> id;  // stable particle id
 
   GhostSet<D> ghosts;
 

@@ -76,8 +76,9 @@ void Simulation<D>::buildBoundaries() {
   for (int a = 0; a < D; ++a) {
     const auto& kinds = scene_.boundary[a];
     if ((kinds[0] == "periodic") != (kinds[1] == "periodic")) {
-      throw InputError(where + kAxes[a] + ": periodic must be set on both faces of an axis (got [\"" +
-                       kinds[0] + "\", \"" + kinds[1] + "\"])");
+      throw InputError(where + kAxes[a] +
+                       ": periodic must be set on both faces of an axis (got [\"" + kinds[0] +
+                       "\", \"" + kinds[1] + "\"])");
     }
     for (int side = 0; side < 2; ++side) {
       if (side == 1 && kinds[1] == "periodic") break;  // one object handles the axis
@@ -167,7 +168,8 @@ void Simulation<D>::buildModules() {
     req.velocityAdjustment |= m->factors().velocityAdjustmentOn();
   }
   const SceneNode run = scene_.root.table("run");
-  const auto& method = catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
+  const auto& method =
+      catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
   RunSetup<D> setup{scene_, catalog_, matterView_, kernel_};
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
   for (const std::string& name : method.create(req)) {

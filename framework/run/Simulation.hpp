@@ -28,7 +28,7 @@ struct Progress {
 struct RunOptions {
   std::filesystem::path outDir = "results";
   bool writeOutput = true;
-  std::function<void(const Progress&)> progress;  // called after every step
+  std::function<void(const Progress&)> progress;          // called after every step
   const volatile std::sig_atomic_t* interrupt = nullptr;  // set by a signal handler: stop cleanly
 };
 

@@ -60,7 +60,8 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     }
     h5 = std::make_unique<io::Hdf5Writer>(summary.h5File, info);
     if (D == 1) h5->writeZeros(cloud_.size());
-    xdmf = std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
+    xdmf =
+        std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
   }
   auto output = [&](double t, long step) {
     updateDerived();
@@ -123,13 +124,14 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
 
 RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions& options,
                     bool run) {
-  auto go = [&](auto simulation) {
-    return run ? simulation->run(options) : RunSummary{};
-  };
+  auto go = [&](auto simulation) { return run ? simulation->run(options) : RunSummary{}; };
   switch (scene.dimension) {
-    case 1: return go(std::make_unique<Simulation<1>>(scene, catalog));
-    case 2: return go(std::make_unique<Simulation<2>>(scene, catalog));
-    default: return go(std::make_unique<Simulation<3>>(scene, catalog));
+    case 1:
+      return go(std::make_unique<Simulation<1>>(scene, catalog));
+    case 2:
+      return go(std::make_unique<Simulation<2>>(scene, catalog));
+    default:
+      return go(std::make_unique<Simulation<3>>(scene, catalog));
   }
 }
 

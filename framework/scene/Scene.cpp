@@ -70,7 +70,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     for (int a = 0; a < 3; ++a) {
       const auto kinds = b->stringOrStrings(kAxes[a]);
       if (kinds.empty()) continue;
-      if (a >= s.dimension) b->fail(kAxes[a], "this scene has dimension " + std::to_string(s.dimension));
+      if (a >= s.dimension)
+        b->fail(kAxes[a], "this scene has dimension " + std::to_string(s.dimension));
       if (kinds.size() > 2) b->fail(kAxes[a], "expected one kind or [low, high]");
       s.boundary[a] = {kinds.front(), kinds.back()};
     }
@@ -84,6 +85,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   return s;
 }
 
-std::string Scene::stem() const { return document->file().stem().string(); }
+std::string Scene::stem() const {
+  return document->file().stem().string();
+}
 
 }  // namespace pecm

@@ -19,7 +19,8 @@ std::vector<std::string> splitPath(const std::string& path) {
 }
 
 bool isIndex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 // Parses an override value as TOML ("1e-4", "[0.0, 1.0]", "\"sph\""); a bare word is a string.
@@ -44,9 +45,9 @@ std::shared_ptr<SceneDocument> SceneDocument::load(const std::filesystem::path& 
   return fromString(text.str(), file, overrides);
 }
 
-std::shared_ptr<SceneDocument> SceneDocument::fromString(const std::string& text,
-                                                         const std::filesystem::path& name,
-                                                         const std::vector<std::string>& overrides) {
+std::shared_ptr<SceneDocument> SceneDocument::fromString(
+    const std::string& text, const std::filesystem::path& name,
+    const std::vector<std::string>& overrides) {
   auto doc = std::shared_ptr<SceneDocument>(new SceneDocument());
   doc->file_ = name;
   doc->text_ = text;
@@ -81,7 +82,8 @@ void SceneDocument::applyOverride(const std::string& assignment) {
         pick = a->get(std::stoul(part));
       } else {
         for (auto& el : *a) {
-          if (auto* t = el.as_table(); t && t->get("name") && t->get("name")->value<std::string>() == part)
+          if (auto* t = el.as_table();
+              t && t->get("name") && t->get("name")->value<std::string>() == part)
             pick = &el;
         }
       }
@@ -101,7 +103,9 @@ void SceneDocument::applyOverride(const std::string& assignment) {
   // Overridden values carry no source position; SceneNode::location names the --set instead.
 }
 
-SceneNode SceneDocument::root() const { return SceneNode(shared_from_this(), &table_, ""); }
+SceneNode SceneDocument::root() const {
+  return SceneNode(shared_from_this(), &table_, "");
+}
 
 void SceneDocument::checkUnknownKeys() const {
   for (const auto& [table, known] : known_) {

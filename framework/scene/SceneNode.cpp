@@ -12,13 +12,20 @@ namespace {
 
 std::string typeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date/time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
   }
 }
 
@@ -107,7 +114,9 @@ void SceneNode::fail(std::string_view key, const std::string& what) const {
   throw InputError(location(key) + ": " + keyPath(key) + ": " + what);
 }
 
-bool SceneNode::has(std::string_view key) const { return find(key) != nullptr; }
+bool SceneNode::has(std::string_view key) const {
+  return find(key) != nullptr;
+}
 
 double SceneNode::number(std::string_view key) const {
   const toml::node& n = require(key);
@@ -165,7 +174,8 @@ std::string SceneNode::choice(std::string_view key, std::string_view fallback,
   std::vector<std::string> names(valid.begin(), valid.end());
   if (std::find(names.begin(), names.end(), v) != names.end()) return v;
   const std::string near = closestMatch(v, names);
-  fail(key, "unknown value \"" + v + "\"" + (near.empty() ? "" : "; did you mean \"" + near + "\"?") +
+  fail(key, "unknown value \"" + v + "\"" +
+                (near.empty() ? "" : "; did you mean \"" + near + "\"?") +
                 " Valid values: " + joinSorted(names));
 }
 
@@ -216,7 +226,8 @@ std::vector<SceneNode> SceneNode::tableArray(std::string_view key) const {
   const toml::node* n = find(key);
   if (!n) return {};
   const toml::array* arr = n->as_array();
-  if (!arr) fail(key, "expected an array of tables ([[" + keyPath(key) + "]]), got " + typeName(*n));
+  if (!arr)
+    fail(key, "expected an array of tables ([[" + keyPath(key) + "]]), got " + typeName(*n));
   std::vector<SceneNode> out;
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::table* t = (*arr)[i].as_table();
@@ -228,8 +239,8 @@ std::vector<SceneNode> SceneNode::tableArray(std::string_view key) const {
 
 std::string SceneNode::text() const {
   std::ostringstream s;
-  s << toml::toml_formatter(*table_, toml::toml_formatter::default_flags &
-                                         ~toml::format_flags::indentation);
+  s << toml::toml_formatter(*table_,
+                            toml::toml_formatter::default_flags & ~toml::format_flags::indentation);
   std::string out = s.str();
   std::replace(out.begin(), out.end(), '\n', ' ');
   return out;

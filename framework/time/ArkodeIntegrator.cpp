@@ -122,7 +122,9 @@ double ArkodeIntegrator::step(double tStop) {
   return t_;
 }
 
-void ArkodeIntegrator::reset() { check(ERKStepReset(memory_, t_, y_), "ERKStepReset"); }
+void ArkodeIntegrator::reset() {
+  check(ERKStepReset(memory_, t_, y_), "ERKStepReset");
+}
 
 long ArkodeIntegrator::rhsEvaluations() const {
   long n = 0;

@@ -35,11 +35,13 @@ void BufferBoundary<D>::extendRegions(const std::vector<const SubstantialMatter*
     if (std::abs(edge - face) > tol) continue;
     const double v = matters[k]->initialVelocity()[axis_];
     const double uIn = side_ == 0 ? v : -v;
-    const double c = matters[k]->eos().soundSpeed(matters[k]->initialDensity(),
-                                                  matters[k]->initialEnergy());
+    const double c =
+        matters[k]->eos().soundSpeed(matters[k]->initialDensity(), matters[k]->initialEnergy());
     const double w = width(uIn, c, tEnd_, safety_, range, spacing);
-    if (side_ == 0) fill[k].lo[axis_] -= w;
-    else fill[k].hi[axis_] += w;
+    if (side_ == 0)
+      fill[k].lo[axis_] -= w;
+    else
+      fill[k].hi[axis_] += w;
   }
 }
 

@@ -29,8 +29,8 @@ SphHydro<D>::SphHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.siz
 
 template <int D>
 FieldSet SphHydro<D>::reads() const {
-  FieldSet s{Field::Position, Field::Velocity, Field::Density, Field::Energy, Field::Pressure,
-             Field::SoundSpeed};
+  FieldSet s{Field::Position, Field::Velocity, Field::Density,
+             Field::Energy,   Field::Pressure, Field::SoundSpeed};
   if (heat_) s.add(Field::VelocityDivergence);
   return s;
 }
@@ -48,10 +48,14 @@ void SphHydro<D>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
-        if (viscosity_ && heat_) sweep<K, true, true>(s);
-        else if (viscosity_) sweep<K, true, false>(s);
-        else if (heat_) sweep<K, false, true>(s);
-        else sweep<K, false, false>(s);
+        if (viscosity_ && heat_)
+          sweep<K, true, true>(s);
+        else if (viscosity_)
+          sweep<K, true, false>(s);
+        else if (heat_)
+          sweep<K, false, true>(s);
+        else
+          sweep<K, false, false>(s);
       },
       s.kernel);
 }
@@ -94,8 +98,8 @@ void SphHydro<D>::sweep(StageContext<D>& s) {
         f = &pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[j])];
       }
       if constexpr (Viscosity) {
-        const ViscosityTerm q = monaghanViscosity(vij.dot(xij), r2, hij, 0.5 * (ci + s.c[j]),
-                                                  rhoij, f->alpha, f->beta, f->eps);
+        const ViscosityTerm q = monaghanViscosity(vij.dot(xij), r2, hij, 0.5 * (ci + s.c[j]), rhoij,
+                                                  f->alpha, f->beta, f->eps);
         pij = q.pi;
         muMax = std::max(muMax, std::abs(q.mu));
       }
@@ -104,8 +108,8 @@ void SphHydro<D>::sweep(StageContext<D>& s) {
       acc -= (mj * F) * gradW;
       de += ownPressure_ ? mj * (Ai + 0.5 * pij) * vdotgradW : 0.5 * mj * F * vdotgradW;
       if constexpr (Heat) {
-        de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), rhoij, r2, hij, f->eta,
-                                xij.dot(gradW), ei, s.energy(j));
+        de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), rhoij, r2, hij, f->eta, xij.dot(gradW),
+                                ei, s.energy(j));
       }
     }
     s.drho[i] += drho;
