@@ -29,7 +29,8 @@ if(PECM_WITH_OPENMP)
 endif()
 
 add_library(pecm_warnings INTERFACE)
-target_compile_options(pecm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
+target_compile_options(pecm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict)
 if(PECM_WERROR)
   target_compile_options(pecm_warnings INTERFACE -Werror)
 endif()
