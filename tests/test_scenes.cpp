@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"bad_butcher_table",
              kGood + "[integrator]\ntable = \"rk5\"\n",
              {"integrator.table", "unknown Butcher table 'rk5'", "ssprk3"}}),
-    [](const testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+    [](const testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 TEST(GoodScene, ChecksAndShippedScenesAreValid) {
   const auto dir = std::filesystem::temp_directory_path() / "pecm_bad_scenes";

@@ -88,10 +88,13 @@ TEST(Sph, HeatFluxFlowsFromHotToCold) {
   for (std::size_t i = 0; i < sim.cloud().size(); ++i) {
     sum += sim.cloud().m[i] * de[i];
     if (std::abs(x[i] - 0.5) < 0.004) {
-      if (x[i] < 0.5) EXPECT_GT(de[i], 0.0) << "cold side must warm";  // e = 2.5
-      if (x[i] < 0.5) sawCold = true;
-      if (x[i] > 0.5) EXPECT_LT(de[i], 0.0) << "hot side must cool";  // e = 5
-      if (x[i] > 0.5) sawHot = true;
+      if (x[i] < 0.5) {
+        EXPECT_GT(de[i], 0.0) << "cold side must warm";  // e = 2.5
+        sawCold = true;
+      } else {
+        EXPECT_LT(de[i], 0.0) << "hot side must cool";  // e = 5
+        sawHot = true;
+      }
     }
   }
   EXPECT_TRUE(sawCold && sawHot);

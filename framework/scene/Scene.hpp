@@ -30,6 +30,8 @@ struct IntegratorSettings {
 };
 
 struct Scene {
+  Scene(std::shared_ptr<SceneDocument> doc, SceneNode rootNode)
+      : document(std::move(doc)), root(std::move(rootNode)) {}
   std::shared_ptr<SceneDocument> document;
   SceneNode root;
   double tEnd = 0.0;

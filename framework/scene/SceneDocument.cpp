@@ -82,8 +82,8 @@ void SceneDocument::applyOverride(const std::string& assignment) {
         pick = a->get(std::stoul(part));
       } else {
         for (auto& el : *a) {
-          if (auto* t = el.as_table();
-              t && t->get("name") && t->get("name")->value<std::string>() == part)
+          if (auto* et = el.as_table();
+              et && et->get("name") && et->get("name")->value<std::string>() == part)
             pick = &el;
         }
       }
