@@ -70,10 +70,7 @@ int commandRun(const CommandOptions& options) {
   if (options.progress) std::fprintf(stderr, "\r%*s\r", 78, "");
 
   const double massDrift = std::abs(s.final.mass - s.initial.mass) / s.initial.mass;
-  double dp = 0.0;
-  for (int d = 0; d < 3; ++d) dp += std::pow(s.final.momentum[d] - s.initial.momentum[d], 2);
-  const double momentumDrift = s.momentumScale > 0 ? std::sqrt(dp) / s.momentumScale : 0.0;
-  const double energyDrift = (s.final.total - s.initial.total) / std::abs(s.initial.total);
+  const ErrorReport& r = s.report;
   std::string modules;
   for (const auto& m : s.modules) modules += (modules.empty() ? "" : ", ") + m;
   std::printf("scene %s: %zu particles, D = %d, modules: %s\n", options.scene.c_str(), s.particles,
@@ -81,14 +78,35 @@ int commandRun(const CommandOptions& options) {
   std::printf("  %-8s %10s %10s %12s %12s %14s %14s\n", "method", "steps", "rhs evals", "wall [s]",
               "mass drift", "momentum drift", "energy drift");
   std::printf("  %-8s %10ld %10ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
-              s.rhsEvaluations, s.wallSeconds, massDrift, momentumDrift, energyDrift);
+              s.rhsEvaluations, s.wallSeconds, massDrift, r.dPRel, r.dERel);
+  std::string errors;
+  if (r.haveExact) {
+    std::printf("  errors at t = %.4g against the exact Riemann solution (L1n: / exact range):\n",
+                r.time);
+    for (std::size_t k = 0; k < kErrorFields.size(); ++k) {
+      std::printf("    L1_%-4s %.4e   L1n_%-4s %.4e\n", kErrorFields[k], r.errors.l1[k],
+                  kErrorFields[k], r.errors.l1n[k]);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " L1_%s=%.4e", kErrorFields[k], r.errors.l1[k]);
+      errors += buf;
+    }
+    std::printf("    gap_max %.4f   overheat %.4e\n", r.gapMax, r.overheat);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " gap_max=%.4f overheat=%.4e", r.gapMax, r.overheat);
+    errors += buf;
+    if (r.time > r.validUntil && !l.scene->boundaryIsBuffer(0)) {
+      std::printf("  note: a wave reaches the domain ends at t = %.4g, before t_end\n",
+                  r.validUntil);
+    }
+  } else if (!s.exactFailure.empty()) {
+    std::printf("  no exact solution: %s\n", s.exactFailure.c_str());
+  }
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }
-  std::printf(
-      "result: method=%s steps=%ld wall_s=%.4f mass_drift=%.3e momentum_drift=%.3e "
-      "energy_drift=%.3e\n",
-      s.method.c_str(), s.steps, s.wallSeconds, massDrift, momentumDrift, energyDrift);
+  std::printf("result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e\n",
+              s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel,
+              massDrift);
   return 0;
 }
 
@@ -99,6 +117,52 @@ int commandCheck(const CommandOptions& options) {
   runScene(*l.scene, *l.catalog, run, /*run=*/false);
   std::printf("%s: ok (D = %d, method %s, %zu matter tables)\n", options.scene.c_str(),
               l.scene->dimension, l.scene->method.c_str(), l.scene->matters.size());
+  return 0;
+}
+
+int commandExact(const CommandOptions& options) {
+  if (options.time < 0.0) throw InputError("pecm exact: give the time with --t T (T >= 0)");
+  if (!options.outGiven) throw InputError("pecm exact: give the output file with --out FILE.csv");
+  if (options.samples < 2) {
+    throw InputError("pecm exact: --n must be at least 2 (got " + std::to_string(options.samples) +
+                     ")");
+  }
+  Loaded l = load(options);
+  if (l.scene->dimension != 1) {
+    throw InputError(options.scene + ": run.dimension = " + std::to_string(l.scene->dimension) +
+                     "; pecm exact solves 1D two-state scenes");
+  }
+  Simulation<1> simulation(*l.scene, *l.catalog);
+  if (!simulation.exactFailure().empty()) {
+    throw InputError(options.scene + ": no exact solution: " + simulation.exactFailure());
+  }
+  const auto& problem = simulation.riemannProblem();
+  if (!problem) {
+    throw InputError(options.scene +
+                     ": not a two-state Riemann problem (needs exactly two substantial matters "
+                     "whose regions touch)");
+  }
+  std::printf("%s", problem->describe().c_str());
+  if (options.time > problem->validUntil()) {
+    std::printf("  note: at t = %.4g a wave has left the domain\n", options.time);
+  }
+  const std::filesystem::path out = options.outDir;
+  const std::filesystem::path partial = out.string() + ".partial";
+  {
+    std::FILE* f = std::fopen(partial.c_str(), "w");
+    if (!f) throw InputError("--out " + out.string() + ": cannot write this file");
+    std::fprintf(f, "x,rho,u,p,e\n");
+    const long n = options.samples;
+    for (long k = 0; k < n; ++k) {
+      const double x = problem->lo() + (problem->hi() - problem->lo()) * static_cast<double>(k) /
+                                           static_cast<double>(n - 1);
+      const FluidState q = problem->at(x, options.time);
+      std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x, q.rho, q.u, q.p, q.e);
+    }
+    if (std::fclose(f) != 0) throw InputError("--out " + out.string() + ": write failed");
+  }
+  std::filesystem::rename(partial, out);
+  std::printf("wrote %ld samples at t = %.6g to %s\n", options.samples, options.time, out.c_str());
   return 0;
 }
 

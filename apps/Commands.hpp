@@ -12,6 +12,9 @@ struct CommandOptions {
   std::string outDir = "results";
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
+  bool outGiven = false;  // --out was on the command line
+  double time = -1.0;     // pecm exact --t
+  long samples = 1000;    // pecm exact --n
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -20,5 +23,6 @@ struct CommandOptions {
 int commandRun(const CommandOptions& options);
 int commandCheck(const CommandOptions& options);
 int commandList(const CommandOptions& options);
+int commandExact(const CommandOptions& options);
 
 }  // namespace pecm

@@ -2,6 +2,7 @@
 //   pecm run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]
 //   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
 //   pecm list [SCENE.toml] [--plugin FILE]...
+//   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
 #include <unistd.h>
 
@@ -27,7 +28,8 @@ const char* kUsage =
     "commands:\n"
     "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]\n"
     "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
-    "  list [SCENE.toml] [--plugin FILE]...\n";
+    "  list [SCENE.toml] [--plugin FILE]...\n"
+    "  exact SCENE.toml --t T [--n N] --out FILE.csv\n";
 
 }  // namespace
 
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
       "override a scene key: --set discretization.dx=2.5e-4")(
       "out", po::value<std::string>(&options.outDir)->default_value("results"), "output directory")(
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "t", po::value<double>(&options.time), "time of the exact solution (pecm exact)")(
+      "n", po::value<long>(&options.samples)->default_value(1000), "sample points (pecm exact)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
     po::store(
         po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(), vm);
     po::notify(vm);
+    options.outGiven = !vm["out"].defaulted();
     if (vm.count("help")) {
       std::cout << kUsage << desc;
       return 0;
@@ -71,7 +76,9 @@ int main(int argc, char** argv) {
     if (command == "run") return pecm::commandRun(options);
     if (command == "check") return pecm::commandCheck(options);
     if (command == "list") return pecm::commandList(options);
-    std::cerr << "pecm: unknown command '" << command << "'. Valid commands: check, list, run\n"
+    if (command == "exact") return pecm::commandExact(options);
+    std::cerr << "pecm: unknown command '" << command
+              << "'. Valid commands: check, exact, list, run\n"
               << kUsage;
     return 2;
   } catch (const pecm::InputError& e) {

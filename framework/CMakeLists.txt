@@ -3,6 +3,11 @@ add_library(pecm_framework SHARED
   core/FrameworkBuiltins.cpp
   core/ModularizingFactors.cpp
   core/SubstantialMatter.cpp
+  diagnostics/ErrorMetrics.cpp
+  exact/ExactRiemannSolver.cpp
+  exact/Hugoniot.cpp
+  exact/Isentrope.cpp
+  exact/RiemannProblem.cpp
   io/Hdf5Writer.cpp
   io/XdmfWriter.cpp
   kernels/Kernels.cpp

@@ -16,6 +16,7 @@ class Fluid final : public SubstantialMatter {
  public:
   Fluid(const SceneNode& node, const BuildContext& context);
   std::string describe() const override;
+  double pressureFloor() const override { return cavitate_ ? pCavitation_ : -kInfinity; }
   void updateState(std::span<const double> rho, std::span<const double> e, std::span<double> p,
                    std::span<double> c) const override;
 

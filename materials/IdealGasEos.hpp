@@ -18,6 +18,9 @@ class IdealGasEos final : public Eos {
   double soundSpeed(double, double e) const override {
     return std::sqrt(gamma_ * (gamma_ - 1.0) * e);
   }
+  Derivatives pressureDerivatives(double rho, double e) const override {
+    return {(gamma_ - 1.0) * e, (gamma_ - 1.0) * rho};
+  }
   double energyFromPressure(double rho, double p) const override {
     return p / ((gamma_ - 1.0) * rho);
   }

@@ -28,6 +28,9 @@ class LinearMieGruneisenEos final : public Eos {
     return c0_ * c0_ * (rho - rho0_) + (gamma_ - 1.0) * rho * e;
   }
   double soundSpeed(double rho, double e) const override;
+  Derivatives pressureDerivatives(double rho, double e) const override {
+    return {c0_ * c0_ + (gamma_ - 1.0) * e, (gamma_ - 1.0) * rho};
+  }
   double energyFromPressure(double rho, double p) const override {
     return (p - c0_ * c0_ * (rho - rho0_)) / ((gamma_ - 1.0) * rho);
   }

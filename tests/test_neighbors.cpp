@@ -68,7 +68,20 @@ void checkCloud() {
   EXPECT_TRUE(list.needsRebuild(x, n, range));
   list.build(x, n, n, range, skin);
   EXPECT_EQ(fromList(list, x, n, range), bruteForce<D>(x, n, range));
-  EXPECT_TRUE(list.needsRebuild(x, n, 1.1 * range));  // a larger range needs a rebuild too
+  // A range grown within the skin (smoothing lengths that grew) keeps the lists complete; one
+  // grown beyond it needs a rebuild.
+  EXPECT_FALSE(list.needsRebuild(x, n, 1.2 * range));
+  EXPECT_EQ(fromList(list, x, n, 1.2 * range), bruteForce<D>(x, n, 1.2 * range));
+  EXPECT_TRUE(list.needsRebuild(x, n, 1.3 * range));
+  // Growth and motion together: complete while range' + 2 d_max <= range + skin.
+  const double room = 0.5 * (range + skin - 1.1 * range);
+  std::uniform_real_distribution<double> within(-0.95 * room / std::sqrt(D),
+                                                0.95 * room / std::sqrt(D));
+  for (auto& xi : x) xi += within(rng);
+  EXPECT_FALSE(list.needsRebuild(x, n, 1.1 * range));
+  EXPECT_EQ(fromList(list, x, n, 1.1 * range), bruteForce<D>(x, n, 1.1 * range));
+  x[D * 7] += 2.0 * room;
+  EXPECT_TRUE(list.needsRebuild(x, n, 1.1 * range));
 }
 
 }  // namespace

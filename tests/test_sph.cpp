@@ -128,5 +128,20 @@ TEST(Sph, RunWritesTheContractLayout) {
   EXPECT_DOUBLE_EQ(total[0], r.initial.total);
   H5Sclose(space);
   H5Dclose(d);
+  // /errors: the metrics of the run as attributes, the interface gap at every output.
+  ASSERT_TRUE(r.report.haveExact);
+  EXPECT_GT(H5Lexists(f, "/errors/gap", H5P_DEFAULT), 0);
+  hid_t errors = H5Gopen2(f, "/errors", H5P_DEFAULT);
+  for (const char* name : {"L1_rho", "L1_u", "L1_p", "L1_e", "L1n_rho", "gap_max", "overheat",
+                           "dE_rel", "dP_rel", "exact_solution"}) {
+    EXPECT_GT(H5Aexists(errors, name), 0) << name;
+  }
+  double l1rho = 0.0;
+  hid_t a = H5Aopen(errors, "L1_rho", H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_DOUBLE, &l1rho);
+  H5Aclose(a);
+  EXPECT_EQ(l1rho, r.report.errors.l1[0]);
+  EXPECT_GT(l1rho, 0.0);
+  H5Gclose(errors);
   H5Fclose(f);
 }

@@ -1,6 +1,14 @@
 #pragma once
 // Equation of state interface: p(rho, e) and c(rho, e). Materials compose an Eos; they do not
 // inherit from it (Spheral's EOS/strength split).
+//
+// soundSpeed() is what the numerics use (an EOS may offer a non-consistent formula as an
+// option, Table 2 of the paper); consistentSoundSpeed2() is always the thermodynamic one,
+//   c^2 = dp/drho|_e + p / rho^2 dp/de|_rho,
+// from pressureDerivatives(), which EOS override with exact forms (the default is a central
+// difference). Exact solutions use the consistent one only.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -20,6 +28,21 @@ class Eos {
   virtual double soundSpeed(double rho, double e) const = 0;
   // Specific internal energy for a given density and pressure (used to set initial states).
   virtual double energyFromPressure(double rho, double p) const = 0;
+
+  struct Derivatives {
+    double dRho;  // dp/drho at constant e
+    double dE;    // dp/de at constant rho
+  };
+  virtual Derivatives pressureDerivatives(double rho, double e) const {
+    const double hr = 1e-6 * rho;
+    const double he = 1e-6 * std::max(std::abs(e), 1.0);
+    return {(pressure(rho + hr, e) - pressure(rho - hr, e)) / (2.0 * hr),
+            (pressure(rho, e + he) - pressure(rho, e - he)) / (2.0 * he)};
+  }
+  double consistentSoundSpeed2(double rho, double e) const {
+    const Derivatives d = pressureDerivatives(rho, e);
+    return d.dRho + pressure(rho, e) / (rho * rho) * d.dE;
+  }
 
   // Batched evaluation over a range of particles: one virtual call per matter and stage.
   virtual void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,

@@ -51,6 +51,10 @@ class SubstantialMatter : public Matter {
     end_ = end;
   }
 
+  // Lowest pressure the matter sustains (exact solutions expand it no further); -infinity by
+  // default: the EOS as it is, tension included.
+  virtual double pressureFloor() const { return -kInfinity; }
+
   // Pressure and sound speed of this matter's particles; the EOS by default.
   virtual void updateState(std::span<const double> rho, std::span<const double> e,
                            std::span<double> p, std::span<double> c) const;

@@ -317,6 +317,26 @@ void Hdf5Writer::appendHistory(const HistoryRow& row) {
   ++historyRows_;
 }
 
+void Hdf5Writer::writeErrors(const ErrorRecord& errors) {
+  requireOpen("writeErrors");
+  ErrorPrintSilencer silencer;
+  H5Handle group(check(H5Gcreate2(file_.get(), "errors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       "H5Gcreate2", path_),
+                 H5Gclose);
+  const hid_t g = group.get();
+  writeStringAttribute(g, "exact_solution", errors.exactSolution, path_);
+  for (const auto& [name, value] : errors.attributes) {
+    writeAttribute(g, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, path_);
+  }
+  if (!errors.gaps.empty()) {
+    const std::vector<hsize_t> dims{errors.gaps.size()};
+    writeDataset(g, "gap_time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, errors.gapTimes.data(), dims,
+                 path_);
+    writeDataset(g, "gap", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, errors.gaps.data(), dims, path_);
+  }
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+}
+
 void Hdf5Writer::writeZeros(std::size_t n) {
   requireOpen("writeZeros");
   ErrorPrintSilencer silencer;

@@ -48,6 +48,8 @@ class Hdf5Writer {
   // Creates /snapshots/NNNNNN (6-digit zero-padded counter 0, 1, 2, ...), atomically.
   void writeSnapshot(const SnapshotView& s);
   void appendHistory(const HistoryRow& row);
+  // Writes the /errors group (once, at the end of a run).
+  void writeErrors(const ErrorRecord& errors);
   // Ensures /xdmf/zeros (rows x 1 float64) has at least n rows; used by XDMF for D = 1.
   void writeZeros(std::size_t n);
   void flush();

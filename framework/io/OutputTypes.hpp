@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pecm::io {
@@ -51,6 +52,14 @@ struct HistoryRow {
   double kinetic = 0;
   double internal = 0;
   double total = 0;
+};
+
+// The /errors group: accuracy against the exact solution and conservation drifts, as float64
+// attributes, plus the interface gap at every output time.
+struct ErrorRecord {
+  std::string exactSolution;  // "riemann" or "none"
+  std::vector<std::pair<std::string, double>> attributes;
+  std::vector<double> gapTimes, gaps;
 };
 
 }  // namespace pecm::io

@@ -9,11 +9,22 @@ namespace pecm {
 template <int D>
 void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners, std::size_t nAll,
                             double range, double skin) {
-  range_ = range;
-  skin_ = skin;
+  uniform_.assign(nAll, range);
+  build(x, nOwners, std::span<const double>(uniform_), range > 0.0 ? skin / range : 0.0);
+}
+
+template <int D>
+void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
+                            std::span<const double> radius, double skin) {
+  const std::size_t nAll = radius.size();
   ++builds_;
-  const double cut = range + skin;
-  const double cut2 = cut * cut;
+  extended_.resize(nAll);
+  double cut = 0.0;
+  for (std::size_t k = 0; k < nAll; ++k) {
+    extended_[k] = (1.0 + skin) * radius[k];
+    cut = std::max(cut, extended_[k]);
+  }
+  listRange_ = cut;
 
   std::array<double, D> lo, hi;
   lo.fill(kInfinity);
@@ -83,7 +94,8 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners, std:
             const double dx = x[D * i + d] - x[D * j + d];
             r2 += dx * dx;
           }
-          if (r2 < cut2) neighbors_.push_back(j);
+          const double e = std::max(extended_[i], extended_[static_cast<std::size_t>(j)]);
+          if (r2 < e * e) neighbors_.push_back(j);
         }
       }
       int d = 0;
@@ -100,8 +112,27 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners, std:
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    double range) const {
-  if (builds_ == 0 || nOwners != ownerCount() || range > range_) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  if (builds_ == 0 || nOwners != ownerCount()) return true;
+  double slack = kInfinity;
+  for (std::size_t i = 0; i < nOwners; ++i) slack = std::min(slack, extended_[i] - range);
+  return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
+}
+
+template <int D>
+bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
+                                   std::span<const double> radius) const {
+  if (builds_ == 0 || nOwners != ownerCount()) return true;
+  // A pair that interacts now (r < max(R_i, R_j), say R_k) was closer than R_k + 2 d_max at the
+  // build, d_max the largest displacement since; it is listed if that is <= E_k.
+  double slack = kInfinity;
+  for (std::size_t i = 0; i < nOwners; ++i) slack = std::min(slack, extended_[i] - radius[i]);
+  return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
+}
+
+template <int D>
+bool NeighborList<D>::movedFartherThan(std::span<const double> x, std::size_t nOwners,
+                                       double limit) const {
+  const double limit2 = limit * limit;
   for (std::size_t i = 0; i < nOwners; ++i) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) {

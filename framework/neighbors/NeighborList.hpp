@@ -1,8 +1,12 @@
 #pragma once
-// Neighbour lists from a cell list, with a Verlet skin: lists hold every pair closer than
-// cutoff + skin, so they stay complete until some particle has moved more than skin / 2 and are
-// rebuilt only then. Lists are in compressed-row form: for each owner i (the real particles),
-// the indices j != i (real or ghost) of its neighbours.
+// Neighbour lists from a cell list, with a Verlet skin, for per-point interaction radii
+// R_k = kernel support times h_k (a pair interacts when closer than max(R_i, R_j), which covers
+// the support of W(r, h_ij) for any mean h_ij of the two). A build lists every pair closer than
+// max(E_i, E_j), E_k = (1 + skin) R_k; the lists stay complete while every point's current
+// radius plus twice the largest displacement since the build stays within its E_k, and are
+// rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
+// Lists are in compressed-row form: for each owner i (the real particles), the indices j != i
+// (real or ghost) of its neighbours, sorted.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -15,12 +19,18 @@ template <int D>
 class NeighborList {
  public:
   // Builds the lists of owners [0, nOwners) against all points; x is particle-major (x[D*i + d])
-  // and holds nAll points. `range` is the interaction range (kernel support times h).
+  // and `radius` holds the interaction radius of every point (its size is the point count).
+  // `skin` is the fraction of each radius added as Verlet skin.
+  void build(std::span<const double> x, std::size_t nOwners, std::span<const double> radius,
+             double skin);
+  // The same with one radius `range` for all nAll points and an absolute skin.
   void build(std::span<const double> x, std::size_t nOwners, std::size_t nAll, double range,
              double skin);
 
-  // True if the lists may be incomplete for positions x of the owners (a particle moved more
-  // than skin / 2 since the build), or if `range` grew beyond the range built for.
+  // True if the lists may be incomplete for the owners' positions x and radii `radius` (which
+  // may differ from those built for, as smoothing lengths change).
+  bool needsRebuild(std::span<const double> x, std::size_t nOwners,
+                    std::span<const double> radius) const;
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, double range) const;
 
   std::span<const Index> neighbors(std::size_t i) const {
@@ -30,16 +40,21 @@ class NeighborList {
   const std::vector<Index>& flat() const { return neighbors_; }
   std::size_t ownerCount() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   long buildCount() const { return builds_; }
-  double listRange() const { return range_ + skin_; }
+  // The largest listed distance max_k E_k of the last build.
+  double listRange() const { return listRange_; }
 
  private:
+  // True if some owner moved farther than `limit` since the build.
+  bool movedFartherThan(std::span<const double> x, std::size_t nOwners, double limit) const;
+
   std::vector<Index> offsets_;
   std::vector<Index> neighbors_;
-  std::vector<double> builtPositions_;
-  double range_ = 0.0;
-  double skin_ = 0.0;
+  std::vector<double> builtPositions_;  // owners, at the build
+  std::vector<double> extended_;        // E_k of every point, at the build
+  double listRange_ = 0.0;
   long builds_ = 0;
   // Work arrays of the cell list, kept to avoid reallocations.
+  std::vector<double> uniform_;
   std::vector<std::size_t> cellOf_;
   std::vector<Index> cellStart_;
   std::vector<Index> sorted_;

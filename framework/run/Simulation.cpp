@@ -21,8 +21,14 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   makeKernel(scene.kernel, kernel_);
   buildMatters();
+  try {
+    riemann_ = RiemannProblem::of(matterView_, D);
+  } catch (const std::exception& e) {
+    exactFailure_ = e.what();  // the run goes on without errors against an exact solution
+  }
   buildBoundaries();
   buildParticles();
+  initialX_.assign(cloud_.x(), cloud_.x() + D * cloud_.size());
   buildModules();
   scene.document->checkUnknownKeys();
 }
@@ -96,6 +102,9 @@ void Simulation<D>::buildParticles() {
   const SceneNode disc = scene_.root.table("discretization");
   const bool equalMass =
       disc.choice("spacing", "equal-volume", {"equal-volume", "equal-mass"}) == "equal-mass";
+  // Smoothing length: "fixed" (the paper's h0 = h_over_dx dx per particle) or "density":
+  // h_i = h_over_dx (m_i / rho_i)^(1/D), the particle's own spacing scaled, at every stage.
+  variableH_ = disc.choice("smoothing", "fixed", {"fixed", "density"}) == "density";
   double rhoMax = 0.0;
   for (const auto* m : matterView_) rhoMax = std::max(rhoMax, m->initialDensity());
   std::vector<double> spacing;
@@ -106,8 +115,9 @@ void Simulation<D>::buildParticles() {
   const double dx = *std::max_element(spacing.begin(), spacing.end());
   std::vector<Region> fill;
   for (const auto* m : matterView_) fill.push_back(m->region());
-  range_ = kernelSupport(kernel_) * scene_.hOverDx * dx;
-  skin_ = disc.positive("skin", 0.25) * range_;
+  support_ = kernelSupport(kernel_);
+  range_ = support_ * scene_.hOverDx * dx;
+  skinFactor_ = disc.positive("skin", 0.25);
   for (const auto& b : boundaries_) b->extendRegions(matterView_, fill, dx, range_);
 
   struct Lattice {
@@ -156,6 +166,8 @@ void Simulation<D>::buildParticles() {
       cloud_.id[i] = static_cast<std::int64_t>(i);
     }
   }
+  radius_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) radius_[k] = support_ * cloud_.h[k];
   scratchRates_.assign(cloud_.layout.size(), 0.0);
 }
 
@@ -192,7 +204,7 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
   ghosts.clear();
   ghosts.update(x, v, rho, e, n);
   for (const auto& b : boundaries_) {
-    b->makeGhosts(x, n, range_ + skin_, ghosts);
+    b->makeGhosts(x, n, (1.0 + skinFactor_) * range_, ghosts);
     ghosts.update(x, v, rho, e, n);
   }
   const std::size_t all = n + ghosts.size();
@@ -209,17 +221,39 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
   }
   allPositions_.assign(x, x + D * n);
   allPositions_.insert(allPositions_.end(), ghosts.x(), ghosts.x() + D * ghosts.size());
-  neighbors_.build(allPositions_, n, all, range_, skin_);
+  radius_.resize(all);
+  for (std::size_t k = 0; k < all; ++k) radius_[k] = support_ * cloud_.h[k];
+  neighbors_.build(allPositions_, n, radius_, skinFactor_);
+}
+
+template <int D>
+void Simulation<D>::updateSmoothingLengths(const double* rho) {
+  const std::size_t n = cloud_.size();
+  double hMax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // A non-physical density keeps the last h; the EOS module's guard stops the run.
+    if (rho[i] > 0.0 && std::isfinite(rho[i])) {
+      const double volume = cloud_.m[i] / rho[i];
+      cloud_.h[i] = scene_.hOverDx * (D == 1 ? volume : std::pow(volume, 1.0 / D));
+    }
+    hMax = std::max(hMax, cloud_.h[i]);
+  }
+  range_ = support_ * hMax;
 }
 
 template <int D>
 void Simulation<D>::prepareStage(double t, const double* y) {
   const auto& L = cloud_.layout;
   const std::size_t n = L.n;
-  if (neighbors_.needsRebuild({L.x(y), D * n}, n, range_)) {
+  if (variableH_) updateSmoothingLengths(L.rho(y));
+  if (variableH_) {
+    for (std::size_t i = 0; i < n; ++i) radius_[i] = support_ * cloud_.h[i];
+  }
+  if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n})) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
   } else {
     cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);
+    if (variableH_) cloud_.ghosts.copyToGhosts(cloud_.h.data(), n);
   }
   StageContext<D>& s = stage_;
   s.t = t;

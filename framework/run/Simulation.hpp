@@ -12,6 +12,8 @@
 
 #include "framework/core/Catalog.hpp"
 #include "framework/core/SubstantialMatter.hpp"
+#include "framework/diagnostics/ErrorMetrics.hpp"
+#include "framework/exact/RiemannProblem.hpp"
 #include "framework/io/OutputTypes.hpp"
 #include "framework/neighbors/NeighborList.hpp"
 #include "framework/run/ParticleCloud.hpp"
@@ -44,7 +46,12 @@ struct RunSummary {
   double momentumScale = 0.0;  // sum m |v| at the end (or start, if larger)
   std::filesystem::path h5File, xdmfFile;
   std::vector<std::string> modules;
+  ErrorReport report;  // drifts; errors against the exact solution where the scene has one
+  std::string exactFailure;
 };
+
+// The /errors group of the output file for a report.
+io::ErrorRecord errorRecord(const ErrorReport& report);
 
 class ArkodeIntegrator;
 
@@ -66,6 +73,10 @@ class Simulation {
   const std::vector<const SubstantialMatter*>& matters() const { return matterView_; }
   const Scheduler<D>& scheduler() const { return *scheduler_; }
   const NeighborList<D>& neighbors() const { return neighbors_; }
+  // The scene's two-state Riemann problem, if it is one.
+  const std::optional<RiemannProblem>& riemannProblem() const { return riemann_; }
+  // Why a two-matter 1D scene has no exact solution (empty if it has one or is no such scene).
+  const std::string& exactFailure() const { return exactFailure_; }
   // Updates p and c of the cloud's current state (for output and diagnostics).
   void updateDerived();
 
@@ -75,18 +86,26 @@ class Simulation {
   void buildParticles();
   void buildModules();
   void prepareStage(double t, const double* y);
+  void updateSmoothingLengths(const double* rho);
   void rebuildNeighbors(const double* x, const double* v, const double* rho, const double* e);
   io::SnapshotView snapshot(double t, long step) const;
+  void finishReport(RunSummary& summary) const;
 
   const Scene& scene_;
   const Catalog& catalog_;
   std::vector<std::unique_ptr<Matter>> matters_;
   std::vector<const SubstantialMatter*> matterView_;
   std::vector<std::unique_ptr<Boundary<D>>> boundaries_;
+  std::optional<RiemannProblem> riemann_;
+  std::string exactFailure_;
+  std::vector<double> initialX_;  // positions at t = 0
   Region domain_;
   KernelVariant kernel_;
-  double range_ = 0.0;  // kernel support radius times the largest h
-  double skin_ = 0.0;
+  double support_ = 2.0;        // kernel support in units of h
+  double range_ = 0.0;          // kernel support radius times the largest h
+  double skinFactor_ = 0.25;    // Verlet skin as a fraction of each interaction radius
+  std::vector<double> radius_;  // interaction radius (support times h), real then ghost
+  bool variableH_ = false;
   ParticleCloud<D> cloud_;
   NeighborList<D> neighbors_;
   std::unique_ptr<Scheduler<D>> scheduler_;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/core/Errors.hpp"
+#include "framework/diagnostics/ErrorMetrics.hpp"
 #include "framework/io/Hdf5Writer.hpp"
 #include "framework/io/XdmfWriter.hpp"
 #include "framework/run/Conservation.hpp"
@@ -43,6 +44,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.method = scene_.method;
   summary.particles = cloud_.size();
   summary.modules = scheduler_->moduleNames();
+  summary.exactFailure = exactFailure_;
 
   std::unique_ptr<io::Hdf5Writer> h5;
   std::unique_ptr<io::XdmfWriter> xdmf;
@@ -63,9 +65,15 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     xdmf =
         std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
   }
+  ErrorReport& report = summary.report;
   auto output = [&](double t, long step) {
     updateDerived();
     const io::HistoryRow row = conservationTotals(cloud_, t);
+    if (riemann_) {
+      report.gapTimes.push_back(t);
+      report.gaps.push_back(
+          interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
+    }
     if (h5) {
       h5->writeSnapshot(snapshot(t, step));
       h5->appendHistory(row);
@@ -117,9 +125,51 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.rhsEvaluations = integrator.rhsEvaluations();
   summary.neighborBuilds = neighbors_.buildCount();
   summary.endTime = t;
-  if (h5) h5->close();
+  finishReport(summary);
+  if (h5) {
+    h5->writeErrors(errorRecord(report));
+    h5->close();
+  }
   summary.wallSeconds = wall();
   return summary;
+}
+
+template <int D>
+void Simulation<D>::finishReport(RunSummary& summary) const {
+  ErrorReport& r = summary.report;
+  const io::HistoryRow& a = summary.initial;
+  const io::HistoryRow& b = summary.final;
+  r.dERel = (b.total - a.total) / std::abs(a.total);
+  double dp = 0.0;
+  for (int d = 0; d < 3; ++d) dp += std::pow(b.momentum[d] - a.momentum[d], 2);
+  r.dPRel = summary.momentumScale > 0.0 ? std::sqrt(dp) / summary.momentumScale : 0.0;
+  r.time = summary.endTime;
+  if (!riemann_) return;
+  r.haveExact = true;
+  r.validUntil = riemann_->validUntil();
+  const io::SnapshotView s = snapshot(summary.endTime, summary.steps);
+  r.errors = riemannErrors(*riemann_, s, D);
+  r.overheat = centerOverheat(*riemann_, s, D, initialX_.data(), scene_.dx);
+  r.gapMax = -kInfinity;
+  for (double g : r.gaps) r.gapMax = std::max(r.gapMax, g);
+}
+
+io::ErrorRecord errorRecord(const ErrorReport& r) {
+  io::ErrorRecord out;
+  out.exactSolution = r.haveExact ? "riemann" : "none";
+  out.attributes = {{"time", r.time}, {"dE_rel", r.dERel}, {"dP_rel", r.dPRel}};
+  if (r.haveExact) {
+    for (std::size_t k = 0; k < kErrorFields.size(); ++k) {
+      out.attributes.push_back({std::string("L1_") + kErrorFields[k], r.errors.l1[k]});
+      out.attributes.push_back({std::string("L1n_") + kErrorFields[k], r.errors.l1n[k]});
+    }
+    out.attributes.push_back({"gap_max", r.gapMax});
+    out.attributes.push_back({"overheat", r.overheat});
+    out.attributes.push_back({"exact_valid_until", r.validUntil});
+    out.gapTimes = r.gapTimes;
+    out.gaps = r.gaps;
+  }
+  return out;
 }
 
 RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions& options,

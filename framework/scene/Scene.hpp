@@ -50,6 +50,9 @@ struct Scene {
   // Reads and validates the framework-level keys (matter tables are validated when built).
   static Scene parse(std::shared_ptr<SceneDocument> document);
   std::string stem() const;
+  bool boundaryIsBuffer(int axis) const {
+    return boundary[axis][0] == "buffer" && boundary[axis][1] == "buffer";
+  }
 };
 
 }  // namespace pecm

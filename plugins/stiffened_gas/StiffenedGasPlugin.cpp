@@ -30,6 +30,9 @@ class StiffenedGasEos final : public pecm::Eos {
     const double c2 = gamma_ * (pressure(rho, e) + pInf_) / rho;
     return c2 >= 0.0 ? std::sqrt(c2) : std::numeric_limits<double>::quiet_NaN();
   }
+  Derivatives pressureDerivatives(double rho, double e) const override {
+    return {(gamma_ - 1.0) * e, (gamma_ - 1.0) * rho};
+  }
   double energyFromPressure(double rho, double p) const override {
     return (p + gamma_ * pInf_) / ((gamma_ - 1.0) * rho);
   }

@@ -1,0 +1,50 @@
+#pragma once
+// Error metrics of a run against its exact solution (docs/metrics.md), on one snapshot:
+//   L1_q  = sum_i V_i |q_i - q_exact(x_i, t)| / sum_i V_i,  V_i = m_i / rho_i, for q in rho, u,
+//           p, e over the particles whose position lies in the scene's initial domain;
+//   L1n_q = L1_q / (max - min of the exact q over the domain);
+//   gap   = (x_first_right - x_last_left) / ((V_last_left + V_first_right) / 2) at the material
+//           interface (1: a continuous interface; > 1 separation; < 1 interpenetration);
+//   overheat = max_i (e_i - e_exact(x_i, t)) / e0 over the particles that started within 10
+//           initial spacings of the interface, e0 their matter's initial e (double
+//           rarefactions only).
+// Positions are the first coordinate, so planar problems in 2D/3D are measured the same way.
+#include <array>
+#include <vector>
+
+#include "framework/exact/RiemannProblem.hpp"
+#include "framework/io/OutputTypes.hpp"
+
+namespace pecm {
+
+inline constexpr std::array<const char*, 4> kErrorFields = {"rho", "u", "p", "e"};
+
+struct RiemannErrors {
+  std::size_t count = 0;        // particles in the domain
+  std::array<double, 4> l1{};   // rho, u, p, e
+  std::array<double, 4> l1n{};  // normalised by the exact range
+};
+
+RiemannErrors riemannErrors(const RiemannProblem& problem, const io::SnapshotView& s, int D);
+
+// NaN if either matter has no particle.
+double interfaceGap(const io::SnapshotView& s, int D, int leftId, int rightId);
+
+// NaN unless both waves of the exact solution are rarefactions.
+double centerOverheat(const RiemannProblem& problem, const io::SnapshotView& s, int D,
+                      const double* initialX, double spacing);
+
+// Everything a run reports about its accuracy and conservation.
+struct ErrorReport {
+  bool haveExact = false;
+  double time = 0.0;
+  double validUntil = 0.0;
+  RiemannErrors errors;
+  double gapMax = 0.0;
+  std::vector<double> gapTimes, gaps;  // at every output
+  double overheat = 0.0;
+  double dERel = 0.0;  // (E_end - E_0) / |E_0|
+  double dPRel = 0.0;  // |P_end - P_0| / sum_i m_i |v_i|
+};
+
+}  // namespace pecm

@@ -1,0 +1,43 @@
+#pragma once
+// A scene's two-state Riemann problem: a 1D scene with exactly two substantial matters whose
+// regions touch at x0. Each side is the matter's initial state with its EOS (consistent
+// thermodynamics) and its pressure floor; the exact solution is the similarity solution of
+// ExactRiemannSolver about x0. The scene's initial domain [lo, hi] is the union of the two
+// regions (buffers excluded); validUntil() is the time the first wave reaches lo or hi.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/core/SubstantialMatter.hpp"
+#include "framework/exact/ExactRiemannSolver.hpp"
+
+namespace pecm {
+
+class RiemannProblem {
+ public:
+  // The scene's Riemann problem, or nothing if the scene is not one (dimension != 1, not two
+  // matters, regions that do not touch).
+  static std::optional<RiemannProblem> of(const std::vector<const SubstantialMatter*>& matters,
+                                          int dimension);
+
+  double interface() const { return x0_; }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+  const SubstantialMatter& left() const { return *left_; }
+  const SubstantialMatter& right() const { return *right_; }
+  const ExactRiemannSolver& solver() const { return *solver_; }
+
+  FluidState at(double x, double t) const;
+  double validUntil() const;
+  // Wave pattern, star states, wave speeds and the tension rule of each side.
+  std::string describe() const;
+
+ private:
+  double x0_ = 0.0, lo_ = 0.0, hi_ = 0.0;
+  const SubstantialMatter* left_ = nullptr;
+  const SubstantialMatter* right_ = nullptr;
+  std::shared_ptr<const ExactRiemannSolver> solver_;
+};
+
+}  // namespace pecm
