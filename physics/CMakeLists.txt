@@ -2,6 +2,7 @@ add_library(pecm_physics SHARED
   PhysicsBuiltins.cpp
   boundaries/BufferBoundary.cpp
   boundaries/MirrorBoundaries.cpp
+  common/DensitySummation.cpp
   common/VelocityDivergence.cpp
   sph/SphHydro.cpp
 )

@@ -2,6 +2,7 @@
 
 #include "physics/boundaries/BufferBoundary.hpp"
 #include "physics/boundaries/MirrorBoundaries.hpp"
+#include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
 #include "physics/sph/SphHydro.hpp"
 
@@ -10,7 +11,9 @@ namespace pecm {
 void registerBuiltinPhysics(Catalog& catalog) {
   catalog.addMethod("sph", "standard SPH, the paper's eqs. (1)-(3), Monaghan viscosity, heat flux",
                     [](const MethodRequirements& req) {
-                      std::vector<std::string> modules{"eos"};
+                      std::vector<std::string> modules;
+                      if (req.densitySummation) modules.push_back("density-summation");
+                      modules.push_back("eos");
                       if (req.heatFlux) modules.push_back("velocity-divergence");
                       modules.push_back("sph-hydro");
                       modules.push_back("kinematics");
@@ -18,6 +21,8 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     });
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
                     ModuleFactory::of<SphHydro>());
+  catalog.addModule("density-summation", "SPH density by summation, rho_i = sum_j m_j W_ij",
+                    ModuleFactory::of<DensitySummation>());
   catalog.addModule("velocity-divergence", "SPH estimate of div v (for the heat flux)",
                     ModuleFactory::of<VelocityDivergence>());
   catalog.addBoundary("buffer", "particles continuing the end state beyond the face",

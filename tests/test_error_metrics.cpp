@@ -202,8 +202,9 @@ TEST(SodAccuracy, DensityScaledSmoothingBeatsFixedSmoothing) {
   // Standard SPH on scenes/sod.toml (equal spacing, dx = 1/400) against the exact solution.
   // With h fixed, the rarefied left state keeps h = 1.5 dx while its spacing grows to 2 dx
   // (h / spacing 0.74): the contact then holds a pressure jump and the star state is wrong.
-  auto l1 = [](const char* smoothing) {
-    Loaded l("scenes/sod.toml", {std::string("discretization.smoothing=\"") + smoothing + "\""});
+  auto l1 = [](const char* smoothing, const char* density = "continuity") {
+    Loaded l("scenes/sod.toml", {std::string("discretization.smoothing=\"") + smoothing + "\"",
+                                 std::string("discretization.density=\"") + density + "\""});
     RunOptions options;
     options.writeOutput = false;
     return l.simulation->run(options).report;
@@ -214,4 +215,6 @@ TEST(SodAccuracy, DensityScaledSmoothingBeatsFixedSmoothing) {
   EXPECT_LT(scaled.errors.l1[2], 7e-3);                      // measured 6.1e-3
   EXPECT_GT(fixed.errors.l1[0], 3.0 * scaled.errors.l1[0]);  // measured 3.1e-2
   EXPECT_LT(std::abs(scaled.dERel), 1e-6);
+  // Density by summation with density-scaled h: measured 4.7e-3.
+  EXPECT_LT(l1("density", "summation").errors.l1[0], 6e-3);
 }

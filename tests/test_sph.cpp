@@ -72,6 +72,35 @@ TEST(Sph, PeriodicSodConservesMassMomentumEnergy) {
   }
 }
 
+TEST(Sph, DensitySummationIsTheKernelSumOfTheFinalPositions) {
+  SceneSetup s(kPeriodicSod,
+               {"discretization.density=\"summation\"", "discretization.smoothing=\"density\""});
+  Simulation<1> sim(s.scene, s.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  const RunSummary r = sim.run(options);
+  EXPECT_EQ(r.final.mass, r.initial.mass);
+  EXPECT_LT(std::abs(r.final.momentum[0] - r.initial.momentum[0]), 1e-12 * r.momentumScale);
+  EXPECT_LT(std::abs(r.final.total - r.initial.total), 1e-5 * r.initial.total);
+  // The reported density is sum_j m_j W(r_ij, h_ij) over the periodic images, self included.
+  const auto& c = sim.cloud();
+  const std::size_t n = c.size();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double rho = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      for (double shift : {-1.0, 0.0, 1.0}) {
+        const double dist = std::abs(c.x()[i] - c.x()[j] - shift);
+        rho += c.m[j] * kernelValue<CubicSplineKernel, 1>(dist, 0.5 * (c.h[i] + c.h[j]));
+      }
+    }
+    worst = std::max(worst, std::abs(sim.density()[i] - rho) / rho);
+  }
+  EXPECT_LT(worst, 1e-13);
+  // The smoothing lengths follow the summed density: h_i = 1.5 m_i / rho_i (from the last step).
+  EXPECT_NE(c.h[0], c.h[n / 2]);
+}
+
 TEST(Sph, HeatFluxFlowsFromHotToCold) {
   // A static temperature step in pressure equilibrium: only the heat flux changes e.
   std::string text = kPeriodicSod;

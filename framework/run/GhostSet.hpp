@@ -49,6 +49,14 @@ class GhostSet {
     }
   }
 
+  // Refreshes the ghost densities from the real particles' rho (density summation).
+  void setDensity(const double* rho, std::size_t n) {
+    for (std::size_t k = 0; k < images_.size(); ++k) {
+      const std::size_t s = static_cast<std::size_t>(images_[k].source);
+      rho_[k] = s < n ? rho[s] : rho_[s - n];
+    }
+  }
+
   // Fills the ghost part [n, n + size) of a per-particle array from the images' sources.
   template <class T>
   void copyToGhosts(T* a, std::size_t n) const {

@@ -1,11 +1,21 @@
 #pragma once
 // What a physics-module factory gets to build its module: the scene, the substantial matters
-// (ordered by id), the kernel and its support radius.
+// (ordered by id), the kernel, and what the scene switches on.
 #include <vector>
 
 #include "framework/kernels/Kernels.hpp"
 
 namespace pecm {
+
+// What the scene switches on; a method uses it to name only the modules it needs.
+struct MethodRequirements {
+  bool viscosity = false;
+  bool heatFlux = false;
+  bool velocityAdjustment = false;
+  // discretization.density = "summation": rho_i = sum_j m_j W_ij replaces the continuity
+  // equation (the state's rho is then set from the summation after every step).
+  bool densitySummation = false;
+};
 
 class Catalog;
 class SceneNode;
@@ -18,13 +28,7 @@ struct RunSetup {
   const Catalog& catalog;
   const std::vector<const SubstantialMatter*>& matters;
   KernelVariant kernel;
-};
-
-// What the matters of a scene switch on; a method uses it to name only the modules it needs.
-struct MethodRequirements {
-  bool viscosity = false;
-  bool heatFlux = false;
-  bool velocityAdjustment = false;
+  MethodRequirements requirements;
 };
 
 }  // namespace pecm

@@ -19,6 +19,12 @@ class Scheduler {
   void evaluate(StageContext<D>& stage) const {
     for (const auto& m : modules_) m->evaluate(stage);
   }
+  // Evaluates only the modules that write some of `fields` (in order).
+  void evaluateWriters(const FieldSet& fields, StageContext<D>& stage) const {
+    for (const auto& m : modules_) {
+      if (m->writes().intersects(fields)) m->evaluate(stage);
+    }
+  }
   double stableTimeStep() const;
   // Union of the fields written by the modules.
   FieldSet written() const;

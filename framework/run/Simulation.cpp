@@ -166,6 +166,7 @@ void Simulation<D>::buildParticles() {
       cloud_.id[i] = static_cast<std::int64_t>(i);
     }
   }
+  summedRho_.assign(cloud_.rho(), cloud_.rho() + n);
   radius_.resize(n);
   for (std::size_t k = 0; k < n; ++k) radius_[k] = support_ * cloud_.h[k];
   scratchRates_.assign(cloud_.layout.size(), 0.0);
@@ -179,10 +180,14 @@ void Simulation<D>::buildModules() {
     req.heatFlux |= m->factors().heatFluxOn();
     req.velocityAdjustment |= m->factors().velocityAdjustmentOn();
   }
+  const SceneNode disc = scene_.root.table("discretization");
+  req.densitySummation =
+      disc.choice("density", "continuity", {"continuity", "summation"}) == "summation";
+  densitySummation_ = req.densitySummation;
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
-  RunSetup<D> setup{scene_, catalog_, matterView_, kernel_};
+  RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
   for (const std::string& name : method.create(req)) {
     const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");
@@ -245,7 +250,8 @@ template <int D>
 void Simulation<D>::prepareStage(double t, const double* y) {
   const auto& L = cloud_.layout;
   const std::size_t n = L.n;
-  if (variableH_) updateSmoothingLengths(L.rho(y));
+  // Under summation h is set once per step (beginStep), from the density summed at its start.
+  if (variableH_ && !densitySummation_) updateSmoothingLengths(L.rho(y));
   if (variableH_) {
     for (std::size_t i = 0; i < n; ++i) radius_[i] = support_ * cloud_.h[i];
   }
@@ -296,12 +302,31 @@ double Simulation<D>::stableStep(double t, const double* y) {
 }
 
 template <int D>
+void Simulation<D>::updateSummedDensity(double t) {
+  if (!densitySummation_) return;
+  prepareStage(t, cloud_.state.data());
+  scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
+  summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
+  prepareStage(t, cloud_.state.data());
+}
+
+template <int D>
+void Simulation<D>::beginStep() {
+  if (variableH_ && densitySummation_) updateSmoothingLengths(summedRho_.data());
+}
+
+template <int D>
+const double* Simulation<D>::density() const {
+  return densitySummation_ ? summedRho_.data() : cloud_.rho();
+}
+
+template <int D>
 void Simulation<D>::updateDerived() {
   prepareStage(stage_.t, cloud_.state.data());
   for (const auto* m : matterView_) {
     const std::size_t b = static_cast<std::size_t>(m->begin());
     const std::size_t len = static_cast<std::size_t>(m->end() - m->begin());
-    m->updateState({cloud_.rho() + b, len}, {cloud_.e() + b, len}, {cloud_.p.data() + b, len},
+    m->updateState({density() + b, len}, {cloud_.e() + b, len}, {cloud_.p.data() + b, len},
                    {cloud_.c.data() + b, len});
   }
 }

@@ -79,6 +79,8 @@ class Simulation {
   const std::string& exactFailure() const { return exactFailure_; }
   // Updates p and c of the cloud's current state (for output and diagnostics).
   void updateDerived();
+  // The density of the current state: the state's rho, or the summation (density summation).
+  const double* density() const;
 
  private:
   void buildMatters();
@@ -87,6 +89,14 @@ class Simulation {
   void buildModules();
   void prepareStage(double t, const double* y);
   void updateSmoothingLengths(const double* rho);
+  // With density summation: the summed density at the current positions (summedRho_), which
+  // outputs show and the next step's smoothing lengths use. ARKODE's copy of the state is never
+  // modified: under summation the state's rho has rate zero and is not used.
+  void updateSummedDensity(double t);
+  // Before each step: with summation and density-scaled h, h_i = h_over_dx (m_i / rho_i)^(1/D)
+  // from the summed density, kept through the step's stages (so a snapshot's rho is the kernel
+  // sum with the snapshot's h).
+  void beginStep();
   void rebuildNeighbors(const double* x, const double* v, const double* rho, const double* e);
   io::SnapshotView snapshot(double t, long step) const;
   void finishReport(RunSummary& summary) const;
@@ -106,6 +116,8 @@ class Simulation {
   double skinFactor_ = 0.25;    // Verlet skin as a fraction of each interaction radius
   std::vector<double> radius_;  // interaction radius (support times h), real then ghost
   bool variableH_ = false;
+  bool densitySummation_ = false;
+  std::vector<double> summedRho_;
   ParticleCloud<D> cloud_;
   NeighborList<D> neighbors_;
   std::unique_ptr<Scheduler<D>> scheduler_;

@@ -23,7 +23,7 @@ io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
   s.n = cloud_.size();
   s.x = cloud_.x();
   s.v = cloud_.v();
-  s.rho = cloud_.rho();
+  s.rho = density();
   s.e = cloud_.e();
   s.p = cloud_.p.data();
   s.c = cloud_.c.data();
@@ -85,6 +85,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   };
 
   double t = 0.0;
+  updateSummedDensity(t);
   summary.initial = output(t, 0);
   const double scale0 = momentumScale(cloud_);
   ArkodeIntegrator integrator(
@@ -98,10 +99,12 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   const double tolerance = 1e-12 * tEnd;
   while (t < tEnd - tolerance) {
     const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
+    beginStep();
     t = integrator.step(tOut);
     bool wrapped = false;
     for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
     if (wrapped) integrator.reset();
+    updateSummedDensity(t);
     prepareStage(t, cloud_.state.data());
     checkPhysicalState(stage_, matterView_);
     if (options.progress) {

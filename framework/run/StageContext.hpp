@@ -26,7 +26,8 @@ struct StageContext {
   const double* v = nullptr;
   const double* rho = nullptr;
   const double* e = nullptr;
-  const GhostSet<D>* ghosts = nullptr;
+  // Mutable so that a module replacing a state field (density summation) refreshes the ghosts.
+  GhostSet<D>* ghosts = nullptr;
 
   // Per particle, real then ghost.
   const double* m = nullptr;

@@ -17,6 +17,7 @@ SphHydro<D>::SphHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.siz
                    "own-pressure";
     volumeContinuity_ = options->choice("continuity", "mass", {"mass", "volume"}) == "volume";
   }
+  summation_ = setup.requirements.densitySummation;
   for (const auto* m : setup.matters) {
     own_.push_back(m->factors());
     viscosity_ |= m->factors().viscosityOn();
@@ -112,7 +113,7 @@ void SphHydro<D>::sweep(StageContext<D>& s) {
                                 ei, s.energy(j));
       }
     }
-    s.drho[i] += drho;
+    if (!summation_) s.drho[i] += drho;
     s.de[i] += de;
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
     const ModularizingFactors& own = own_[mi];

@@ -15,6 +15,8 @@
 // Option [sph] continuity: "mass" (default, eq. 1 as printed: sum_j m_j v_ij . grad W) or
 // "volume": drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij (the form of the paper's PECM mass
 // equation), in which a light particle next to heavy ones does not get their masses' weight.
+// With discretization.density = "summation" the density comes from the density-summation
+// module and no continuity rate is added.
 // Time step (Monaghan 1989): dt_i = h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)), and
 // sqrt(h_i / |a_i|).
 #include <vector>
@@ -48,6 +50,7 @@ class SphHydro final : public PhysicsModule<D> {
   bool heat_ = false;
   bool ownPressure_ = false;
   bool volumeContinuity_ = false;
+  bool summation_ = false;    // density by summation: no continuity rate
   std::vector<double> zeta_;  // heat diffusivity per particle, real then ghost
   double stableStep_ = kInfinity;
 };
