@@ -4,6 +4,8 @@ add_library(pecm_physics SHARED
   boundaries/MirrorBoundaries.cpp
   common/DensitySummation.cpp
   common/VelocityDivergence.cpp
+  cspm/CspmHydro.cpp
+  rkpm/RkpmHydro.cpp
   sph/SphHydro.cpp
 )
 target_link_libraries(pecm_physics PUBLIC pecm_materials PRIVATE pecm_warnings)

@@ -4,23 +4,38 @@
 #include "physics/boundaries/MirrorBoundaries.hpp"
 #include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
+#include "physics/cspm/CspmHydro.hpp"
+#include "physics/rkpm/RkpmHydro.hpp"
 #include "physics/sph/SphHydro.hpp"
 
 namespace pecm {
 
 void registerBuiltinPhysics(Catalog& catalog) {
+  // The SPH family: the same module list around each method's hydro module.
+  auto sphFamily = [](const char* hydro) {
+    return [hydro](const MethodRequirements& req) {
+      std::vector<std::string> modules;
+      if (req.densitySummation) modules.push_back("density-summation");
+      modules.push_back("eos");
+      if (req.heatFlux) modules.push_back("velocity-divergence");
+      modules.push_back(hydro);
+      modules.push_back("kinematics");
+      return modules;
+    };
+  };
   catalog.addMethod("sph", "standard SPH, the paper's eqs. (1)-(3), Monaghan viscosity, heat flux",
-                    [](const MethodRequirements& req) {
-                      std::vector<std::string> modules;
-                      if (req.densitySummation) modules.push_back("density-summation");
-                      modules.push_back("eos");
-                      if (req.heatFlux) modules.push_back("velocity-divergence");
-                      modules.push_back("sph-hydro");
-                      modules.push_back("kinematics");
-                      return modules;
-                    });
+                    sphFamily("sph-hydro"));
+  catalog.addMethod(
+      "rkpm", "SPH equations with the reproducing-kernel gradient of order n_c ([rkpm] order)",
+      sphFamily("rkpm-hydro"));
+  catalog.addMethod("cspm", "difference-form equations with CSPM's corrected first derivative",
+                    sphFamily("cspm-hydro"));
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
                     ModuleFactory::of<SphHydro>());
+  catalog.addModule("rkpm-hydro", "SPH equations with reproducing-kernel gradients (RKPM)",
+                    ModuleFactory::of<RkpmHydro>());
+  catalog.addModule("cspm-hydro", "difference-form equations with CSPM gradients",
+                    ModuleFactory::of<CspmHydro>());
   catalog.addModule("density-summation", "SPH density by summation, rho_i = sum_j m_j W_ij",
                     ModuleFactory::of<DensitySummation>());
   catalog.addModule("velocity-divergence", "SPH estimate of div v (for the heat flux)",

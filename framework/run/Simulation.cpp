@@ -187,6 +187,10 @@ void Simulation<D>::buildModules() {
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
+  // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons.
+  for (const auto* entry : catalog_.methods().entries()) {
+    if (entry->name != scene_.method) scene_.root.accept(entry->name);
+  }
   RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
   for (const std::string& name : method.create(req)) {

@@ -17,32 +17,46 @@
 // equation), in which a light particle next to heavy ones does not get their masses' weight.
 // With discretization.density = "summation" the density comes from the density-summation
 // module and no continuity rate is added.
+// Option [METHOD] momentum_form: "symmetric" (eq. 2 as printed) or "difference":
+//   dv_i/dt = -(1/rho_i) sum_j V_j (p_j - p_i) grad_i W_ij - sum_j m_j Pi_ij grad_i W_ij,
+// exact for linear pressure fields with a corrected gradient, not momentum-conserving; and
+// energy_form "difference": de_i/dt = (p_i/rho_i) sum_j V_j v_ij . grad W + the viscous half.
 // Time step (Monaghan 1989): dt_i = h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)), and
 // sqrt(h_i / |a_i|).
+//
+// The class is the SPH family: the Correction policy (physics/sph/KernelGradient.hpp) replaces
+// grad_i W_ij by a corrected gradient: none for sph, the reproducing kernel for rkpm
+// (physics/rkpm), CSPM's normalised gradient for cspm (physics/cspm). The options are read from
+// the method's table ([sph], [rkpm], [cspm]).
 #include <vector>
 
 #include "framework/core/ModularizingFactors.hpp"
 #include "framework/run/PhysicsModule.hpp"
 #include "framework/run/RunSetup.hpp"
+#include "physics/sph/KernelGradient.hpp"
 
 namespace pecm {
 
-template <int D>
+template <int D, class Correction = NoCorrection<D>>
 class SphHydro final : public PhysicsModule<D> {
  public:
   explicit SphHydro(const RunSetup<D>& setup);
-  std::string name() const override { return "sph-hydro"; }
+  std::string name() const override { return Correction::kModuleName; }
   FieldSet reads() const override;
   FieldSet writes() const override {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
   }
   void evaluate(StageContext<D>& s) override;
   double stableTimeStep() const override { return stableStep_; }
+  long fallbacks() const { return correction_.fallbacks(); }
 
  private:
+  template <class K, bool Viscosity, bool Heat, class Gradient>
+  void sweep(StageContext<D>& s, const Gradient& gradient);
   template <class K, bool Viscosity, bool Heat>
-  void sweep(StageContext<D>& s);
+  void run(StageContext<D>& s);
 
+  Correction correction_;
   std::size_t matterCount_ = 0;
   std::vector<ModularizingFactors> own_;   // per matter
   std::vector<ModularizingFactors> pair_;  // per matter pair, matterCount_^2
@@ -50,9 +64,15 @@ class SphHydro final : public PhysicsModule<D> {
   bool heat_ = false;
   bool ownPressure_ = false;
   bool volumeContinuity_ = false;
-  bool summation_ = false;    // density by summation: no continuity rate
+  bool summation_ = false;  // density by summation: no continuity rate
+  bool differenceMomentum_ = false;
+  bool differenceEnergy_ = false;
   std::vector<double> zeta_;  // heat diffusivity per particle, real then ghost
   double stableStep_ = kInfinity;
 };
+
+extern template class SphHydro<1>;
+extern template class SphHydro<2>;
+extern template class SphHydro<3>;
 
 }  // namespace pecm

@@ -1,0 +1,75 @@
+#pragma once
+// CSPM's corrected first derivative (Chen, Beraun & Carney 1999): from the Taylor expansion
+//   sum_j V_j (f_j - f_i) grad_i W_ij = A_i grad f_i,  A_i = sum_j V_j grad_i W_ij (x_j - x_i)^T,
+// the corrected kernel gradient is A_i^{-1} grad_i W_ij, exact for linear fields when used in
+// difference form (which the cspm method's equations are, docs/methods.md). A singular A_i
+// (an isolated particle) keeps the plain gradient and is counted as a fallback.
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "physics/sph/KernelGradient.hpp"
+
+namespace pecm {
+
+template <int D>
+struct CspmGradient {
+  static constexpr bool kSelfTerm = false;
+  const std::vector<Eigen::Matrix<double, D, D>>* inverse;
+  template <class K>
+  Vec<D> pair(std::size_t i, const Vec<D>&, double, double, const Vec<D>& gradW) const {
+    return (*inverse)[i] * gradW;
+  }
+  template <class K>
+  Vec<D> self(std::size_t, double) const {
+    return Vec<D>::Zero();
+  }
+};
+
+template <int D>
+class CspmCorrection {
+ public:
+  static constexpr const char* kModuleName = "cspm-hydro";
+  static constexpr const char* kOptionsTable = "cspm";
+  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
+  explicit CspmCorrection(const RunSetup<D>&) {}
+
+  template <class K, class Sweep>
+  void apply(const StageContext<D>& s, Sweep&& sweep) {
+    using Matrix = Eigen::Matrix<double, D, D>;
+    inverse_.resize(s.n);
+    const double support2 = K::kSupport * K::kSupport;
+    for (std::size_t i = 0; i < s.n; ++i) {
+      const Vec<D> xi = s.position(static_cast<Index>(i));
+      Matrix A = Matrix::Zero();
+      for (Index j : s.neighbors->neighbors(i)) {
+        const Vec<D> xij = xi - s.position(j);
+        const double r2 = xij.squaredNorm();
+        const double hij = 0.5 * (s.h[i] + s.h[j]);
+        if (r2 >= support2 * hij * hij || r2 == 0.0) continue;
+        const double r = std::sqrt(r2);
+        const Vec<D> gradW = (kernelDerivative<K, D>(r, hij) / r) * xij;
+        A -= (s.m[j] / s.density(j)) * gradW * xij.transpose();
+      }
+      // Fixed-size closed-form inverse; singular when |det A| < 1e-12 |A|^D.
+      Matrix inv = Matrix::Zero();
+      bool invertible = false;
+      const double scale = std::pow(A.cwiseAbs().maxCoeff(), D);
+      A.computeInverseWithCheck(inv, invertible, 1e-12 * scale);
+      if (invertible && scale > 0.0 && inv.allFinite()) {
+        inverse_[i] = inv;
+      } else {
+        inverse_[i].setIdentity();
+        ++fallbacks_;
+      }
+    }
+    sweep(CspmGradient<D>{&inverse_});
+  }
+  long fallbacks() const { return fallbacks_; }
+
+ private:
+  std::vector<Eigen::Matrix<double, D, D>> inverse_;
+  long fallbacks_ = 0;
+};
+
+}  // namespace pecm
