@@ -5,6 +5,7 @@ add_library(pecm_physics SHARED
   common/DensitySummation.cpp
   common/VelocityDivergence.cpp
   cspm/CspmHydro.cpp
+  pecm/PecmHydro.cpp
   rkpm/RkpmHydro.cpp
   sph/SphHydro.cpp
 )

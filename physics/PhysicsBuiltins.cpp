@@ -5,6 +5,7 @@
 #include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
 #include "physics/cspm/CspmHydro.hpp"
+#include "physics/pecm/PecmHydro.hpp"
 #include "physics/rkpm/RkpmHydro.hpp"
 #include "physics/sph/SphHydro.hpp"
 
@@ -32,6 +33,16 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     sphFamily("cspm-hydro"));
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
                     ModuleFactory::of<SphHydro>());
+  catalog.addMethod("pecm",
+                    "PECM as printed (Ma & Zhao 2017): mass-weighted momentum kernel, p_j, "
+                    "modularizing factors Pi, H, Phi",
+                    sphFamily("pecm-hydro"));
+  catalog.addMethod("pecm-consistent",
+                    "PECM with p_j - p_i in the momentum equation (keeps a pressure "
+                    "equilibrium at rest)",
+                    sphFamily("pecm-hydro"));
+  catalog.addModule("pecm-hydro", "PECM mass, momentum and energy equations (paper section 3)",
+                    ModuleFactory::of<PecmHydro>());
   catalog.addModule("rkpm-hydro", "SPH equations with reproducing-kernel gradients (RKPM)",
                     ModuleFactory::of<RkpmHydro>());
   catalog.addModule("cspm-hydro", "difference-form equations with CSPM gradients",

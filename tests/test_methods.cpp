@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "framework/core/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 
@@ -63,4 +64,69 @@ TEST_P(EveryMethod, UniformStateStaysAtRest) {
   EXPECT_LT(de, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::Values("sph", "rkpm", "cspm"));
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values("sph", "rkpm", "cspm", "pecm", "pecm-consistent"));
+
+namespace {
+
+// A contact in pressure equilibrium, density 1 : 1e-4 (mass ratio 1e4 on the equal-spacing
+// lattice), at rest, periodic.
+const char* kContact = R"(
+[run]
+t_end = 0.01
+method = "sph"
+[discretization]
+dx = 0.01
+[boundary]
+x = "periodic"
+[[matter]]
+name = "heavy"
+class = "fluid"
+region = { x = [0.0, 0.5] }
+rho = 1.0
+p = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+[[matter]]
+name = "light"
+class = "fluid"
+region = { x = [0.5, 1.0] }
+rho = 1.0e-4
+p = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+)";
+
+// The largest |v| at t_end, or infinity if the run stopped as unstable.
+double spuriousVelocity(const std::string& method, bool heatFlux) {
+  std::vector<std::string> set = {"run.method=\"" + method + "\""};
+  if (!heatFlux) {
+    set.push_back("matter.heavy.factors={g1=0.0,g2=0.0}");
+    set.push_back("matter.light.factors={g1=0.0,g2=0.0}");
+  }
+  SceneSetup s(kContact, set);
+  Simulation<1> sim(s.scene, s.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  try {
+    sim.run(options);
+  } catch (const UnstableError&) {
+    return kInfinity;
+  }
+  double v = 0.0;
+  for (std::size_t i = 0; i < sim.cloud().size(); ++i)
+    v = std::max(v, std::abs(sim.cloud().v()[i]));
+  return v;
+}
+
+}  // namespace
+
+TEST(Contact, PressureEquilibriumAcrossADensityJump) {
+  // Difference forms keep the contact at rest to round-off without the heat flux.
+  EXPECT_LT(spuriousVelocity("cspm", false), 1e-12);
+  EXPECT_LT(spuriousVelocity("pecm-consistent", false), 1e-12);
+  // Measured defects, recorded (docs/methods.md): the heat flux conducts between the matters
+  // and sets the contact moving (cspm: |v| = 12 at t = 0.01) or unstable (pecm-consistent);
+  // literal PECM (p_j) and SPH with eq. 1 and eq. 3 do not hold the equilibrium at all.
+  EXPECT_GT(spuriousVelocity("cspm", true), 1.0);
+  EXPECT_GT(spuriousVelocity("pecm", false), 1.0);
+  EXPECT_GT(spuriousVelocity("sph", false), 1.0);
+}

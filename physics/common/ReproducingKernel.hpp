@@ -100,6 +100,14 @@ class ReproducingKernel {
     const typename Basis::Jacobian dP = Basis::gradients(xij, c.h);
     return (c.dC.transpose() * P + dP.transpose() * c.C) * W + c.C.dot(P) * gradW;
   }
+  // The kernel-only gradient C_i^T grad_i [P(x_ij) W_ij], coefficients held fixed (the reading
+  // of an integration by parts in which the correction is a function of x_i - x_j alone).
+  Vec<D> kernelGradient(std::size_t i, const Vec<D>& xij, double W, const Vec<D>& gradW) const {
+    const auto& c = coefficients_[i];
+    return Basis::gradients(xij, c.h).transpose() * c.C * W +
+           c.C.dot(Basis::values(xij, c.h)) * gradW;
+  }
+
   // grad_i W^R_ii: the self term (x_ii = 0, grad W_ii = 0).
   Vec<D> selfGradient(std::size_t i, double Wii) const {
     return gradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());

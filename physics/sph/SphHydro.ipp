@@ -8,6 +8,7 @@
 #include "framework/scene/Scene.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/ArtificialViscosity.hpp"
+#include "physics/common/TimeStepLimits.hpp"
 
 namespace pecm {
 
@@ -145,6 +146,7 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
       if (!differenceMomentum_) acc -= (s.m[i] * 2.0 * Ai) * gradient.template self<K>(i, hi);
     }
     if (!summation_) s.drho[i] += drho;
+    dtMin = std::min(dtMin, changeLimitedStep(rhoi, summation_ ? 0.0 : drho));
     s.de[i] += de;
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
     const ModularizingFactors& own = own_[mi];

@@ -1,0 +1,158 @@
+#include "physics/pecm/PecmHydro.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/core/SubstantialMatter.hpp"
+#include "framework/scene/Scene.hpp"
+#include "physics/common/ArtificialHeatFlux.hpp"
+#include "physics/common/TimeStepLimits.hpp"
+
+namespace pecm {
+
+template <int D>
+PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.size()) {
+  const std::string& method = setup.scene.method;
+  std::string pressure = method == "pecm-consistent" ? "difference" : "literal";
+  std::string gradient = "full";
+  if (auto options = setup.scene.root.optionalTable(method)) {
+    order_ = static_cast<int>(options->integer("order", 2));
+    if (order_ < 1 || order_ > 2) {
+      options->fail("order", "must be 1 or 2 (got " + std::to_string(order_) + ")");
+    }
+    pressure = options->choice("pressure", pressure, {"literal", "difference"});
+    gradient = options->choice("gradient", gradient, {"full", "kernel"});
+  }
+  differencePressure_ = pressure == "difference";
+  fullGradient_ = gradient == "full";
+  for (const auto* m : setup.matters) {
+    own_.push_back(m->factors());
+    heat_ |= m->factors().heatFluxOn();
+    adjust_ |= m->factors().velocityAdjustmentOn();
+  }
+  for (const auto& a : own_) {
+    for (const auto& b : own_) pair_.push_back(ModularizingFactors::pair(a, b));
+  }
+}
+
+template <int D>
+FieldSet PecmHydro<D>::reads() const {
+  FieldSet s{Field::Position, Field::Velocity, Field::Density,
+             Field::Energy,   Field::Pressure, Field::SoundSpeed};
+  if (heat_) s.add(Field::VelocityDivergence);
+  return s;
+}
+
+template <int D>
+long PecmHydro<D>::fallbacks() const {
+  return volume1_.fallbacks() + mass1_.fallbacks() + volume2_.fallbacks() + mass2_.fallbacks();
+}
+
+template <int D>
+void PecmHydro<D>::evaluate(StageContext<D>& s) {
+  zeta_.assign(s.nAll, 0.0);
+  if (heat_) {
+    const double* divv = s.field(Field::VelocityDivergence);
+    for (std::size_t j = 0; j < s.nAll; ++j) {
+      const ModularizingFactors& f = own_[s.matter[j]];
+      zeta_[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], f.g1, f.g2);
+    }
+  }
+  volumes_.resize(s.nAll);
+  for (std::size_t j = 0; j < s.nAll; ++j) volumes_[j] = s.m[j] / s.density(static_cast<Index>(j));
+  const std::span<const double> masses(s.m, s.nAll);
+  std::visit(
+      [&](auto k) {
+        using K = decltype(k);
+        if (order_ == 1) {
+          volume1_.template compute<K>(s, volumes_);
+          mass1_.template compute<K>(s, masses);
+          sweep<K, 1>(s, volume1_, mass1_);
+        } else {
+          volume2_.template compute<K>(s, volumes_);
+          mass2_.template compute<K>(s, masses);
+          sweep<K, 2>(s, volume2_, mass2_);
+        }
+      },
+      s.kernel);
+}
+
+template <int D>
+template <class K, int Order>
+void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
+                         const ReproducingKernel<D, Order>& massRk) {
+  double dtMin = kInfinity;
+  const double support2 = K::kSupport * K::kSupport;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const Index ii = static_cast<Index>(i);
+    const Vec<D> xi = s.position(ii);
+    const Vec<D> vi = s.velocity(ii);
+    const double rhoi = s.rho[i], pi = s.p[i], ci = s.c[i], hi = s.h[i], ei = s.e[i];
+    const std::size_t mi = static_cast<std::size_t>(s.matter[i]);
+    double drho = 0.0, de = 0.0, muMax = 0.0;
+    Vec<D> acc = Vec<D>::Zero();
+    // The self term j = i of the momentum sum (v_ii = 0, x_ii = 0 elsewhere).
+    if (!differencePressure_) {
+      const double Wii = kernelValue<K, D>(0.0, hi);
+      const Vec<D> g = fullGradient_
+                           ? massRk.selfGradient(i, Wii)
+                           : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
+      acc -= volumes_[i] * pi * g;
+    }
+    for (Index j : s.neighbors->neighbors(i)) {
+      const Vec<D> xij = xi - s.position(j);
+      const double r2 = xij.squaredNorm();
+      const double hij = 0.5 * (hi + s.h[j]);
+      if (r2 >= support2 * hij * hij || r2 == 0.0) continue;
+      const double r = std::sqrt(r2);
+      const double W = kernelValue<K, D>(r, hij);
+      const Vec<D> gradW = (kernelDerivative<K, D>(r, hij) / r) * xij;
+      const Vec<D> gradRk = volumeRk.gradient(i, xij, W, gradW);
+      const Vec<D> gradPecm = fullGradient_ ? massRk.gradient(i, xij, W, gradW)
+                                            : massRk.kernelGradient(i, xij, W, gradW);
+      const std::size_t jj = static_cast<std::size_t>(j);
+      const ModularizingFactors& f =
+          pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[j])];
+      const Vec<D> vij = vi - s.velocity(j);
+      const double rhoij = 0.5 * (rhoi + s.density(j));
+      const double cij = 0.5 * (ci + s.c[j]);
+      const double pj = s.p[j];
+      const double bj = volumes_[jj];
+      // Viscous pressure (a pressure, not divided by rho).
+      double Pi = 0.0;
+      const double vdotx = vij.dot(xij);
+      if (vdotx < 0.0) {
+        const double mu = hij * vdotx / (r2 + f.eps * hij * hij);
+        Pi = (-f.alpha * cij * mu + f.beta * mu * mu) * rhoij;
+        muMax = std::max(muMax, std::abs(mu));
+      }
+      Vec<D> u = vij;  // v_ij + Phi_ij
+      if (adjust_)
+        u += (f.delta * hij * (pi - pj) / ((r2 + f.theta * hij * hij) * cij * rhoij)) * xij;
+      drho += bj * u.dot(gradRk);
+      acc -= (bj * ((differencePressure_ ? pj - pi : pj) + Pi)) * gradPecm;
+      double work = (pi + 0.5 * Pi) * u.dot(gradRk);
+      if (heat_) {
+        const double zij = 0.5 * (zeta_[i] + zeta_[jj]);
+        work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) * xij.dot(gradRk);
+      }
+      de += bj * work;
+    }
+    s.drho[i] += rhoi * drho;
+    s.de[i] += de / rhoi;
+    dtMin = std::min(dtMin, changeLimitedStep(rhoi, rhoi * drho));
+    for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
+    const ModularizingFactors& own = own_[mi];
+    const double signal = ci + 1.2 * (own.alpha * ci + own.beta * muMax);
+    if (signal > 0.0) dtMin = std::min(dtMin, hi / signal);
+    const double a = acc.norm();
+    if (a > 0.0) dtMin = std::min(dtMin, std::sqrt(hi / a));
+  }
+  stableStep_ = dtMin;
+}
+
+template class PecmHydro<1>;
+template class PecmHydro<2>;
+template class PecmHydro<3>;
+
+}  // namespace pecm

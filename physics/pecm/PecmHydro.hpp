@@ -1,0 +1,59 @@
+#pragma once
+// Module "pecm-hydro": the discrete equations of PECM (Ma & Zhao 2017, section 3):
+//   drho_i/dt = rho_i sum_j b_j (v_ij + Phi_ij) . grad_i W^RKPM_ij
+//   dv_i/dt   = - sum_j b_j (p_j + Pi_ij) grad_i W^PECM_ij
+//   de_i/dt   = (1/rho_i) sum_j b_j [(p_i + Pi_ij / 2)(v_ij + Phi_ij) + H_ij] . grad_i W^RKPM_ij
+// with b_j = m_j / rho_j, W^RKPM the volume-weighted and W^PECM the mass-weighted
+// (sum_j b_j rho_j C_ij W_ij x_ij^m = delta_m0, m <= n_c) reproducing kernel of order n_c
+// (physics/common/ReproducingKernel.hpp), and the modularizing factors of each matter pair:
+//   Pi_ij  = (-alpha c_ij mu_ij + beta mu_ij^2) rho_ij   if v_ij . x_ij < 0 (a pressure)
+//   H_ij   = 2 zeta_ij rho_ij (e_i - e_j) x_ij / (r_ij^2 + eta h_ij^2)
+//   Phi_ij = delta h_ij x_ij (p_i - p_j) / ((r_ij^2 + theta h_ij^2) c_ij rho_ij)
+// mu_ij and zeta_i as in SPH. Sums include j = i (the paper's sum_{j=1}^N).
+// Readings (docs/methods.md), options of the method's table ([pecm] or [pecm-consistent]):
+//   order    = 2                      n_c (Table 3)
+//   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
+//   gradient = "full" (C_i differentiated too) | "kernel" (C_i held fixed) for grad W^PECM
+#include <vector>
+
+#include "framework/core/ModularizingFactors.hpp"
+#include "framework/run/PhysicsModule.hpp"
+#include "framework/run/RunSetup.hpp"
+#include "physics/common/ReproducingKernel.hpp"
+
+namespace pecm {
+
+template <int D>
+class PecmHydro final : public PhysicsModule<D> {
+ public:
+  explicit PecmHydro(const RunSetup<D>& setup);
+  std::string name() const override { return "pecm-hydro"; }
+  FieldSet reads() const override;
+  FieldSet writes() const override {
+    return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
+  }
+  void evaluate(StageContext<D>& s) override;
+  double stableTimeStep() const override { return stableStep_; }
+  long fallbacks() const;
+
+ private:
+  template <class K, int Order>
+  void sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
+             const ReproducingKernel<D, Order>& massRk);
+
+  int order_ = 2;
+  bool differencePressure_ = false;
+  bool fullGradient_ = true;
+  std::size_t matterCount_ = 0;
+  std::vector<ModularizingFactors> own_;
+  std::vector<ModularizingFactors> pair_;
+  bool heat_ = false;
+  bool adjust_ = false;
+  std::vector<double> zeta_;
+  std::vector<double> volumes_;
+  ReproducingKernel<D, 1> volume1_, mass1_;
+  ReproducingKernel<D, 2> volume2_, mass2_;
+  double stableStep_ = kInfinity;
+};
+
+}  // namespace pecm
