@@ -4,6 +4,7 @@ add_library(pecm_physics SHARED
   boundaries/MirrorBoundaries.cpp
   common/DensitySummation.cpp
   common/VelocityDivergence.cpp
+  crksph/CrkHydro.cpp
   cspm/CspmHydro.cpp
   pecm/PecmHydro.cpp
   rkpm/RkpmHydro.cpp

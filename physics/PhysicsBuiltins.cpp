@@ -4,6 +4,7 @@
 #include "physics/boundaries/MirrorBoundaries.hpp"
 #include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
+#include "physics/crksph/CrkHydro.hpp"
 #include "physics/cspm/CspmHydro.hpp"
 #include "physics/pecm/PecmHydro.hpp"
 #include "physics/rkpm/RkpmHydro.hpp"
@@ -41,6 +42,17 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     "PECM with p_j - p_i in the momentum equation (keeps a pressure "
                     "equilibrium at rest)",
                     sphFamily("pecm-hydro"));
+  catalog.addMethod("crksph", "conservative reproducing-kernel SPH (Frontiere, Raskin & Owen 2017)",
+                    [](const MethodRequirements& req) {
+                      std::vector<std::string> modules;
+                      if (req.densitySummation) modules.push_back("density-summation");
+                      modules.push_back("eos");
+                      modules.push_back("crksph-hydro");
+                      modules.push_back("kinematics");
+                      return modules;
+                    });
+  catalog.addModule("crksph-hydro", "CRKSPH: linear RK kernel, antisymmetric pair forces",
+                    ModuleFactory::of<CrkHydro>());
   catalog.addModule("pecm-hydro", "PECM mass, momentum and energy equations (paper section 3)",
                     ModuleFactory::of<PecmHydro>());
   catalog.addModule("rkpm-hydro", "SPH equations with reproducing-kernel gradients (RKPM)",

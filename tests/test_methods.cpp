@@ -65,7 +65,8 @@ TEST_P(EveryMethod, UniformStateStaysAtRest) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
-                         ::testing::Values("sph", "rkpm", "cspm", "pecm", "pecm-consistent"));
+                         ::testing::Values("sph", "rkpm", "cspm", "pecm", "pecm-consistent",
+                                           "crksph"));
 
 namespace {
 
@@ -129,4 +130,37 @@ TEST(Contact, PressureEquilibriumAcrossADensityJump) {
   EXPECT_GT(spuriousVelocity("cspm", true), 1.0);
   EXPECT_GT(spuriousVelocity("pecm", false), 1.0);
   EXPECT_GT(spuriousVelocity("sph", false), 1.0);
+}
+
+TEST(Crksph, UniformStateBetweenWallsStaysAtRest) {
+  // Mirror ghosts carry mirrored correction coefficients.
+  SceneSetup s(kUniform, {"run.method=\"crksph\"", "boundary.x=\"wall\""});
+  Simulation<1> sim(s.scene, s.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  sim.run(options);
+  double dv = 0.0;
+  for (std::size_t i = 0; i < sim.cloud().size(); ++i) {
+    dv = std::max(dv, std::abs(sim.cloud().v()[i]));
+  }
+  EXPECT_LT(dv, 1e-12);
+}
+
+TEST(Crksph, PeriodicSodConservesMomentumAndEnergy) {
+  // Momentum to round-off; total energy exactly in the semi-discrete system, so its drift is
+  // the time integrator's and falls at SSP-RK3's order as the step shrinks.
+  auto drift = [](const char* cfl) {
+    SceneSetup s(kContact, {"run.method=\"crksph\"", "matter.light.rho=0.125", "matter.light.p=0.1",
+                            "run.t_end=0.05", std::string("integrator.cfl=") + cfl});
+    Simulation<1> sim(s.scene, s.catalog);
+    RunOptions options;
+    options.writeOutput = false;
+    const RunSummary r = sim.run(options);
+    EXPECT_GT(r.momentumScale, 0.01);
+    EXPECT_LT(std::abs(r.final.momentum[0] - r.initial.momentum[0]), 1e-12 * r.momentumScale);
+    return std::abs(r.final.total - r.initial.total) / r.initial.total;
+  };
+  const double coarse = drift("0.4"), fine = drift("0.2");
+  EXPECT_LT(coarse, 3e-5);
+  EXPECT_GT(coarse / fine, 4.0);
 }

@@ -87,6 +87,25 @@ class ReproducingKernel {
   void compute(const StageContext<D>& s, std::span<const double> w);
 
   const RkCoefficients<D, Order>& operator[](std::size_t i) const { return coefficients_[i]; }
+  // Extends the coefficients to the ghosts [n, nAll): a periodic image copies its source, a
+  // mirror image flips the sign of every linear term and derivative along the mirror axis.
+  void extendToGhosts(const StageContext<D>& s) {
+    static_assert(Order <= 1, "ghost coefficients are implemented up to linear order");
+    const auto& images = s.ghosts->images();
+    coefficients_.resize(s.n + images.size());
+    for (std::size_t k = 0; k < images.size(); ++k) {
+      RkCoefficients<D, Order> c = coefficients_[static_cast<std::size_t>(images[k].source)];
+      if (images[k].scale < 0.0) {
+        const int a = images[k].axis;
+        if constexpr (Order >= 1) {
+          c.C[1 + a] = -c.C[1 + a];
+          c.dC.row(1 + a) *= -1.0;
+        }
+        c.dC.col(a) *= -1.0;
+      }
+      coefficients_[s.n + k] = c;
+    }
+  }
   long fallbacks() const { return fallbacks_; }
 
   // W^R_ij and grad_i W^R_ij for owner i, x_ij, W_ij and grad_i W_ij.

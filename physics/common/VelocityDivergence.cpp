@@ -1,4 +1,5 @@
 #include "physics/common/VelocityDivergence.hpp"
+#include "framework/run/PairLoop.hpp"
 
 namespace pecm {
 
@@ -12,15 +13,10 @@ void divergence(StageContext<D>& s) {
     const Vec<D> vi = s.velocity(static_cast<Index>(i));
     const double hi = s.h[i];
     double sum = 0.0;
-    for (Index j : s.neighbors->neighbors(i)) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
-      const double hij = 0.5 * (hi + s.h[j]);
-      if (r2 >= K::kSupport * K::kSupport * hij * hij || r2 == 0.0) continue;
-      const double r = std::sqrt(r2);
-      const double dW = kernelDerivative<K, D>(r, hij) / r;
-      sum += s.m[j] / s.density(j) * dW * (s.velocity(j) - vi).dot(xij);
-    }
+    forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
+      const Index j = pair.j;
+      sum += s.m[j] / s.density(j) * (s.velocity(j) - vi).dot(kernelGradient<K>(pair));
+    });
     divv[i] = sum;
   }
   s.ghosts->copyToGhosts(divv, s.n);

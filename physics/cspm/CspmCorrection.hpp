@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
+#include "framework/run/PairLoop.hpp"
 
 #include "physics/sph/KernelGradient.hpp"
 
@@ -38,19 +39,12 @@ class CspmCorrection {
   void apply(const StageContext<D>& s, Sweep&& sweep) {
     using Matrix = Eigen::Matrix<double, D, D>;
     inverse_.resize(s.n);
-    const double support2 = K::kSupport * K::kSupport;
     for (std::size_t i = 0; i < s.n; ++i) {
       const Vec<D> xi = s.position(static_cast<Index>(i));
       Matrix A = Matrix::Zero();
-      for (Index j : s.neighbors->neighbors(i)) {
-        const Vec<D> xij = xi - s.position(j);
-        const double r2 = xij.squaredNorm();
-        const double hij = 0.5 * (s.h[i] + s.h[j]);
-        if (r2 >= support2 * hij * hij || r2 == 0.0) continue;
-        const double r = std::sqrt(r2);
-        const Vec<D> gradW = (kernelDerivative<K, D>(r, hij) / r) * xij;
-        A -= (s.m[j] / s.density(j)) * gradW * xij.transpose();
-      }
+      forEachPair<K>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
+        A -= (s.m[pair.j] / s.density(pair.j)) * kernelGradient<K>(pair) * pair.xij.transpose();
+      });
       // Fixed-size closed-form inverse; singular when |det A| < 1e-12 |A|^D.
       Matrix inv = Matrix::Zero();
       bool invertible = false;

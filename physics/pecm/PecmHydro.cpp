@@ -1,4 +1,5 @@
 #include "physics/pecm/PecmHydro.hpp"
+#include "framework/run/PairLoop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,6 @@ template <class K, int Order>
 void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
                          const ReproducingKernel<D, Order>& massRk) {
   double dtMin = kInfinity;
-  const double support2 = K::kSupport * K::kSupport;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -99,14 +99,12 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                            : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
       acc -= volumes_[i] * pi * g;
     }
-    for (Index j : s.neighbors->neighbors(i)) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
-      const double hij = 0.5 * (hi + s.h[j]);
-      if (r2 >= support2 * hij * hij || r2 == 0.0) continue;
-      const double r = std::sqrt(r2);
-      const double W = kernelValue<K, D>(r, hij);
-      const Vec<D> gradW = (kernelDerivative<K, D>(r, hij) / r) * xij;
+    forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
+      const Index j = pair.j;
+      const Vec<D>& xij = pair.xij;
+      const double r2 = pair.r2, hij = pair.hij;
+      const double W = kernelValue<K, D>(pair.r, hij);
+      const Vec<D> gradW = kernelGradient<K>(pair);
       const Vec<D> gradRk = volumeRk.gradient(i, xij, W, gradW);
       const Vec<D> gradPecm = fullGradient_ ? massRk.gradient(i, xij, W, gradW)
                                             : massRk.kernelGradient(i, xij, W, gradW);
@@ -137,7 +135,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) * xij.dot(gradRk);
       }
       de += bj * work;
-    }
+    });
     s.drho[i] += rhoi * drho;
     s.de[i] += de / rhoi;
     dtMin = std::min(dtMin, changeLimitedStep(rhoi, rhoi * drho));

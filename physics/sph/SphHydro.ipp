@@ -1,4 +1,5 @@
 // Implementation of SphHydro (included by the files that instantiate a method).
+#include "framework/run/PairLoop.hpp"
 #include "physics/sph/SphHydro.hpp"
 
 #include <algorithm>
@@ -82,7 +83,6 @@ template <int D, class Correction>
 template <class K, bool Viscosity, bool Heat, class Gradient>
 void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient) {
   double dtMin = kInfinity;
-  const double support2 = K::kSupport * K::kSupport;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -97,14 +97,11 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
     double de = 0.0;
     Vec<D> acc = Vec<D>::Zero();
     double muMax = 0.0;
-    for (Index j : s.neighbors->neighbors(i)) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
-      const double hij = 0.5 * (hi + s.h[j]);
-      if (r2 >= support2 * hij * hij || r2 == 0.0) continue;
-      const double r = std::sqrt(r2);
-      const Vec<D> gradW = gradient.template pair<K>(
-          i, xij, r, hij, Vec<D>((kernelDerivative<K, D>(r, hij) / r) * xij));
+    forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
+      const Index j = pair.j;
+      const Vec<D>& xij = pair.xij;
+      const double r2 = pair.r2, hij = pair.hij;
+      const Vec<D> gradW = gradient.template pair<K>(i, xij, pair.r, hij, kernelGradient<K>(pair));
       const Vec<D> vij = vi - s.velocity(j);
       const double rhoj = s.density(j);
       const double mj = s.m[j];
@@ -139,7 +136,7 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
         de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), rhoij, r2, hij, f->eta, xij.dot(gradW),
                                 ei, s.energy(j));
       }
-    }
+    });
     if constexpr (Gradient::kSelfTerm) {
       // The corrected gradient's self term: only the symmetric momentum form sees it
       // (v_ii = 0, x_ii = 0, p_i - p_i = 0 elsewhere).

@@ -1,0 +1,87 @@
+#include "physics/crksph/CrkHydro.hpp"
+#include "framework/run/PairLoop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/scene/Scene.hpp"
+#include "physics/common/TimeStepLimits.hpp"
+
+namespace pecm {
+
+template <int D>
+CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
+  if (auto options = setup.scene.root.optionalTable("crksph")) {
+    cl_ = options->positive("cl", 2.0, /*allowZero=*/true);
+    cq_ = options->positive("cq", 1.0, /*allowZero=*/true);
+  }
+}
+
+template <int D>
+void CrkHydro<D>::evaluate(StageContext<D>& s) {
+  volumes_.resize(s.nAll);
+  for (std::size_t j = 0; j < s.nAll; ++j) volumes_[j] = s.m[j] / s.density(static_cast<Index>(j));
+  std::visit(
+      [&](auto k) {
+        using K = decltype(k);
+        rk_.template compute<K>(s, volumes_);
+        rk_.extendToGhosts(s);
+        sweep<K>(s);
+      },
+      s.kernel);
+}
+
+template <int D>
+template <class K>
+void CrkHydro<D>::sweep(StageContext<D>& s) {
+  constexpr double kEps2 = 0.01;
+  double dtMin = kInfinity;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const Index ii = static_cast<Index>(i);
+    const Vec<D> xi = s.position(ii);
+    const Vec<D> vi = s.velocity(ii);
+    const double rhoi = s.rho[i], pi = s.p[i], ci = s.c[i], hi = s.h[i];
+    const double Vi = volumes_[i];
+    double drho = 0.0, work = 0.0, muMax = 0.0;
+    Vec<D> force = Vec<D>::Zero();
+    forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
+      const Index j = pair.j;
+      const std::size_t jj = static_cast<std::size_t>(j);
+      const Vec<D>& xij = pair.xij;
+      const double r2 = pair.r2;
+      const double W = kernelValue<K, D>(pair.r, pair.hij);
+      const Vec<D> gradW = kernelGradient<K>(pair);
+      // grad_i W^R_ij, and grad_j W^R_ji (x_ji = -x_ij, grad_j W_ji = -grad_i W_ij).
+      const Vec<D> gi = rk_.gradient(i, xij, W, gradW);
+      const Vec<D> gj = rk_.gradient(jj, Vec<D>(-xij), W, Vec<D>(-gradW));
+      const Vec<D> vij = vi - s.velocity(j);
+      const double hj = s.h[j];
+      const double vx = vij.dot(xij);
+      const double mui = std::min(0.0, vx / hi / (r2 / (hi * hi) + kEps2));
+      const double muj = std::min(0.0, vx / hj / (r2 / (hj * hj) + kEps2));
+      const double Qi = rhoi * (-cl_ * ci * mui + cq_ * mui * mui);
+      const double Qj = s.density(j) * (-cl_ * s.c[j] * muj + cq_ * muj * muj);
+      muMax = std::max(muMax, std::abs(mui));
+      const Vec<D> Fij = (-0.5 * Vi * volumes_[jj] * (pi + s.p[j] + Qi + Qj)) * (gi - gj);
+      force += Fij;
+      work -= 0.5 * Fij.dot(vij);
+      drho += volumes_[jj] * vij.dot(gi);
+    });
+    const double mi = s.m[i];
+    s.drho[i] += rhoi * drho;
+    s.de[i] += work / mi;
+    for (int d = 0; d < D; ++d) s.dv[D * i + d] += force[d] / mi;
+    const double signal = ci + 1.2 * (cl_ * ci + cq_ * muMax);
+    if (signal > 0.0) dtMin = std::min(dtMin, hi / signal);
+    const double a = force.norm() / mi;
+    if (a > 0.0) dtMin = std::min(dtMin, std::sqrt(hi / a));
+    dtMin = std::min(dtMin, changeLimitedStep(rhoi, rhoi * drho));
+  }
+  stableStep_ = dtMin;
+}
+
+template class CrkHydro<1>;
+template class CrkHydro<2>;
+template class CrkHydro<3>;
+
+}  // namespace pecm

@@ -1,0 +1,50 @@
+#pragma once
+// Module "crksph-hydro": conservative reproducing-kernel SPH (Frontiere, Raskin & Owen 2017) in
+// the form of METHODS.md section 7, with the linear, volume-weighted reproducing kernel
+// W^R_ij = C_i^T P(x_ij) W_ij (= A_i (1 + B_i . x_ij) W_ij, physics/common/ReproducingKernel.hpp):
+//   pair force   F_ij = -1/2 V_i V_j (p_i + p_j + Q_i + Q_j)(grad_i W^R_ij - grad_j W^R_ji)
+//   momentum     m_i dv_i/dt = sum_j F_ij                     (F_ij = -F_ji: exact momentum)
+//   energy       m_i de_i/dt = -1/2 sum_j F_ij . v_ij         (the pair's work split equally:
+//                                                              exact total energy)
+//   mass         drho_i/dt = rho_i sum_j V_j v_ij . grad_i W^R_ij
+// with the viscous pressures of each side (PySPH's crksph.py):
+//   Q_i = rho_i (-C_l c_i mu_i + C_q mu_i^2),  mu_i = min(0, v_ij . eta_i / (eta_i^2 + eps^2)),
+//   eta_i = x_ij / h_i,  C_l = 2, C_q = 1, eps^2 = 0.01  ([crksph] cl, cq).
+// The coefficients of ghosts come from their sources (mirrored across walls).
+// Not included: the limited velocity-gradient reconstruction of the viscosity, and the heat
+// flux of the matters' factors (CRKSPH has none).
+#include <vector>
+
+#include "framework/run/PhysicsModule.hpp"
+#include "framework/run/RunSetup.hpp"
+#include "physics/common/ReproducingKernel.hpp"
+
+namespace pecm {
+
+template <int D>
+class CrkHydro final : public PhysicsModule<D> {
+ public:
+  explicit CrkHydro(const RunSetup<D>& setup);
+  std::string name() const override { return "crksph-hydro"; }
+  FieldSet reads() const override {
+    return {Field::Position, Field::Velocity, Field::Density,
+            Field::Energy,   Field::Pressure, Field::SoundSpeed};
+  }
+  FieldSet writes() const override {
+    return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
+  }
+  void evaluate(StageContext<D>& s) override;
+  double stableTimeStep() const override { return stableStep_; }
+  long fallbacks() const { return rk_.fallbacks(); }
+
+ private:
+  template <class K>
+  void sweep(StageContext<D>& s);
+
+  double cl_ = 2.0, cq_ = 1.0;
+  ReproducingKernel<D, 1> rk_;
+  std::vector<double> volumes_;
+  double stableStep_ = kInfinity;
+};
+
+}  // namespace pecm
