@@ -6,6 +6,7 @@ add_library(pecm_physics SHARED
   common/VelocityDivergence.cpp
   crksph/CrkHydro.cpp
   cspm/CspmHydro.cpp
+  msph/MsphHydro.cpp
   pecm/PecmHydro.cpp
   rkpm/RkpmHydro.cpp
   sph/SphHydro.cpp

@@ -6,6 +6,7 @@
 #include "physics/common/VelocityDivergence.hpp"
 #include "physics/crksph/CrkHydro.hpp"
 #include "physics/cspm/CspmHydro.hpp"
+#include "physics/msph/MsphHydro.hpp"
 #include "physics/pecm/PecmHydro.hpp"
 #include "physics/rkpm/RkpmHydro.hpp"
 #include "physics/sph/SphHydro.hpp"
@@ -34,6 +35,11 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     sphFamily("cspm-hydro"));
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
                     ModuleFactory::of<SphHydro>());
+  catalog.addMethod("msph",
+                    "SPH equations with MSPH's gradient (simultaneous f, grad f, Hessian solve)",
+                    sphFamily("msph-hydro"));
+  catalog.addModule("msph-hydro", "SPH equations with MSPH gradients",
+                    ModuleFactory::of<MsphHydro>());
   catalog.addMethod("pecm",
                     "PECM as printed (Ma & Zhao 2017): mass-weighted momentum kernel, p_j, "
                     "modularizing factors Pi, H, Phi",

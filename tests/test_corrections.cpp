@@ -8,6 +8,7 @@
 
 #include "framework/neighbors/NeighborList.hpp"
 #include "physics/common/ReproducingKernel.hpp"
+#include "physics/msph/MsphCorrection.hpp"
 
 using namespace pecm;
 
@@ -199,4 +200,40 @@ TEST(ReproducingKernel, IsolatedParticleFallsBackWithoutNaN) {
   EXPECT_EQ(rk.fallbacks(), 2);  // order 2 -> 1 -> 0 for particle 0
   EXPECT_TRUE(rk[0].C.allFinite());
   EXPECT_TRUE(rk[0].dC.allFinite());
+}
+
+namespace {
+
+// MSPH's gradient of quadratic fields on a jittered cloud, edges included.
+template <int D>
+double msphGradientError(int side, int degree) {
+  Cloud<D> cloud(side, 0.2, 1.0, 1.0, 11 + D);
+  MsphCorrection<D> correction;
+  double worst = 0.0;
+  correction.template apply<CubicSplineKernel>(cloud.s, [&](const auto& gradient) {
+    const auto& s = cloud.s;
+    for (std::size_t i = 0; i < cloud.n; ++i) {
+      const Vec<D> xi = s.position(static_cast<Index>(i));
+      const double Vi = cloud.m[i] / cloud.rho[i];
+      Vec<D> g = Vi * field<D>(xi, degree) * gradient.template self<CubicSplineKernel>(i, s.h[i]);
+      forEachPair<CubicSplineKernel>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
+        const Vec<D> grad =
+            gradient.template pair<CubicSplineKernel>(i, pair.xij, pair.r, pair.hij, Vec<D>());
+        g += cloud.m[pair.j] / cloud.rho[pair.j] * field<D>(s.position(pair.j), degree) * grad;
+      });
+      worst = std::max(worst, (g - fieldGradient<D>(xi, degree)).norm());
+    }
+  });
+  EXPECT_EQ(correction.fallbacks(), 0);
+  return worst;
+}
+
+}  // namespace
+
+TEST(Msph, ReproducesQuadraticGradients) {
+  for (int degree : {0, 1, 2}) {
+    EXPECT_LT(msphGradientError<1>(40, degree), 1e-8) << degree;
+    EXPECT_LT(msphGradientError<2>(14, degree), 1e-8) << degree;
+    EXPECT_LT(msphGradientError<3>(8, degree), 1e-7) << degree;
+  }
 }

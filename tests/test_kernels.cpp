@@ -92,3 +92,30 @@ TEST(Kernels, ByName) {
   ASSERT_TRUE(makeKernel("quintic_spline", k));
   EXPECT_EQ(kernelSupport(k), 3.0);
 }
+
+namespace {
+
+// d^2W/dr^2 against a central difference of dW/dr, away from the spline knots.
+template <class K, int D>
+void checkSecondDerivative() {
+  const double h = 0.7;
+  for (double q = 0.05; q < K::kSupport - 0.01; q += 0.0731) {
+    const double r = q * h, dr = 1e-6 * h;
+    const double fd =
+        (kernelDerivative<K, D>(r + dr, h) - kernelDerivative<K, D>(r - dr, h)) / (2.0 * dr);
+    const double tolerance = 1e-6 * kernelValue<K, D>(0.0, h) / (h * h);
+    const double exact = kernelSecondDerivative<K, D>(r, h);
+    EXPECT_NEAR(exact, fd, tolerance) << K::kName << " D=" << D << " q=" << q;
+  }
+}
+
+}  // namespace
+
+TEST(Kernels, SecondDerivativesMatchFiniteDifferences) {
+  checkSecondDerivative<CubicSplineKernel, 1>();
+  checkSecondDerivative<CubicSplineKernel, 3>();
+  checkSecondDerivative<WendlandC2Kernel, 1>();
+  checkSecondDerivative<WendlandC2Kernel, 2>();
+  checkSecondDerivative<WendlandC2Kernel, 3>();
+  checkSecondDerivative<QuinticSplineKernel, 2>();
+}

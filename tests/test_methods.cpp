@@ -66,7 +66,7 @@ TEST_P(EveryMethod, UniformStateStaysAtRest) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                          ::testing::Values("sph", "rkpm", "cspm", "pecm", "pecm-consistent",
-                                           "crksph"));
+                                           "crksph", "msph"));
 
 namespace {
 

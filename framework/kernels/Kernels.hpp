@@ -40,6 +40,12 @@ struct CubicSplineKernel {
     }
     return 0.0;
   }
+  template <int D>
+  static double shapeSecondDerivative(double q) {
+    if (q < 1.0) return -3.0 + 4.5 * q;
+    if (q < 2.0) return 1.5 * (2.0 - q);
+    return 0.0;
+  }
 };
 
 struct WendlandC2Kernel {
@@ -69,6 +75,15 @@ struct WendlandC2Kernel {
     else
       return -5.0 * q * t * t * t;
   }
+  template <int D>
+  static double shapeSecondDerivative(double q) {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    if constexpr (D == 1)
+      return 1.5 * t * (1.5 * q + 1.0) - 4.5 * t * t;
+    else
+      return -5.0 * t * t * t + 7.5 * q * t * t;
+  }
 };
 
 struct QuinticSplineKernel {
@@ -89,6 +104,11 @@ struct QuinticSplineKernel {
   static double shapeDerivative(double q) {
     auto p4 = [](double t) { return t > 0.0 ? t * t * t * t : 0.0; };
     return -5.0 * (p4(3.0 - q) - 6.0 * p4(2.0 - q) + 15.0 * p4(1.0 - q));
+  }
+  template <int D>
+  static double shapeSecondDerivative(double q) {
+    auto p3 = [](double t) { return t > 0.0 ? t * t * t : 0.0; };
+    return 20.0 * (p3(3.0 - q) - 6.0 * p3(2.0 - q) + 15.0 * p3(1.0 - q));
   }
 };
 
@@ -112,6 +132,14 @@ template <class K, int D>
 inline double kernelDerivative(double r, double h) {
   const double hinv = 1.0 / h;
   return K::template sigma<D>() * intPow<D + 1>(hinv) * K::template shapeDerivative<D>(r * hinv);
+}
+
+// d^2W/dr^2 (r, h).
+template <class K, int D>
+inline double kernelSecondDerivative(double r, double h) {
+  const double hinv = 1.0 / h;
+  return K::template sigma<D>() * intPow<D + 2>(hinv) *
+         K::template shapeSecondDerivative<D>(r * hinv);
 }
 
 using KernelVariant = std::variant<CubicSplineKernel, WendlandC2Kernel, QuinticSplineKernel>;
