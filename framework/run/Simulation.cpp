@@ -311,7 +311,6 @@ void Simulation<D>::updateSummedDensity(double t) {
   prepareStage(t, cloud_.state.data());
   scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
   summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
-  prepareStage(t, cloud_.state.data());
 }
 
 template <int D>

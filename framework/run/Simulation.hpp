@@ -91,7 +91,8 @@ class Simulation {
   void updateSmoothingLengths(const double* rho);
   // With density summation: the summed density at the current positions (summedRho_), which
   // outputs show and the next step's smoothing lengths use. ARKODE's copy of the state is never
-  // modified: under summation the state's rho has rate zero and is not used.
+  // modified: under summation the state's rho has rate zero and is not used. Leaves stage_
+  // pointing at the summation; callers prepare the stage again before reading it.
   void updateSummedDensity(double t);
   // Before each step: with summation and density-scaled h, h_i = h_over_dx (m_i / rho_i)^(1/D)
   // from the summed density, kept through the step's stages (so a snapshot's rho is the kernel

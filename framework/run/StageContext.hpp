@@ -64,6 +64,11 @@ struct StageContext {
     return k < n ? e[k] : ghosts->e()[k - n];
   }
   double* field(Field f) const { return derived[static_cast<int>(f)]; }
+  // V_j = m_j / rho_j of every particle, real then ghost.
+  void volumes(std::vector<double>& out) const {
+    out.resize(nAll);
+    for (std::size_t j = 0; j < nAll; ++j) out[j] = m[j] / density(static_cast<Index>(j));
+  }
 };
 
 }  // namespace pecm

@@ -19,8 +19,7 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
 
 template <int D>
 void CrkHydro<D>::evaluate(StageContext<D>& s) {
-  volumes_.resize(s.nAll);
-  for (std::size_t j = 0; j < s.nAll; ++j) volumes_[j] = s.m[j] / s.density(static_cast<Index>(j));
+  s.volumes(volumes_);
   std::visit(
       [&](auto k) {
         using K = decltype(k);

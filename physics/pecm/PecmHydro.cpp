@@ -59,8 +59,7 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
       zeta_[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], f.g1, f.g2);
     }
   }
-  volumes_.resize(s.nAll);
-  for (std::size_t j = 0; j < s.nAll; ++j) volumes_[j] = s.m[j] / s.density(static_cast<Index>(j));
+  s.volumes(volumes_);
   const std::span<const double> masses(s.m, s.nAll);
   std::visit(
       [&](auto k) {

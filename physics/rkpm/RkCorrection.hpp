@@ -36,10 +36,7 @@ class RkCorrection {
 
   template <class K, class Sweep>
   void apply(const StageContext<D>& s, Sweep&& sweep) {
-    volumes_.resize(s.nAll);
-    for (std::size_t j = 0; j < s.nAll; ++j) {
-      volumes_[j] = s.m[j] / s.density(static_cast<Index>(j));
-    }
+    s.volumes(volumes_);
     std::visit(
         [&](auto& rk) {
           rk.template compute<K>(s, volumes_);
