@@ -24,6 +24,7 @@ class IdealGasEos final : public Eos {
   double energyFromPressure(double rho, double p) const override {
     return p / ((gamma_ - 1.0) * rho);
   }
+  double minimumEnergy(double) const override { return 0.0; }
   void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,
                 std::span<double> c) const override;
   double gamma() const { return gamma_; }

@@ -34,6 +34,12 @@ class LinearMieGruneisenEos final : public Eos {
   double energyFromPressure(double rho, double p) const override {
     return (p - c0_ * c0_ * (rho - rho0_)) / ((gamma_ - 1.0) * rho);
   }
+  // c^2 = 0: consistent c^2 = c0^2 (1 + (gamma - 1)(1 - rho0/rho)) + gamma (gamma - 1) e;
+  // gamma-law c^2 = gamma (gamma - 1) e.
+  double minimumEnergy(double rho) const override {
+    if (option_ == SoundSpeed::GammaLaw) return 0.0;
+    return -c0_ * c0_ * (1.0 + (gamma_ - 1.0) * (1.0 - rho0_ / rho)) / (gamma_ * (gamma_ - 1.0));
+  }
 
  private:
   double c0_, gamma_, rho0_;

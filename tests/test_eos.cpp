@@ -81,3 +81,27 @@ TEST(Eos, NoRealSoundSpeedIsNaN) {
   EXPECT_TRUE(std::isnan(metal.soundSpeed(0.7 * 15750.0, 0.0)));
   EXPECT_FALSE(std::isnan(metal.soundSpeed(0.9 * 15750.0, 0.0)));
 }
+
+// The admissible bound the positivity step limit uses: the sound speed in use vanishes at
+// e = minimumEnergy(rho) and is real just above it.
+TEST(Eos, MinimumEnergyIsWhereTheSoundSpeedVanishes) {
+  IdealGasEos gas(1.4);
+  EXPECT_EQ(gas.minimumEnergy(2.0), 0.0);
+  for (auto option : {LinearMieGruneisenEos::SoundSpeed::Consistent,
+                      LinearMieGruneisenEos::SoundSpeed::GammaLaw}) {
+    LinearMieGruneisenEos metal(1290.0, 5.0, 15750.0, option);
+    for (double rho : {9000.0, 15750.0, 30000.0}) {
+      const double emin = metal.minimumEnergy(rho);
+      const double scale = 1290.0 * 1290.0;
+      const double c2 = option == LinearMieGruneisenEos::SoundSpeed::Consistent
+                            ? metal.consistentSoundSpeed2(rho, emin)
+                            : 20.0 * emin;
+      EXPECT_NEAR(c2, 0.0, 1e-12 * scale) << rho;
+      EXPECT_TRUE(std::isnan(metal.soundSpeed(rho, emin - 1e-6 * scale)));
+      EXPECT_GT(metal.soundSpeed(rho, emin + 1e-6 * scale), 0.0);
+    }
+  }
+  // At the reference density the consistent bound is -c0^2 / (gamma (gamma - 1)).
+  LinearMieGruneisenEos metal(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
+  EXPECT_DOUBLE_EQ(metal.minimumEnergy(15750.0), -1290.0 * 1290.0 / 20.0);
+}

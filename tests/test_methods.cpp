@@ -123,6 +123,8 @@ double spuriousVelocity(const std::string& method, bool heatFlux) {
 TEST(Contact, PressureEquilibriumAcrossADensityJump) {
   // Difference forms keep the contact at rest to round-off without the heat flux.
   EXPECT_LT(spuriousVelocity("cspm", false), 1e-12);
+  EXPECT_LT(spuriousVelocity("rkpm", false), 1e-12);
+  EXPECT_LT(spuriousVelocity("msph", false), 1e-12);
   EXPECT_LT(spuriousVelocity("pecm-consistent", false), 1e-12);
   // Measured defects, recorded (docs/methods.md): the heat flux conducts between the matters
   // and sets the contact moving (cspm: |v| = 12 at t = 0.01) or unstable (pecm-consistent);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -43,6 +44,12 @@ class Eos {
     const Derivatives d = pressureDerivatives(rho, e);
     return d.dRho + pressure(rho, e) / (rho * rho) * d.dE;
   }
+
+  // Lowest specific energy at density rho at which the state is admissible for the numerics
+  // (a real sound speed, by the formula soundSpeed() uses); -infinity if there is none. The
+  // positivity step limit (Simulation::stableStep) keeps every step's energy decrease within a
+  // fraction of e - minimumEnergy(rho).
+  virtual double minimumEnergy(double /*rho*/) const { return -std::numeric_limits<double>::infinity(); }
 
   // Batched evaluation over a range of particles: one virtual call per matter and stage.
   virtual void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,

@@ -17,4 +17,10 @@ class UnstableError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The stable time step is zero or not finite (a kind of instability, exit code 3).
+class StepCollapseError : public UnstableError {
+ public:
+  using UnstableError::UnstableError;
+};
+
 }  // namespace pecm

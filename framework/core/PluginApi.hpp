@@ -7,7 +7,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 1;
+inline constexpr int kPluginAbiVersion = 2;
 
 struct PluginApi {
   int abiVersion;

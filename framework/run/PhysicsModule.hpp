@@ -6,6 +6,7 @@
 
 #include "framework/run/Fields.hpp"
 #include "framework/run/StageContext.hpp"
+#include "framework/run/StepLimit.hpp"
 
 namespace pecm {
 
@@ -18,7 +19,7 @@ class PhysicsModule {
   virtual FieldSet writes() const = 0;
   virtual void evaluate(StageContext<D>& stage) = 0;
   // Largest stable step at Courant number 1 from the latest evaluation (+inf: no limit).
-  virtual double stableTimeStep() const { return kInfinity; }
+  virtual StepLimit stableTimeStep() const { return {}; }
 };
 
 }  // namespace pecm

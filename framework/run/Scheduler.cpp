@@ -41,10 +41,10 @@ Scheduler<D>::Scheduler(std::vector<std::unique_ptr<PhysicsModule<D>>> modules) 
 }
 
 template <int D>
-double Scheduler<D>::stableTimeStep() const {
-  double dt = kInfinity;
-  for (const auto& m : modules_) dt = std::min(dt, m->stableTimeStep());
-  return dt;
+StepLimit Scheduler<D>::stableTimeStep() const {
+  StepLimit limit;
+  for (const auto& m : modules_) limit.offer(m->stableTimeStep());
+  return limit;
 }
 
 template <int D>

@@ -25,7 +25,7 @@ class Scheduler {
       if (m->writes().intersects(fields)) m->evaluate(stage);
     }
   }
-  double stableTimeStep() const;
+  StepLimit stableTimeStep() const;
   // Union of the fields written by the modules.
   FieldSet written() const;
   std::vector<std::string> moduleNames() const;

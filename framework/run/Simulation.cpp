@@ -302,7 +302,42 @@ void Simulation<D>::rhs(double t, const double* y, double* ydot) {
 template <int D>
 double Simulation<D>::stableStep(double t, const double* y) {
   if (!haveRates_) rhs(t, y, scratchRates_.data());
-  return scheduler_->stableTimeStep();
+  stepLimit_ = scheduler_->stableTimeStep();
+  stepLimit_.offer(energyLimitedStep(y));
+  return stepLimit_.dt;
+}
+
+template <int D>
+StepLimit Simulation<D>::energyLimitedStep(const double* y) const {
+  const auto& L = cloud_.layout;
+  const double* e = L.e(y);
+  const double* rho = densitySummation_ ? summedRho_.data() : L.rho(y);
+  StepLimit limit;
+  for (const auto* m : matterView_) {
+    const Eos& eos = m->eos();
+    for (Index i = m->begin(); i < m->end(); ++i) {
+      const double de = stage_.de[i];
+      if (de < 0.0) {
+        const double margin = std::max(0.0, e[i] - eos.minimumEnergy(rho[i]));
+        limit.offer(0.5 * margin / -de, i, "energy positivity");
+      }
+    }
+  }
+  return limit;
+}
+
+template <int D>
+std::string Simulation<D>::describeStepLimit() const {
+  std::ostringstream s;
+  s.precision(6);
+  s << "the step is set by the " << stepLimit_.reason << " limit";
+  const Index i = stepLimit_.particle;
+  if (i < 0 || i >= static_cast<Index>(cloud_.size())) return s.str();
+  const auto* m = matterView_[static_cast<std::size_t>(cloud_.matter[i])];
+ s << " of particle " << i << " of matter '" << m->name() << "' (x = " << cloud_.x()[D * i]
+    << " m, rho = " << density()[i] << " kg/m^3, e = " << cloud_.e()[i]
+    << " J/kg, de/dt = " << stage_.de[i] << " W/kg, drho/dt = " << stage_.drho[i] << " kg/m^3/s)";
+  return s.str();
 }
 
 template <int D>

@@ -67,6 +67,11 @@ class Simulation {
   void rhs(double t, const double* y, double* ydot);
   // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.
   double stableStep(double t, const double* y);
+  // Positivity limit: no step lowers a particle's e by more than half (at Courant number 1) of
+  // its distance to the EOS's admissible bound, e - minimumEnergy(rho), at the latest rates.
+  StepLimit energyLimitedStep(const double* y) const;
+  // What set the latest stable step (particle, matter, state, rates), for messages.
+  std::string describeStepLimit() const;
 
   const ParticleCloud<D>& cloud() const { return cloud_; }
   ParticleCloud<D>& cloud() { return cloud_; }
@@ -127,6 +132,7 @@ class Simulation {
   std::vector<double> allPositions_;
   std::vector<double> scratchRates_;
   bool haveRates_ = false;
+  StepLimit stepLimit_;
 };
 
 // Builds and runs (or, with run = false, only builds) the scene in its dimension.

@@ -97,10 +97,27 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   const double every = scene_.outputEvery;
   long nextOutput = 1;
   const double tolerance = 1e-12 * tEnd;
+  // A stable step below kCollapse of the first one stops the run (reliability: a collapsing
+  // step is an instability, not a slow run).
+  constexpr double kCollapse = 1e-6;
+  double firstStableStep = 0.0;
   while (t < tEnd - tolerance) {
     const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
     beginStep();
-    t = integrator.step(tOut);
+    try {
+      t = integrator.step(tOut);
+    } catch (const StepCollapseError& e) {
+      throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+    }
+    if (firstStableStep == 0.0) firstStableStep = stepLimit_.dt;
+    if (stepLimit_.dt < kCollapse * firstStableStep) {
+      std::ostringstream s;
+      s.precision(6);
+      s << "the time step collapsed at t = " << t << " s, step " << integrator.steps()
+        << ": the stable step " << stepLimit_.dt << " s is below " << kCollapse
+        << " of the first one (" << firstStableStep << " s); " << describeStepLimit();
+      throw UnstableError(s.str());
+    }
     bool wrapped = false;
     for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
     if (wrapped) integrator.reset();

@@ -99,7 +99,7 @@ double ArkodeIntegrator::step(double tStop) {
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       std::ostringstream s;
       s << "the stable time step is " << dt << " at t = " << t_ << " s";
-      throw UnstableError(s.str());
+      throw StepCollapseError(s.str());
     }
     dt = std::min(dt, tStop - t_);
     check(ERKStepSetFixedStep(memory_, dt), "ERKStepSetFixedStep");

@@ -34,7 +34,7 @@ template <int D>
 template <class K>
 void CrkHydro<D>::sweep(StageContext<D>& s) {
   constexpr double kEps2 = 0.01;
-  double dtMin = kInfinity;
+  StepLimit limit;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -71,12 +71,12 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
     s.de[i] += work / mi;
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += force[d] / mi;
     const double signal = ci + 1.2 * (cl_ * ci + cq_ * muMax);
-    if (signal > 0.0) dtMin = std::min(dtMin, hi / signal);
+    if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
     const double a = force.norm() / mi;
-    if (a > 0.0) dtMin = std::min(dtMin, std::sqrt(hi / a));
-    dtMin = std::min(dtMin, changeLimitedStep(rhoi, rhoi * drho));
+    if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
+    limit.offer(changeLimitedStep(rhoi, rhoi * drho), ii, "density change");
   }
-  stableStep_ = dtMin;
+  stableStep_ = limit;
 }
 
 template class CrkHydro<1>;

@@ -34,7 +34,7 @@ class CrkHydro final : public PhysicsModule<D> {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
   }
   void evaluate(StageContext<D>& s) override;
-  double stableTimeStep() const override { return stableStep_; }
+  StepLimit stableTimeStep() const override { return stableStep_; }
   long fallbacks() const { return rk_.fallbacks(); }
 
  private:
@@ -44,7 +44,7 @@ class CrkHydro final : public PhysicsModule<D> {
   double cl_ = 2.0, cq_ = 1.0;
   ReproducingKernel<D, 1> rk_;
   std::vector<double> volumes_;
-  double stableStep_ = kInfinity;
+  StepLimit stableStep_;
 };
 
 }  // namespace pecm

@@ -78,7 +78,7 @@ class MsphCorrection {
  public:
   static constexpr const char* kModuleName = "msph-hydro";
   static constexpr const char* kOptionsTable = "msph";
-  static constexpr SphForms kDefaultForms{"mass", "symmetric", "symmetric"};
+  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
   using System = MsphSystem<D>;
   static constexpr int K = System::K;
   MsphCorrection() = default;

@@ -81,7 +81,7 @@ template <int D>
 template <class K, int Order>
 void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
                          const ReproducingKernel<D, Order>& massRk) {
-  double dtMin = kInfinity;
+  StepLimit limit;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -137,15 +137,15 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
     });
     s.drho[i] += rhoi * drho;
     s.de[i] += de / rhoi;
-    dtMin = std::min(dtMin, changeLimitedStep(rhoi, rhoi * drho));
+    limit.offer(changeLimitedStep(rhoi, rhoi * drho), ii, "density change");
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
     const ModularizingFactors& own = own_[mi];
     const double signal = ci + 1.2 * (own.alpha * ci + own.beta * muMax);
-    if (signal > 0.0) dtMin = std::min(dtMin, hi / signal);
+    if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
     const double a = acc.norm();
-    if (a > 0.0) dtMin = std::min(dtMin, std::sqrt(hi / a));
+    if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
   }
-  stableStep_ = dtMin;
+  stableStep_ = limit;
 }
 
 template class PecmHydro<1>;

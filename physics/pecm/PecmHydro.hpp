@@ -33,7 +33,7 @@ class PecmHydro final : public PhysicsModule<D> {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
   }
   void evaluate(StageContext<D>& s) override;
-  double stableTimeStep() const override { return stableStep_; }
+  StepLimit stableTimeStep() const override { return stableStep_; }
   long fallbacks() const;
 
  private:
@@ -53,7 +53,7 @@ class PecmHydro final : public PhysicsModule<D> {
   std::vector<double> volumes_;
   ReproducingKernel<D, 1> volume1_, mass1_;
   ReproducingKernel<D, 2> volume2_, mass2_;
-  double stableStep_ = kInfinity;
+  StepLimit stableStep_;
 };
 
 }  // namespace pecm

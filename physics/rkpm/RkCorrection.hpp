@@ -30,7 +30,7 @@ class RkCorrection {
  public:
   static constexpr const char* kModuleName = "rkpm-hydro";
   static constexpr const char* kOptionsTable = "rkpm";
-  static constexpr SphForms kDefaultForms{"mass", "symmetric", "symmetric"};
+  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
   explicit RkCorrection(const RunSetup<D>& setup);
   int order() const { return order_; }
 

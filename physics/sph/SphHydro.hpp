@@ -47,7 +47,7 @@ class SphHydro final : public PhysicsModule<D> {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};
   }
   void evaluate(StageContext<D>& s) override;
-  double stableTimeStep() const override { return stableStep_; }
+  StepLimit stableTimeStep() const override { return stableStep_; }
   long fallbacks() const { return correction_.fallbacks(); }
 
  private:
@@ -68,7 +68,7 @@ class SphHydro final : public PhysicsModule<D> {
   bool differenceMomentum_ = false;
   bool differenceEnergy_ = false;
   std::vector<double> zeta_;  // heat diffusivity per particle, real then ghost
-  double stableStep_ = kInfinity;
+  StepLimit stableStep_;
 };
 
 extern template class SphHydro<1>;

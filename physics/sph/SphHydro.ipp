@@ -82,7 +82,7 @@ void SphHydro<D, Correction>::run(StageContext<D>& s) {
 template <int D, class Correction>
 template <class K, bool Viscosity, bool Heat, class Gradient>
 void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient) {
-  double dtMin = kInfinity;
+  StepLimit limit;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -143,16 +143,16 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
       if (!differenceMomentum_) acc -= (s.m[i] * 2.0 * Ai) * gradient.template self<K>(i, hi);
     }
     if (!summation_) s.drho[i] += drho;
-    dtMin = std::min(dtMin, changeLimitedStep(rhoi, summation_ ? 0.0 : drho));
+    limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : drho), ii, "density change");
     s.de[i] += de;
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
     const ModularizingFactors& own = own_[mi];
     const double signal = ci + 1.2 * (own.alpha * ci + own.beta * muMax);
-    if (signal > 0.0) dtMin = std::min(dtMin, hi / signal);
+    if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
     const double a = acc.norm();
-    if (a > 0.0) dtMin = std::min(dtMin, std::sqrt(hi / a));
+    if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
   }
-  stableStep_ = dtMin;
+  stableStep_ = limit;
 }
 
 }  // namespace pecm

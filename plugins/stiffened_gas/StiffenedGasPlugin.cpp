@@ -36,6 +36,8 @@ class StiffenedGasEos final : public pecm::Eos {
   double energyFromPressure(double rho, double p) const override {
     return (p + gamma_ * pInf_) / ((gamma_ - 1.0) * rho);
   }
+  // c^2 = gamma (p + p_inf) / rho = gamma (gamma - 1)(e - p_inf/rho).
+  double minimumEnergy(double rho) const override { return pInf_ / rho; }
 
  private:
   double gamma_, pInf_;

@@ -1,0 +1,95 @@
+// Multi-material interfaces of the paper's examples at a coarse resolution: which discrete
+// forms hold a density jump under a pressure jump, and how a run whose step collapses stops.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "framework/core/Errors.hpp"
+#include "framework/run/Simulation.hpp"
+#include "physics/PhysicsBuiltins.hpp"
+
+using namespace pecm;
+
+namespace {
+
+struct Loaded {
+  Catalog catalog;
+  Scene scene;
+  Loaded(const std::string& file, std::vector<std::string> overrides)
+      : scene(Scene::parse(
+            SceneDocument::load(std::string(PECM_SOURCE_DIR) + "/" + file, overrides))) {
+    registerBuiltins(catalog);
+  }
+};
+
+// Velocity of the first particle of matter `name` to the right of x = 0 after `t` seconds.
+double firstRightVelocity(const std::string& method, const std::vector<std::string>& forms,
+                          const std::string& t) {
+  std::vector<std::string> set = {"run.method=\"" + method + "\"", "discretization.dx=1e-3",
+                                  "run.t_end=" + t, "output.every=" + t};
+  set.insert(set.end(), forms.begin(), forms.end());
+  Loaded l("scenes/paper/ex4.toml", set);
+  Simulation<1> sim(l.scene, l.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  sim.run(options);
+  const auto& c = sim.cloud();
+  std::size_t best = c.size();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c.x()[i] > 0.0 && (best == c.size() || c.x()[i] < c.x()[best])) best = i;
+  }
+  return c.v()[best];
+}
+
+}  // namespace
+
+// Example 4: products (right, p = 35 GPa, rho = 2470) push metal (left, rho = 15750). The
+// first products particle must move left, towards the metal. With a consistent (RK) gradient
+// the symmetric momentum form sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W^R approximates
+// grad(p/rho) + (p/rho^2) grad(rho), two large terms of opposite sign at the jump, and drives it
+// right, away from the metal: the interface opens within the first steps (measured +359 m/s
+// after one step, 1.5e-8 s, at dx = 1 mm). The difference form (1/rho_i) sum V_j (p_j - p_i)
+// grad W^R, rkpm's default, moves it left.
+TEST(Interface, SymmetricFormWithCorrectedGradientOpensTheContact) {
+  const std::vector<std::string> symmetric = {"rkpm.continuity=\"mass\"",
+                                              "rkpm.momentum_form=\"symmetric\"",
+                                              "rkpm.energy_form=\"symmetric\""};
+  EXPECT_GT(firstRightVelocity("rkpm", symmetric, "3e-8"), 100.0);
+  EXPECT_LT(firstRightVelocity("rkpm", {}, "3e-8"), -100.0);
+  EXPECT_LT(firstRightVelocity("msph", {}, "3e-8"), -100.0);
+}
+
+// The ideal reading of example 4 with plain SPH (eq. 1, own-pressure energy): the first products
+// particle streams away from the metal and expands to nothing; the step collapses and the run
+// stops with a message that names the particle, its matter and the limit that collapsed.
+TEST(Interface, CollapsingStepStopsWithTheParticleNamed) {
+  Loaded l("scenes/paper/ex4-ideal.toml", {"discretization.dx=2e-3"});
+  Simulation<1> sim(l.scene, l.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  try {
+    sim.run(options);
+    FAIL() << "expected the step to collapse";
+  } catch (const UnstableError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("time step collapsed"), std::string::npos) << what;
+    EXPECT_NE(what.find("matter 'products'"), std::string::npos) << what;
+    EXPECT_NE(what.find("limit of particle"), std::string::npos) << what;
+  }
+}
+
+// With volume continuity and the difference forms rkpm runs the ideal reading to t_end and
+// opens the contact by about two spacings (gap_max 2.17 at dx = 2 mm): the interface
+// separation of the paper's Figs. 1-3, which the comparison reports.
+TEST(Interface, RkpmRunsExampleFourAndShowsTheSeparation) {
+  Loaded l("scenes/paper/ex4-ideal.toml", {"discretization.dx=2e-3", "run.method=\"rkpm\""});
+  Simulation<1> sim(l.scene, l.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  const RunSummary r = sim.run(options);
+  EXPECT_NEAR(r.endTime, 5e-5, 1e-12);
+  EXPECT_GT(r.report.gapMax, 1.5);
+  EXPECT_LT(r.report.gapMax, 3.0);
+  EXPECT_LT(r.report.errors.l1[0], 70.0);  // L1 rho, kg/m^3 (measured 56.7)
+}
