@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "framework/core/Errors.hpp"
@@ -92,4 +93,26 @@ TEST(Interface, RkpmRunsExampleFourAndShowsTheSeparation) {
   EXPECT_GT(r.report.gapMax, 1.5);
   EXPECT_LT(r.report.gapMax, 3.0);
   EXPECT_LT(r.report.errors.l1[0], 70.0);  // L1 rho, kg/m^3 (measured 56.7)
+}
+
+// Example 1 (two streams separating at 6 km/s) with CRKSPH: with the pair work split equally a
+// particle next to the centre pays half of the pair's expansion work, loses all its internal
+// energy and the step collapses (t = 1.1e-6 s at dx = 2 mm); the mass- and energy-weighted split
+// (the hotter particle pays for cooling, the colder gains from heating) runs to t_end and keeps
+// total energy to the integrator's error.
+TEST(Interface, CrksphWorkSplitDecidesExampleOne) {
+  auto run = [](const char* split) {
+    Loaded l("scenes/paper/ex1.toml", {"discretization.dx=2e-3", "run.method=\"crksph\"",
+                                        std::string("crksph.work_split=\"") + split + "\""});
+    Simulation<1> sim(l.scene, l.catalog);
+    RunOptions options;
+    options.writeOutput = false;
+    return sim.run(options);
+  };
+  EXPECT_THROW(run("equal"), UnstableError);
+  const RunSummary r = run("energy-weighted");
+  EXPECT_NEAR(r.endTime, 5e-5, 1e-12);
+  EXPECT_LT(std::abs(r.report.dERel), 1e-6);     // measured -2.3e-7
+  EXPECT_LT(r.report.errors.l1[0], 12.0);        // L1 rho, measured 9.53 kg/m^3
+  EXPECT_LT(r.report.gapMax, 1.05);
 }

@@ -4,8 +4,14 @@
 // W^R_ij = C_i^T P(x_ij) W_ij (= A_i (1 + B_i . x_ij) W_ij, physics/common/ReproducingKernel.hpp):
 //   pair force   F_ij = -1/2 V_i V_j (p_i + p_j + Q_i + Q_j)(grad_i W^R_ij - grad_j W^R_ji)
 //   momentum     m_i dv_i/dt = sum_j F_ij                     (F_ij = -F_ji: exact momentum)
-//   energy       m_i de_i/dt = -1/2 sum_j F_ij . v_ij         (the pair's work split equally:
-//                                                              exact total energy)
+//   energy       m_i de_i/dt = sum_j f_ij (-F_ij . v_ij)      (f_ij + f_ji = 1: exact total
+//                                                              energy)
+// The work split f_ij ([crksph] work_split): "equal" (1/2), or "energy-weighted" (default): with
+// b_i = m_i / (m_i + m_j) and chi = sgn(W_ij) (e_j - e_i) / (|e_j - e_i| + w (|e_i| + |e_j|)),
+//   f_ij = b_i + chi (1 - b_i)  (chi > 0),   f_ij = b_i (1 + chi)  (chi <= 0),
+// so heating goes to the colder and cooling to the hotter particle (Spheral's compatible
+// split, made dimensionless by the width w = [crksph] split_width, 0.1), in proportion to mass
+// when the energies are equal.
 //   mass         drho_i/dt = rho_i sum_j V_j v_ij . grad_i W^R_ij
 // with the viscous pressures of each side (PySPH's crksph.py):
 //   Q_i = rho_i (-C_l c_i mu_i + C_q mu_i^2),  mu_i = min(0, v_ij . eta_i / (eta_i^2 + eps^2)),
@@ -41,7 +47,12 @@ class CrkHydro final : public PhysicsModule<D> {
   template <class K>
   void sweep(StageContext<D>& s);
 
+  // Fraction of a pair's work -F_ij . v_ij that particle i receives.
+  double workShare(double mi, double mj, double ei, double ej, double pairWork) const;
+
   double cl_ = 2.0, cq_ = 1.0;
+  bool energyWeighted_ = true;
+  double splitWidth_ = 0.1;
   ReproducingKernel<D, 1> rk_;
   std::vector<double> volumes_;
   StepLimit stableStep_;
