@@ -75,10 +75,10 @@ int commandRun(const CommandOptions& options) {
   for (const auto& m : s.modules) modules += (modules.empty() ? "" : ", ") + m;
   std::printf("scene %s: %zu particles, D = %d, modules: %s\n", options.scene.c_str(), s.particles,
               l.scene->dimension, modules.c_str());
-  std::printf("  %-8s %10s %10s %12s %12s %14s %14s\n", "method", "steps", "rhs evals", "wall [s]",
-              "mass drift", "momentum drift", "energy drift");
-  std::printf("  %-8s %10ld %10ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
-              s.rhsEvaluations, s.wallSeconds, massDrift, r.dPRel, r.dERel);
+  std::printf("  %-8s %10s %10s %9s %12s %12s %14s %14s\n", "method", "steps", "rhs evals",
+              "rejected", "wall [s]", "mass drift", "momentum drift", "energy drift");
+  std::printf("  %-8s %10ld %10ld %9ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
+              s.rhsEvaluations, s.rejectedSteps, s.wallSeconds, massDrift, r.dPRel, r.dERel);
   std::string errors;
   if (r.haveExact) {
     std::printf("  errors at t = %.4g against the exact Riemann solution (L1n: / exact range):\n",

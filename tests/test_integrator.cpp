@@ -78,3 +78,37 @@ TEST(ArkodeIntegrator, RejectsBadSettings) {
       stable);
   EXPECT_THROW(integ.step(1.0), UnstableError);
 }
+
+// Step rejection: forward Euler on y' = -10 y with a "stable step" of 0.3 overshoots to
+// y = -2 y0; a state y < 0 is declared non-physical, so each step is undone and retried with
+// half the step until y stays positive (dt = 0.075: y -> 0.25 y). The stages seen by the
+// right-hand side are never negative, the state after each step is, and the rejections count.
+TEST(ArkodeIntegrator, RejectsNonPhysicalStepsAndHalves) {
+  std::vector<double> y{1.0};
+  IntegratorSettings s;
+  s.table = "forward-euler";
+  s.cfl = 1.0;
+  auto validate = [](double, const double* u) {
+    if (u[0] < 0.0) throw NonPhysicalStateError("y < 0");
+  };
+  ArkodeIntegrator integ(
+      y.data(), 1, 0.0, s,
+      [](double, const double* u, double* du) {
+        if (u[0] < 0.0) throw NonPhysicalStateError("y < 0 at a stage");
+        du[0] = -10.0 * u[0];
+      },
+      [](double, const double*) { return 0.3; }, validate);
+  integ.step(1.0);
+  EXPECT_NEAR(integ.time(), 0.075, 1e-15);
+  EXPECT_NEAR(y[0], 0.25, 1e-15);
+  EXPECT_EQ(integ.rejectedSteps(), 2);  // 0.3 -> y = -2, 0.15 -> y = -0.5, 0.075 accepted
+  // A step that no halving rescues is undone and reported.
+  ArkodeIntegrator never(
+      y.data(), 1, integ.time(), s, [](double, const double*, double* du) { du[0] = -1.0; },
+      [](double, const double*) { return 1.0; },
+      [](double, const double*) { throw NonPhysicalStateError("never physical"); });
+  const double before = y[0];
+  EXPECT_THROW(never.step(10.0), NonPhysicalStateError);
+  EXPECT_EQ(y[0], before);
+  EXPECT_EQ(never.rejectedSteps(), ArkodeIntegrator::kMaxHalvings);
+}

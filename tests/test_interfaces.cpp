@@ -61,11 +61,13 @@ TEST(Interface, SymmetricFormWithCorrectedGradientOpensTheContact) {
   EXPECT_LT(firstRightVelocity("msph", {}, "3e-8"), -100.0);
 }
 
-// The ideal reading of example 4 with plain SPH (eq. 1, own-pressure energy): the first products
-// particle streams away from the metal and expands to nothing; the step collapses and the run
-// stops with a message that names the particle, its matter and the limit that collapsed.
+// The ideal reading of example 4 with plain SPH and eq. 1 (mass continuity; the scene's default is
+// volume continuity): the first products particle streams away from the metal and expands to
+// nothing; the step collapses and the run stops with a message that names the particle, its
+// matter and the limit that collapsed.
 TEST(Interface, CollapsingStepStopsWithTheParticleNamed) {
-  Loaded l("scenes/paper/ex4-ideal.toml", {"discretization.dx=2e-3"});
+  Loaded l("scenes/paper/ex4-ideal.toml",
+           {"discretization.dx=2e-3", "run.method=\"sph\"", "sph.continuity=\"mass\""});
   Simulation<1> sim(l.scene, l.catalog);
   RunOptions options;
   options.writeOutput = false;
@@ -103,7 +105,7 @@ TEST(Interface, RkpmRunsExampleFourAndShowsTheSeparation) {
 TEST(Interface, CrksphWorkSplitDecidesExampleOne) {
   auto run = [](const char* split) {
     Loaded l("scenes/paper/ex1.toml", {"discretization.dx=2e-3", "run.method=\"crksph\"",
-                                        std::string("crksph.work_split=\"") + split + "\""});
+                                       std::string("crksph.work_split=\"") + split + "\""});
     Simulation<1> sim(l.scene, l.catalog);
     RunOptions options;
     options.writeOutput = false;
@@ -112,7 +114,7 @@ TEST(Interface, CrksphWorkSplitDecidesExampleOne) {
   EXPECT_THROW(run("equal"), UnstableError);
   const RunSummary r = run("energy-weighted");
   EXPECT_NEAR(r.endTime, 5e-5, 1e-12);
-  EXPECT_LT(std::abs(r.report.dERel), 1e-6);     // measured -2.3e-7
-  EXPECT_LT(r.report.errors.l1[0], 12.0);        // L1 rho, measured 9.53 kg/m^3
+  EXPECT_LT(std::abs(r.report.dERel), 1e-6);  // measured -2.3e-7
+  EXPECT_LT(r.report.errors.l1[0], 12.0);     // L1 rho, measured 9.53 kg/m^3
   EXPECT_LT(r.report.gapMax, 1.05);
 }

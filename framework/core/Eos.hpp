@@ -49,7 +49,9 @@ class Eos {
   // (a real sound speed, by the formula soundSpeed() uses); -infinity if there is none. The
   // positivity step limit (Simulation::stableStep) keeps every step's energy decrease within a
   // fraction of e - minimumEnergy(rho).
-  virtual double minimumEnergy(double /*rho*/) const { return -std::numeric_limits<double>::infinity(); }
+  virtual double minimumEnergy(double /*rho*/) const {
+    return -std::numeric_limits<double>::infinity();
+  }
 
   // Batched evaluation over a range of particles: one virtual call per matter and stage.
   virtual void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,

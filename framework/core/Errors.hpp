@@ -17,6 +17,13 @@ class UnstableError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A state that is not physical (negative density, c^2 < 0, NaN) at a stage or at the end of a
+// step: the integrator retries the step with half the step size before giving up.
+class NonPhysicalStateError : public UnstableError {
+ public:
+  using UnstableError::UnstableError;
+};
+
 // The stable time step is zero or not finite (a kind of instability, exit code 3).
 class StepCollapseError : public UnstableError {
  public:

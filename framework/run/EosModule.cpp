@@ -16,7 +16,7 @@ namespace {
   s.precision(6);
   s << "non-physical state at t = " << t << " s: particle " << i << " of matter '" << m.name()
     << "' has " << what << " (rho = " << rho << " kg/m^3, e = " << e << " J/kg)";
-  throw UnstableError(s.str());
+  throw NonPhysicalStateError(s.str());
 }
 
 }  // namespace

@@ -334,7 +334,7 @@ std::string Simulation<D>::describeStepLimit() const {
   const Index i = stepLimit_.particle;
   if (i < 0 || i >= static_cast<Index>(cloud_.size())) return s.str();
   const auto* m = matterView_[static_cast<std::size_t>(cloud_.matter[i])];
- s << " of particle " << i << " of matter '" << m->name() << "' (x = " << cloud_.x()[D * i]
+  s << " of particle " << i << " of matter '" << m->name() << "' (x = " << cloud_.x()[D * i]
     << " m, rho = " << density()[i] << " kg/m^3, e = " << cloud_.e()[i]
     << " J/kg, de/dt = " << stage_.de[i] << " W/kg, drho/dt = " << stage_.drho[i] << " kg/m^3/s)";
   return s.str();

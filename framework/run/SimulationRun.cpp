@@ -91,7 +91,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   ArkodeIntegrator integrator(
       cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
       [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
-      [this](double tt, const double* y) { return stableStep(tt, y); });
+      [this](double tt, const double* y) { return stableStep(tt, y); },
+      [this](double tt, const double* y) {
+        prepareStage(tt, y);
+        checkPhysicalState(stage_, matterView_);
+      });
 
   const double tEnd = scene_.tEnd;
   const double every = scene_.outputEvery;
@@ -123,7 +127,6 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     if (wrapped) integrator.reset();
     updateSummedDensity(t);
     prepareStage(t, cloud_.state.data());
-    checkPhysicalState(stage_, matterView_);
     if (options.progress) {
       options.progress({t, tEnd, integrator.lastStep(), wall(), integrator.steps()});
     }
@@ -143,6 +146,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.momentumScale = std::max(scale0, momentumScale(cloud_));
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations();
+  summary.rejectedSteps = integrator.rejectedSteps();
   summary.neighborBuilds = neighbors_.buildCount();
   summary.endTime = t;
   finishReport(summary);

@@ -13,8 +13,12 @@ namespace pecm {
 
 ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
                                    const IntegratorSettings& settings, Rhs rhs,
-                                   StableStep stableStep)
-    : settings_(settings), rhs_(std::move(rhs)), stableStep_(std::move(stableStep)), t_(t0) {
+                                   StableStep stableStep, Validate validate)
+    : settings_(settings),
+      rhs_(std::move(rhs)),
+      stableStep_(std::move(stableStep)),
+      validate_(std::move(validate)),
+      t_(t0) {
   table_ = makeButcherTable(settings_.table);
   if (!table_) {
     std::string list;
@@ -32,6 +36,8 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
   check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
   y_ = N_VMake_Serial(static_cast<sunindextype>(size), state, context_);
   if (!y_) throw std::runtime_error("N_VMake_Serial failed");
+  start_ = N_VClone(y_);
+  if (!start_) throw std::runtime_error("N_VClone failed");
   memory_ = ERKStepCreate(&ArkodeIntegrator::rhsTrampoline, t0, y_, context_);
   if (!memory_) throw std::runtime_error("ERKStepCreate failed");
   check(ERKStepSetUserData(memory_, this), "ERKStepSetUserData");
@@ -48,6 +54,7 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
 
 ArkodeIntegrator::~ArkodeIntegrator() {
   if (memory_) ERKStepFree(&memory_);
+  if (start_) N_VDestroy(start_);
   if (y_) N_VDestroy(y_);
   if (table_) ARKodeButcherTable_Free(table_);
   if (context_) SUNContext_Free(&context_);
@@ -93,8 +100,6 @@ int ArkodeIntegrator::stabilityTrampoline(N_Vector y, double t, double* hstab, v
 
 double ArkodeIntegrator::step(double tStop) {
   if (settings_.step == "cfl") {
-    // No ARKODE stop time here: at a stop time ARKODE returns its dense-output interpolant,
-    // not the step's own result, which would change the scheme on the last step.
     double dt = settings_.cfl * stableStep_(t_, N_VGetArrayPointer(y_));
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       std::ostringstream s;
@@ -102,24 +107,67 @@ double ArkodeIntegrator::step(double tStop) {
       throw StepCollapseError(s.str());
     }
     dt = std::min(dt, tStop - t_);
-    check(ERKStepSetFixedStep(memory_, dt), "ERKStepSetFixedStep");
+    N_VScale(1.0, y_, start_);
+    for (int halvings = 0;; ++halvings) {
+      if (attemptFixedStep(dt, tStop)) break;
+      std::exception_ptr failure = callbackError_;
+      callbackError_ = nullptr;
+      N_VScale(1.0, start_, y_);
+      check(ERKStepReset(memory_, t_, y_), "ERKStepReset");
+      if (halvings == kMaxHalvings) std::rethrow_exception(failure);
+      ++rejected_;
+      dt *= 0.5;
+    }
   } else {
     check(ERKStepSetStopTime(memory_, tStop), "ERKStepSetStopTime");
+    double t = t_;
+    const int flag = ERKStepEvolve(memory_, tStop, y_, &t, ARK_ONE_STEP);
+    rethrowCallbackError();
+    if (flag < 0) {
+      std::ostringstream s;
+      s << "ARKODE ERKStepEvolve failed at t = " << t_ << " s: " << ERKStepGetReturnFlagName(flag);
+      throw UnstableError(s.str());
+    }
+    if (validate_) validate_(t, N_VGetArrayPointer(y_));
+    t_ = t;
   }
+  check(ERKStepGetLastStep(memory_, &lastStep_), "ERKStepGetLastStep");
+  ++steps_;
+  return t_;
+}
+
+bool ArkodeIntegrator::attemptFixedStep(double dt, double tStop) {
+  // No ARKODE stop time here: at a stop time ARKODE returns its dense-output interpolant, not
+  // the step's own result, which would change the scheme on the last step. tout lies beyond
+  // the step so that ARKODE returns the step's own result.
+  check(ERKStepSetFixedStep(memory_, dt), "ERKStepSetFixedStep");
   double t = t_;
-  // In CFL mode tout lies beyond the step so that ARKODE returns the step's own result.
-  const double tout = settings_.step == "cfl" ? tStop + (tStop - t_) + 1.0 : tStop;
+  const double tout = tStop + (tStop - t_) + 1.0;
   const int flag = ERKStepEvolve(memory_, tout, y_, &t, ARK_ONE_STEP);
-  rethrowCallbackError();
+  if (callbackError_) {
+    try {
+      std::rethrow_exception(callbackError_);
+    } catch (const NonPhysicalStateError&) {
+      return false;
+    } catch (...) {
+      rethrowCallbackError();
+    }
+  }
   if (flag < 0) {
     std::ostringstream s;
     s << "ARKODE ERKStepEvolve failed at t = " << t_ << " s: " << ERKStepGetReturnFlagName(flag);
     throw UnstableError(s.str());
   }
-  check(ERKStepGetLastStep(memory_, &lastStep_), "ERKStepGetLastStep");
+  if (validate_) {
+    try {
+      validate_(t, N_VGetArrayPointer(y_));
+    } catch (const NonPhysicalStateError&) {
+      callbackError_ = std::current_exception();
+      return false;
+    }
+  }
   t_ = t;
-  ++steps_;
-  return t_;
+  return true;
 }
 
 void ArkodeIntegrator::reset() {

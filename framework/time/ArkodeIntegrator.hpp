@@ -5,6 +5,9 @@
 //   "adaptive": ARKODE's embedded error control with rtol/atol, capped by its stability
 //               function, which returns stableStep; ARKODE's CFL fraction is set to `cfl`
 //               (ARKODE's own default 0.5 is never used silently).
+// Step rejection ("cfl" control): a step whose stages or result are not physical (the callbacks
+// throw NonPhysicalStateError) is undone and retried with half the step, at most kMaxHalvings
+// times; the state memory then holds the step's start again.
 // Exceptions thrown by the callbacks are carried across ARKODE's C code and rethrown.
 #include <exception>
 #include <functional>
@@ -25,9 +28,12 @@ class ArkodeIntegrator {
   using Rhs = std::function<void(double t, const double* y, double* ydot)>;
   // Largest stable step at Courant number 1 for state y (> 0).
   using StableStep = std::function<double(double t, const double* y)>;
+  // Throws NonPhysicalStateError if state y is not physical.
+  using Validate = std::function<void(double t, const double* y)>;
+  static constexpr int kMaxHalvings = 10;
 
   ArkodeIntegrator(double* state, std::size_t size, double t0, const IntegratorSettings& settings,
-                   Rhs rhs, StableStep stableStep);
+                   Rhs rhs, StableStep stableStep, Validate validate = {});
   ~ArkodeIntegrator();
   ArkodeIntegrator(const ArkodeIntegrator&) = delete;
   ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
@@ -41,6 +47,8 @@ class ArkodeIntegrator {
   double lastStep() const { return lastStep_; }
   long steps() const { return steps_; }
   long rhsEvaluations() const;
+  // Steps undone and retried with half the step (step rejection).
+  long rejectedSteps() const { return rejected_; }
   int order() const { return order_; }
 
  private:
@@ -48,10 +56,15 @@ class ArkodeIntegrator {
   static int stabilityTrampoline(N_Vector y, double t, double* hstab, void* self);
   void check(int flag, const char* call) const;
   void rethrowCallbackError();
+  // One attempt at a fixed step dt from (t_, y_); true if taken, false if not physical.
+  bool attemptFixedStep(double dt, double tStop);
 
   IntegratorSettings settings_;
   Rhs rhs_;
   StableStep stableStep_;
+  Validate validate_;
+  N_Vector start_ = nullptr;  // the state at the start of the step being attempted
+  long rejected_ = 0;
   SUNContext context_ = nullptr;
   N_Vector y_ = nullptr;
   void* memory_ = nullptr;

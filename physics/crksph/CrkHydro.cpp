@@ -15,15 +15,13 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
     cl_ = options->positive("cl", 2.0, /*allowZero=*/true);
     cq_ = options->positive("cq", 1.0, /*allowZero=*/true);
     splitWidth_ = options->positive("split_width", splitWidth_, /*allowZero=*/true);
-    energyWeighted_ =
-        options->choice("work_split", "energy-weighted", {"equal", "energy-weighted"}) ==
-        "energy-weighted";
+    energyWeighted_ = options->choice("work_split", "energy-weighted",
+                                      {"equal", "energy-weighted"}) == "energy-weighted";
   }
 }
 
 template <int D>
-double CrkHydro<D>::workShare(double mi, double mj, double ei, double ej,
-                              double pairWork) const {
+double CrkHydro<D>::workShare(double mi, double mj, double ei, double ej, double pairWork) const {
   const double bi = mi / (mi + mj);
   const double eji = ej - ei;
   const double width = splitWidth_ * (std::abs(ei) + std::abs(ej)) + 1e-300;
@@ -79,7 +77,8 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       const Vec<D> Fij = (-0.5 * Vi * volumes_[jj] * (pi + s.p[j] + Qi + Qj)) * (gi - gj);
       force += Fij;
       const double pairWork = -Fij.dot(vij);
-      work += (energyWeighted_ ? workShare(s.m[i], s.m[j], s.e[i], s.energy(j), pairWork) : 0.5) * pairWork;
+      work += (energyWeighted_ ? workShare(s.m[i], s.m[j], s.e[i], s.energy(j), pairWork) : 0.5) *
+              pairWork;
       drho += volumes_[jj] * vij.dot(gi);
     });
     const double mi = s.m[i];

@@ -15,7 +15,7 @@ template <int D>
 PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.size()) {
   const std::string& method = setup.scene.method;
   std::string pressure = method == "pecm-consistent" ? "difference" : "literal";
-  std::string gradient = "full";
+  std::string gradient = "kernel";
   if (auto options = setup.scene.root.optionalTable(method)) {
     order_ = static_cast<int>(options->integer("order", 2));
     if (order_ < 1 || order_ > 2) {

@@ -13,7 +13,8 @@
 // Readings (docs/methods.md), options of the method's table ([pecm] or [pecm-consistent]):
 //   order    = 2                      n_c (Table 3)
 //   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
-//   gradient = "full" (C_i differentiated too) | "kernel" (C_i held fixed) for grad W^PECM
+//   gradient = "kernel" (C_i held fixed, default) | "full" (C_i differentiated too) for
+//              grad W^PECM
 #include <vector>
 
 #include "framework/core/ModularizingFactors.hpp"
