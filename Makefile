@@ -6,7 +6,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
   python3-numpy python3-h5py python3-matplotlib
 
-.PHONY: deps configure build run test clean
+.PHONY: deps configure build run test clean paper convergence
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -34,3 +34,39 @@ test: build
 
 clean:
 	rm -rf $(BUILD)
+
+# The paper's examples, every method, at the paper's resolution (Table 3: dx = 0.5 mm):
+# results/paper/<scene>-compare.{csv,md,png}; the scenes run JOBS at a time.
+METHODS ?= sph,rkpm,cspm,msph,pecm,pecm-consistent,crksph
+PAPER_SCENES = ex1 ex2 ex3 ex4 ex4-ideal ex5 ex5-ideal
+PAPER_DX ?= 5.0e-4
+
+paper: build
+	@$(MAKE) --no-print-directory -j $(JOBS) $(PAPER_SCENES:%=paper-%)
+	@cat $(PAPER_SCENES:%=results/paper/%-compare.md) > results/paper/paper-compare.md
+	@echo "wrote results/paper/ (tables: results/paper/paper-compare.md)"
+
+paper-%:
+	@mkdir -p results/paper
+	$(BUILD)/bin/pecm compare scenes/paper/$*.toml --methods $(METHODS) \
+	  --set discretization.dx=$(PAPER_DX) --out results/paper > results/paper/$*-compare.log 2>&1
+	@echo "  $*: done (results/paper/$*-compare.log)"
+
+# Observed L1 order of rho: ex4 at dx = 2, 1, 0.5, 0.25 mm and Sod at N = 100 ... 1600, every
+# method: results/convergence/<scene>-<resolution>/ and results/convergence/convergence.{md,png}.
+EX4_DX = 2.0e-3 1.0e-3 5.0e-4 2.5e-4
+SOD_DX = 1.0e-2 5.0e-3 2.5e-3 1.25e-3 6.25e-4
+
+convergence: build
+	@$(MAKE) --no-print-directory -j $(JOBS) $(EX4_DX:%=conv-ex4-%) $(SOD_DX:%=conv-sod-%)
+	/usr/bin/python3 apps/plot_convergence.py results/convergence
+
+conv-ex4-%:
+	@mkdir -p results/convergence/ex4-$*
+	$(BUILD)/bin/pecm compare scenes/paper/ex4.toml --methods $(METHODS) --set discretization.dx=$* \
+	  --out results/convergence/ex4-$* > results/convergence/ex4-$*/compare.log 2>&1
+
+conv-sod-%:
+	@mkdir -p results/convergence/sod-$*
+	$(BUILD)/bin/pecm compare scenes/sod.toml --methods $(METHODS) --set discretization.dx=$* \
+	  --out results/convergence/sod-$* > results/convergence/sod-$*/compare.log 2>&1

@@ -16,12 +16,11 @@ namespace pecm {
 
 namespace {
 
-struct Loaded {
-  std::unique_ptr<Catalog> catalog;
-  std::unique_ptr<Scene> scene;
-};
+using Loaded = LoadedScene;
 
-Loaded load(const CommandOptions& options) {
+}  // namespace
+
+LoadedScene loadScene(const CommandOptions& options) {
   if (options.scene.empty()) throw InputError("no scene file given (pecm run SCENE.toml)");
   std::vector<std::string> overrides;
   if (!options.method.empty()) overrides.push_back("run.method=\"" + options.method + "\"");
@@ -36,6 +35,12 @@ Loaded load(const CommandOptions& options) {
     l.catalog->loadPlugin(p, dir, l.scene->root.location("plugins") + ": plugins");
   }
   return l;
+}
+
+namespace {
+
+Loaded load(const CommandOptions& options) {
+  return loadScene(options);
 }
 
 std::string formatSeconds(double s) {
@@ -128,42 +133,45 @@ int commandExact(const CommandOptions& options) {
                      ")");
   }
   Loaded l = load(options);
+  writeExactCsv(l, options.scene, options.time, options.samples, options.outDir);
+  return 0;
+}
+
+void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t, long n,
+                   const std::filesystem::path& out) {
   if (l.scene->dimension != 1) {
-    throw InputError(options.scene + ": run.dimension = " + std::to_string(l.scene->dimension) +
+    throw InputError(sceneName + ": run.dimension = " + std::to_string(l.scene->dimension) +
                      "; pecm exact solves 1D two-state scenes");
   }
   Simulation<1> simulation(*l.scene, *l.catalog);
   if (!simulation.exactFailure().empty()) {
-    throw InputError(options.scene + ": no exact solution: " + simulation.exactFailure());
+    throw InputError(sceneName + ": no exact solution: " + simulation.exactFailure());
   }
   const auto& problem = simulation.riemannProblem();
   if (!problem) {
-    throw InputError(options.scene +
+    throw InputError(sceneName +
                      ": not a two-state Riemann problem (needs exactly two substantial matters "
                      "whose regions touch)");
   }
   std::printf("%s", problem->describe().c_str());
-  if (options.time > problem->validUntil()) {
-    std::printf("  note: at t = %.4g a wave has left the domain\n", options.time);
+  if (t > problem->validUntil()) {
+    std::printf("  note: at t = %.4g a wave has left the domain\n", t);
   }
-  const std::filesystem::path out = options.outDir;
   const std::filesystem::path partial = out.string() + ".partial";
   {
     std::FILE* f = std::fopen(partial.c_str(), "w");
     if (!f) throw InputError("--out " + out.string() + ": cannot write this file");
     std::fprintf(f, "x,rho,u,p,e\n");
-    const long n = options.samples;
     for (long k = 0; k < n; ++k) {
       const double x = problem->lo() + (problem->hi() - problem->lo()) * static_cast<double>(k) /
                                            static_cast<double>(n - 1);
-      const FluidState q = problem->at(x, options.time);
+      const FluidState q = problem->at(x, t);
       std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x, q.rho, q.u, q.p, q.e);
     }
     if (std::fclose(f) != 0) throw InputError("--out " + out.string() + ": write failed");
   }
   std::filesystem::rename(partial, out);
-  std::printf("wrote %ld samples at t = %.6g to %s\n", options.samples, options.time, out.c_str());
-  return 0;
+  std::printf("wrote %ld samples at t = %.6g to %s\n", n, t, out.c_str());
 }
 
 int commandList(const CommandOptions& options) {

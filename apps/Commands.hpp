@@ -1,8 +1,13 @@
 #pragma once
 // The pecm subcommands. Each returns the process exit code; bad input throws InputError.
 #include <csignal>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "framework/core/Catalog.hpp"
+#include "framework/scene/Scene.hpp"
 
 namespace pecm {
 
@@ -12,15 +17,30 @@ struct CommandOptions {
   std::string outDir = "results";
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
-  bool outGiven = false;  // --out was on the command line
-  double time = -1.0;     // pecm exact --t
-  long samples = 1000;    // pecm exact --n
+  bool outGiven = false;             // --out was on the command line
+  double time = -1.0;                // pecm exact --t
+  long samples = 1000;               // pecm exact --n
+  std::vector<std::string> methods;  // pecm compare --methods
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
+// A scene with the command line's overrides and its catalog (built-ins and the scene's plugins).
+struct LoadedScene {
+  std::unique_ptr<Catalog> catalog;
+  std::unique_ptr<Scene> scene;
+};
+LoadedScene loadScene(const CommandOptions& options);
+
+// Writes the exact Riemann solution of a 1D two-state scene at time t, n samples, to a CSV
+// file (x,rho,u,p,e), atomically (a .partial file renamed). Throws InputError if the scene
+// has none.
+void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t, long n,
+                   const std::filesystem::path& out);
+
 int commandRun(const CommandOptions& options);
+int commandCompare(const CommandOptions& options);
 int commandCheck(const CommandOptions& options);
 int commandList(const CommandOptions& options);
 int commandExact(const CommandOptions& options);

@@ -3,9 +3,11 @@
 //   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
 //   pecm list [SCENE.toml] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
+//   pecm compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <cstdio>
@@ -29,7 +31,8 @@ const char* kUsage =
     "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]\n"
     "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
     "  list [SCENE.toml] [--plugin FILE]...\n"
-    "  exact SCENE.toml --t T [--n N] --out FILE.csv\n";
+    "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
+    "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n";
 
 }  // namespace
 
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   pecm::CommandOptions options;
+  std::string methods;
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("method", po::value<std::string>(&options.method),
                                                  "method (overrides run.method)")(
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
       "t", po::value<double>(&options.time), "time of the exact solution (pecm exact)")(
       "n", po::value<long>(&options.samples)->default_value(1000), "sample points (pecm exact)")(
+      "methods", po::value<std::string>(&methods), "comma-separated methods (pecm compare)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
@@ -59,6 +64,11 @@ int main(int argc, char** argv) {
         po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(), vm);
     po::notify(vm);
     options.outGiven = !vm["out"].defaulted();
+    for (std::size_t b = 0; b < methods.size();) {
+      const std::size_t e = std::min(methods.find(',', b), methods.size());
+      if (e > b) options.methods.push_back(methods.substr(b, e - b));
+      b = e + 1;
+    }
     if (vm.count("help")) {
       std::cout << kUsage << desc;
       return 0;
@@ -77,8 +87,9 @@ int main(int argc, char** argv) {
     if (command == "check") return pecm::commandCheck(options);
     if (command == "list") return pecm::commandList(options);
     if (command == "exact") return pecm::commandExact(options);
+    if (command == "compare") return pecm::commandCompare(options);
     std::cerr << "pecm: unknown command '" << command
-              << "'. Valid commands: check, exact, list, run\n"
+              << "'. Valid commands: check, compare, exact, list, run\n"
               << kUsage;
     return 2;
   } catch (const pecm::InputError& e) {

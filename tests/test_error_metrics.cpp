@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -101,6 +102,11 @@ TEST(SceneRiemann, StarStatesOfSodAndThePaperExamples) {
   Loaded ex3("scenes/paper/ex3.toml");
   EXPECT_TRUE(ex3.problem().solver().cavity());
   EXPECT_NEAR(ex3.problem().solver().right().star.u, 3000.0, 1e-6);
+  EXPECT_EQ(ex3.problem().at(0.0, 5e-5).rho, 0.0);
+  // Without a cavity the contact itself is the star state (the two sides' u* differ by
+  // round-off: x = 0 of example 1 once sampled as a cavity).
+  Loaded ex1("scenes/paper/ex1.toml");
+  EXPECT_NEAR(ex1.problem().at(0.0, 5e-5).rho, 1200.0, 1e-6);
   // All waves stay inside [-1, 1] until 66.7 us (ex3), after t_end = 50 us.
   EXPECT_NEAR(ex3.problem().validUntil(), 1.0 / 15000.0, 1e-12);
 }
@@ -196,6 +202,47 @@ TEST(ExactCommand, WritesTheSampledSolution) {
   const std::string bad = std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm exact " + PECM_SOURCE_DIR +
                           "/scenes/sod.toml --out " + out + " >/dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+}
+
+// pecm compare: one row per method in the CSV, whose errors are those of `pecm run` (the same
+// run); a bad method name is found before anything runs or is written.
+TEST(CompareCommand, OneRowPerMethodAndNothingWrittenOnBadInput) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PECM_TEST_BINARY_DIR) / "compare_test";
+  fs::remove_all(dir);
+  const std::string pecm = std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm ";
+  const std::string scene = std::string(PECM_SOURCE_DIR) + "/scenes/sod.toml";
+  const std::string set = " --set discretization.dx=0.01 ";
+  ASSERT_EQ(WEXITSTATUS(std::system((pecm + "compare " + scene + " --methods sph,crksph" + set +
+                                     "--out " + dir.string() + " >/dev/null 2>&1")
+                                        .c_str())),
+            0);
+  std::ifstream csv(dir / "sod-compare.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("method,status,end_time,L1_rho,", 0), 0u) << header;
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rfind("sph,completed,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("crksph,completed,", 0), 0u) << rows[1];
+  EXPECT_TRUE(fs::exists(dir / "sod-compare.md"));
+  EXPECT_TRUE(fs::exists(dir / "sod-sph.h5"));
+  EXPECT_TRUE(fs::exists(dir / "sod-crksph.h5"));
+  // The CSV's L1 rho of sph is the one `pecm run` reports.
+  Loaded l("scenes/sod.toml", {"discretization.dx=0.01"});
+  RunOptions options;
+  options.writeOutput = false;
+  const double l1 = l.simulation->run(options).report.errors.l1[0];
+  const double fromCsv = std::stod(rows[0].substr(rows[0].find(',', 14) + 1));
+  EXPECT_NEAR(fromCsv, l1, 1e-6 * l1);
+  const fs::path bad = fs::path(PECM_TEST_BINARY_DIR) / "compare_bad";
+  fs::remove_all(bad);
+  EXPECT_EQ(WEXITSTATUS(std::system((pecm + "compare " + scene + " --methods sph,nosuch" + set +
+                                     "--out " + bad.string() + " >/dev/null 2>&1")
+                                        .c_str())),
+            2);
+  EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST(SodAccuracy, DensityScaledSmoothingBeatsFixedSmoothing) {

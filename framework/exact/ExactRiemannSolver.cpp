@@ -113,13 +113,15 @@ FluidState ExactRiemannSolver::sampleFan(int side, double xi) const {
 }
 
 FluidState ExactRiemannSolver::sample(double xi) const {
-  if (xi <= left_.star.u) {
+  // Without a cavity the two sides' star velocities agree to the root's tolerance; one contact
+  // speed then separates them (ex1 has u* = -4.5e-13 and +4.5e-13 m/s).
+  if (!cavity_ ? xi <= uStar() : xi <= left_.star.u) {
     const SideSolution& L = left_;
     if (xi <= L.head) return L.outer;
     if (xi >= L.tail) return L.star;
     return sampleFan(0, xi);
   }
-  if (xi < right_.star.u) return {0.0, xi, 0.0, 0.0};  // cavity
+  if (cavity_ && xi < right_.star.u) return {0.0, xi, 0.0, 0.0};  // cavity
   const SideSolution& R = right_;
   if (xi >= R.head) return R.outer;
   if (xi <= R.tail) return R.star;

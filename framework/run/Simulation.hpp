@@ -29,6 +29,7 @@ struct Progress {
 
 struct RunOptions {
   std::filesystem::path outDir = "results";
+  std::string outStem;  // output files OUTDIR/<outStem>.h5/.xdmf; empty: the scene's stem
   bool writeOutput = true;
   std::function<void(const Progress&)> progress;          // called after every step
   const volatile std::sig_atomic_t* interrupt = nullptr;  // set by a signal handler: stop cleanly

@@ -50,8 +50,9 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   std::unique_ptr<io::XdmfWriter> xdmf;
   if (options.writeOutput) {
     std::filesystem::create_directories(options.outDir);
-    summary.h5File = options.outDir / (scene_.stem() + ".h5");
-    summary.xdmfFile = options.outDir / (scene_.stem() + ".xdmf");
+    const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
+    summary.h5File = options.outDir / (stem + ".h5");
+    summary.xdmfFile = options.outDir / (stem + ".xdmf");
     io::RunInfo info;
     info.version = PECM_VERSION;
     info.method = scene_.method;

@@ -35,8 +35,12 @@ void BufferBoundary<D>::extendRegions(const std::vector<const SubstantialMatter*
     if (std::abs(edge - face) > tol) continue;
     const double v = matters[k]->initialVelocity()[axis_];
     const double uIn = side_ == 0 ? v : -v;
-    const double c =
-        matters[k]->eos().soundSpeed(matters[k]->initialDensity(), matters[k]->initialEnergy());
+    // The waves travel at the thermodynamic sound speed, whatever formula the numerics use
+    // (Table 2's gamma-law c of ex4's products is 6520 m/s, its waves run at 9221 m/s).
+    const Eos& eos = matters[k]->eos();
+    const double rho0 = matters[k]->initialDensity(), e0 = matters[k]->initialEnergy();
+    const double c = std::max(eos.soundSpeed(rho0, e0),
+                              std::sqrt(std::max(0.0, eos.consistentSoundSpeed2(rho0, e0))));
     const double w = width(uIn, c, tEnd_, safety_, range, spacing);
     if (side_ == 0)
       fill[k].lo[axis_] -= w;
