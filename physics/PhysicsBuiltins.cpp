@@ -28,16 +28,18 @@ void registerBuiltinPhysics(Catalog& catalog) {
   };
   catalog.addMethod("sph", "standard SPH, the paper's eqs. (1)-(3), Monaghan viscosity, heat flux",
                     sphFamily("sph-hydro"));
-  catalog.addMethod(
-      "rkpm", "SPH equations with the reproducing-kernel gradient of order n_c ([rkpm] order)",
-      sphFamily("rkpm-hydro"));
+  catalog.addMethod("rkpm",
+                    "difference-form SPH equations with the reproducing-kernel gradient of order "
+                    "n_c ([rkpm] order)",
+                    sphFamily("rkpm-hydro"));
   catalog.addMethod("cspm", "difference-form equations with CSPM's corrected first derivative",
                     sphFamily("cspm-hydro"));
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
                     ModuleFactory::of<SphHydro>());
-  catalog.addMethod("msph",
-                    "SPH equations with MSPH's gradient (simultaneous f, grad f, Hessian solve)",
-                    sphFamily("msph-hydro"));
+  catalog.addMethod(
+      "msph",
+      "difference-form SPH equations with MSPH's gradient (simultaneous f, grad f, Hessian)",
+      sphFamily("msph-hydro"));
   catalog.addModule("msph-hydro", "SPH equations with MSPH gradients",
                     ModuleFactory::of<MsphHydro>());
   catalog.addMethod("pecm",
