@@ -14,19 +14,13 @@
 
 namespace pecm {
 
-namespace {
-
-using Loaded = LoadedScene;
-
-}  // namespace
-
 LoadedScene loadScene(const CommandOptions& options) {
   if (options.scene.empty()) throw InputError("no scene file given (pecm run SCENE.toml)");
   std::vector<std::string> overrides;
   if (!options.method.empty()) overrides.push_back("run.method=\"" + options.method + "\"");
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
   auto document = SceneDocument::load(options.scene, overrides);
-  Loaded l;
+  LoadedScene l;
   l.scene = std::make_unique<Scene>(Scene::parse(document));
   l.catalog = std::make_unique<Catalog>();
   registerBuiltins(*l.catalog);
@@ -38,10 +32,6 @@ LoadedScene loadScene(const CommandOptions& options) {
 }
 
 namespace {
-
-Loaded load(const CommandOptions& options) {
-  return loadScene(options);
-}
 
 std::string formatSeconds(double s) {
   char buf[32];
@@ -55,7 +45,7 @@ std::string formatSeconds(double s) {
 }  // namespace
 
 int commandRun(const CommandOptions& options) {
-  Loaded l = load(options);
+  LoadedScene l = loadScene(options);
   RunOptions run;
   run.outDir = options.outDir;
   run.interrupt = options.interrupt;
@@ -116,7 +106,7 @@ int commandRun(const CommandOptions& options) {
 }
 
 int commandCheck(const CommandOptions& options) {
-  Loaded l = load(options);
+  LoadedScene l = loadScene(options);
   RunOptions run;
   run.writeOutput = false;
   runScene(*l.scene, *l.catalog, run, /*run=*/false);
@@ -132,7 +122,7 @@ int commandExact(const CommandOptions& options) {
     throw InputError("pecm exact: --n must be at least 2 (got " + std::to_string(options.samples) +
                      ")");
   }
-  Loaded l = load(options);
+  LoadedScene l = loadScene(options);
   writeExactCsv(l, options.scene, options.time, options.samples, options.outDir);
   return 0;
 }
@@ -177,7 +167,7 @@ void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t,
 int commandList(const CommandOptions& options) {
   std::unique_ptr<Catalog> catalog;
   if (!options.scene.empty()) {
-    catalog = std::move(load(options).catalog);
+    catalog = std::move(loadScene(options).catalog);
   } else {
     catalog = std::make_unique<Catalog>();
     registerBuiltins(*catalog);

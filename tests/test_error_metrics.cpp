@@ -10,23 +10,17 @@
 #include <sstream>
 
 #include "framework/diagnostics/ErrorMetrics.hpp"
-#include "framework/run/Simulation.hpp"
-#include "physics/PhysicsBuiltins.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
 
 namespace {
 
-struct Loaded {
-  Catalog catalog;
-  Scene scene;
+struct Loaded : test::SourceScene {
   std::unique_ptr<Simulation<1>> simulation;
   explicit Loaded(const std::string& file, std::vector<std::string> overrides = {})
-      : scene(Scene::parse(
-            SceneDocument::load(std::string(PECM_SOURCE_DIR) + "/" + file, overrides))) {
-    registerBuiltins(catalog);
-    simulation = std::make_unique<Simulation<1>>(scene, catalog);
-  }
+      : SourceScene(file, std::move(overrides)),
+        simulation(std::make_unique<Simulation<1>>(scene, catalog)) {}
   const RiemannProblem& problem() const { return *simulation->riemannProblem(); }
 };
 

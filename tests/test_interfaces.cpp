@@ -7,34 +7,24 @@
 #include <string>
 
 #include "framework/core/Errors.hpp"
-#include "framework/run/Simulation.hpp"
-#include "physics/PhysicsBuiltins.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
+using pecm::test::runWithoutOutput;
+using pecm::test::SourceScene;
 
 namespace {
 
-struct Loaded {
-  Catalog catalog;
-  Scene scene;
-  Loaded(const std::string& file, std::vector<std::string> overrides)
-      : scene(Scene::parse(
-            SceneDocument::load(std::string(PECM_SOURCE_DIR) + "/" + file, overrides))) {
-    registerBuiltins(catalog);
-  }
-};
-
-// Velocity of the first particle of matter `name` to the right of x = 0 after `t` seconds.
+// Example 4 with `method` and `forms`: the velocity of the first particle to the right of x = 0
+// (the first products particle) after `t` seconds.
 double firstRightVelocity(const std::string& method, const std::vector<std::string>& forms,
                           const std::string& t) {
   std::vector<std::string> set = {"run.method=\"" + method + "\"", "discretization.dx=1e-3",
                                   "run.t_end=" + t, "output.every=" + t};
   set.insert(set.end(), forms.begin(), forms.end());
-  Loaded l("scenes/paper/ex4.toml", set);
+  SourceScene l("scenes/paper/ex4.toml", set);
   Simulation<1> sim(l.scene, l.catalog);
-  RunOptions options;
-  options.writeOutput = false;
-  sim.run(options);
+  runWithoutOutput(sim);
   const auto& c = sim.cloud();
   std::size_t best = c.size();
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -66,13 +56,9 @@ TEST(Interface, SymmetricFormWithCorrectedGradientOpensTheContact) {
 // nothing; the step collapses and the run stops with a message that names the particle, its
 // matter and the limit that collapsed.
 TEST(Interface, CollapsingStepStopsWithTheParticleNamed) {
-  Loaded l("scenes/paper/ex4-ideal.toml",
-           {"discretization.dx=2e-3", "run.method=\"sph\"", "sph.continuity=\"mass\""});
-  Simulation<1> sim(l.scene, l.catalog);
-  RunOptions options;
-  options.writeOutput = false;
   try {
-    sim.run(options);
+    runWithoutOutput("scenes/paper/ex4-ideal.toml",
+                     {"discretization.dx=2e-3", "run.method=\"sph\"", "sph.continuity=\"mass\""});
     FAIL() << "expected the step to collapse";
   } catch (const UnstableError& e) {
     const std::string what = e.what();
@@ -86,11 +72,8 @@ TEST(Interface, CollapsingStepStopsWithTheParticleNamed) {
 // opens the contact by about two spacings (gap_max 2.17 at dx = 2 mm): the interface
 // separation of the paper's Figs. 1-3, which the comparison reports.
 TEST(Interface, RkpmRunsExampleFourAndShowsTheSeparation) {
-  Loaded l("scenes/paper/ex4-ideal.toml", {"discretization.dx=2e-3", "run.method=\"rkpm\""});
-  Simulation<1> sim(l.scene, l.catalog);
-  RunOptions options;
-  options.writeOutput = false;
-  const RunSummary r = sim.run(options);
+  const RunSummary r = runWithoutOutput("scenes/paper/ex4-ideal.toml",
+                                        {"discretization.dx=2e-3", "run.method=\"rkpm\""});
   EXPECT_NEAR(r.endTime, 5e-5, 1e-12);
   EXPECT_GT(r.report.gapMax, 1.5);
   EXPECT_LT(r.report.gapMax, 3.0);
@@ -104,12 +87,9 @@ TEST(Interface, RkpmRunsExampleFourAndShowsTheSeparation) {
 // total energy to the integrator's error.
 TEST(Interface, CrksphWorkSplitDecidesExampleOne) {
   auto run = [](const char* split) {
-    Loaded l("scenes/paper/ex1.toml", {"discretization.dx=2e-3", "run.method=\"crksph\"",
-                                       std::string("crksph.work_split=\"") + split + "\""});
-    Simulation<1> sim(l.scene, l.catalog);
-    RunOptions options;
-    options.writeOutput = false;
-    return sim.run(options);
+    return runWithoutOutput("scenes/paper/ex1.toml",
+                            {"discretization.dx=2e-3", "run.method=\"crksph\"",
+                             std::string("crksph.work_split=\"") + split + "\""});
   };
   EXPECT_THROW(run("equal"), UnstableError);
   const RunSummary r = run("energy-weighted");

@@ -8,8 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "framework/run/Simulation.hpp"
-#include "physics/PhysicsBuiltins.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
 
@@ -27,14 +26,7 @@ RunSummary runPaper(const std::string& scene, const std::string& method,
                     std::vector<std::string> extra = {}) {
   std::vector<std::string> set = {"discretization.dx=2e-3", "run.method=\"" + method + "\""};
   set.insert(set.end(), extra.begin(), extra.end());
-  Catalog catalog;
-  registerBuiltins(catalog);
-  const Scene s = Scene::parse(
-      SceneDocument::load(std::string(PECM_SOURCE_DIR) + "/scenes/paper/" + scene + ".toml", set));
-  Simulation<1> sim(s, catalog);
-  RunOptions options;
-  options.writeOutput = false;
-  return sim.run(options);
+  return test::runWithoutOutput("scenes/paper/" + scene + ".toml", set);
 }
 
 class PaperRegression : public ::testing::TestWithParam<Recorded> {};

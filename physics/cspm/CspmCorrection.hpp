@@ -39,11 +39,13 @@ class CspmCorrection {
   void apply(const StageContext<D>& s, Sweep&& sweep) {
     using Matrix = Eigen::Matrix<double, D, D>;
     inverse_.resize(s.n);
+    s.volumes(volumes_);
     for (std::size_t i = 0; i < s.n; ++i) {
       const Vec<D> xi = s.position(static_cast<Index>(i));
       Matrix A = Matrix::Zero();
       forEachPair<K>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
-        A -= (s.m[pair.j] / s.density(pair.j)) * kernelGradient<K>(pair) * pair.xij.transpose();
+        A -= volumes_[static_cast<std::size_t>(pair.j)] * kernelGradient<K>(pair) *
+             pair.xij.transpose();
       });
       // Fixed-size closed-form inverse; singular when |det A| < 1e-12 |A|^D.
       Matrix inv = Matrix::Zero();
@@ -63,6 +65,7 @@ class CspmCorrection {
 
  private:
   std::vector<Eigen::Matrix<double, D, D>> inverse_;
+  std::vector<double> volumes_;
   long fallbacks_ = 0;
 };
 

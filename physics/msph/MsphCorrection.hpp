@@ -88,14 +88,15 @@ class MsphCorrection {
   void apply(const StageContext<D>& s, Sweep&& sweep) {
     using Matrix = Eigen::Matrix<double, K, K>;
     rows_.resize(s.n);
+    s.volumes(volumes_);
     for (std::size_t i = 0; i < s.n; ++i) {
       const Vec<D> xi = s.position(static_cast<Index>(i));
       const double hi = s.h[i];
-      const double Vi = s.m[i] / s.rho[i];
+      const double Vi = volumes_[i];
       Matrix A = Vi * System::template testFunctions<Kernel>(Vec<D>::Zero(), 0.0, hi) *
                  System::taylorTerms(Vec<D>::Zero()).transpose();
       forEachPair<Kernel>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
-        A += (s.m[pair.j] / s.density(pair.j)) *
+        A += volumes_[static_cast<std::size_t>(pair.j)] *
              System::template testFunctions<Kernel>(pair.xij, pair.r, pair.hij) *
              System::taylorTerms(pair.xij).transpose();
       });
@@ -130,6 +131,7 @@ class MsphCorrection {
   }
 
   std::vector<typename System::Rows> rows_;
+  std::vector<double> volumes_;
   long fallbacks_ = 0;
 };
 
