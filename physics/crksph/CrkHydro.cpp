@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "framework/scene/Scene.hpp"
+#include "physics/common/AcousticRiemann.hpp"
 #include "physics/common/TimeStepLimits.hpp"
 
 namespace pecm {
@@ -17,6 +18,10 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
     splitWidth_ = options->positive("split_width", splitWidth_, /*allowZero=*/true);
     energyWeighted_ = options->choice("work_split", "energy-weighted",
                                       {"equal", "energy-weighted"}) == "energy-weighted";
+    const std::string pairState =
+        options->choice("pair_state", "mean", {"mean", "riemann", "riemann-interface"});
+    riemann_ = pairState == "riemann";
+    riemannInterface_ = pairState == "riemann-interface";
   }
 }
 
@@ -67,6 +72,18 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       const Vec<D> gi = rk_.gradient(i, xij, W, gradW);
       const Vec<D> gj = rk_.gradient(jj, Vec<D>(-xij), W, Vec<D>(-gradW));
       const Vec<D> vij = vi - s.velocity(j);
+      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+        // The pair's acoustic Riemann state: p_i + p_j + Q_i + Q_j -> 2 P*, each side receives
+        // the work of the contact pressure on its own motion relative to v*, v_ij -> 2 (v_i - v*)
+        // in the mass equation (physics/common/AcousticRiemann.hpp).
+        const RiemannPairState<D> star = acousticPairState<D>(
+            xij, pair.r, vi, s.velocity(j), pi, s.p[j], rhoi * ci, s.density(j) * s.c[j]);
+        const Vec<D> Fij = (-Vi * volumes_[jj] * star.p) * (gi - gj);
+        force += Fij;
+        work -= Fij.dot(vi - star.v);
+        drho += volumes_[jj] * 2.0 * (vi - star.v).dot(gi);
+        return;
+      }
       const double hj = s.h[j];
       const double vx = vij.dot(xij);
       const double mui = std::min(0.0, vx / hi / (r2 / (hi * hi) + kEps2));

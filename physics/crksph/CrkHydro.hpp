@@ -16,6 +16,11 @@
 // with the viscous pressures of each side (PySPH's crksph.py):
 //   Q_i = rho_i (-C_l c_i mu_i + C_q mu_i^2),  mu_i = min(0, v_ij . eta_i / (eta_i^2 + eps^2)),
 //   eta_i = x_ij / h_i,  C_l = 2, C_q = 1, eps^2 = 0.01  ([crksph] cl, cq).
+// [crksph] pair_state = "mean" (default) | "riemann" | "riemann-interface" (pairs of two
+// matters): the acoustic Riemann state (physics/common/AcousticRiemann.hpp) gives the pair
+// force F_ij = -V_i V_j P*_ij (grad_i W^R_ij - grad_j W^R_ji), the work -F_ij . (v_i - v*_ij) to
+// i (the two shares add up to -F_ij . v_ij: exact total energy) and v_ij -> 2 (v_i - v*_ij) in
+// the mass equation; no Q on those pairs.
 // The coefficients of ghosts come from their sources (mirrored across walls).
 // Not included: the limited velocity-gradient reconstruction of the viscosity, and the heat
 // flux of the matters' factors (CRKSPH has none).
@@ -53,6 +58,8 @@ class CrkHydro final : public PhysicsModule<D> {
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;
   double splitWidth_ = 0.1;
+  bool riemann_ = false;           // pair_state = "riemann": every pair
+  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
   ReproducingKernel<D, 1> rk_;
   std::vector<double> volumes_;
   StepLimit stableStep_;

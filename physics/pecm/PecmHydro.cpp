@@ -6,6 +6,7 @@
 
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/scene/Scene.hpp"
+#include "physics/common/AcousticRiemann.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/TimeStepLimits.hpp"
 
@@ -16,6 +17,8 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
   const std::string& method = setup.scene.method;
   std::string pressure = method == "pecm-consistent" ? "difference" : "literal";
   std::string gradient = "kernel";
+  std::string pairState = "mean";
+  std::string heatGradient = "kernel";
   if (auto options = setup.scene.root.optionalTable(method)) {
     order_ = static_cast<int>(options->integer("order", 2));
     if (order_ < 1 || order_ > 2) {
@@ -23,7 +26,12 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
     }
     pressure = options->choice("pressure", pressure, {"literal", "difference"});
     gradient = options->choice("gradient", gradient, {"full", "kernel"});
+    pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});
+    heatGradient = options->choice("heat_gradient", heatGradient, {"kernel", "rkpm"});
   }
+  rkHeatGradient_ = heatGradient == "rkpm";
+  riemann_ = pairState == "riemann";
+  riemannInterface_ = pairState == "riemann-interface";
   differencePressure_ = pressure == "difference";
   fullGradient_ = gradient == "full";
   for (const auto* m : setup.matters) {
@@ -115,23 +123,35 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const double cij = 0.5 * (ci + s.c[j]);
       const double pj = s.p[j];
       const double bj = volumes_[jj];
-      // Viscous pressure (a pressure, not divided by rho).
-      double Pi = 0.0;
       const double vdotx = vij.dot(xij);
-      if (vdotx < 0.0) {
-        const double mu = hij * vdotx / (r2 + f.eps * hij * hij);
-        Pi = (-f.alpha * cij * mu + f.beta * mu * mu) * rhoij;
-        muMax = std::max(muMax, std::abs(mu));
+      Vec<D> u = vij;                                        // v_ij + Phi_ij
+      double pressure = differencePressure_ ? pj - pi : pj;  // p_j (- p_i) + Pi_ij
+      double workPressure = pi;                              // p_i + Pi_ij / 2
+      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+        // The pair's acoustic Riemann state replaces Pi and Phi: v_j -> 2 v* - v_i and
+        // p_j -> 2 P* - p_i (physics/common/AcousticRiemann.hpp).
+        const RiemannPairState<D> star = acousticPairState<D>(xij, pair.r, vi, s.velocity(j), pi,
+                                                              pj, rhoi * ci, s.density(j) * s.c[j]);
+        u = 2.0 * (vi - star.v);
+        pressure = differencePressure_ ? 2.0 * (star.p - pi) : 2.0 * star.p - pi;
+      } else {
+        if (vdotx < 0.0) {  // viscous pressure (a pressure, not divided by rho)
+          const double mu = hij * vdotx / (r2 + f.eps * hij * hij);
+          const double Pi = (-f.alpha * cij * mu + f.beta * mu * mu) * rhoij;
+          muMax = std::max(muMax, std::abs(mu));
+          pressure += Pi;
+          workPressure += 0.5 * Pi;
+        }
+        if (adjust_)
+          u += (f.delta * hij * (pi - pj) / ((r2 + f.theta * hij * hij) * cij * rhoij)) * xij;
       }
-      Vec<D> u = vij;  // v_ij + Phi_ij
-      if (adjust_)
-        u += (f.delta * hij * (pi - pj) / ((r2 + f.theta * hij * hij) * cij * rhoij)) * xij;
       drho += bj * u.dot(gradRk);
-      acc -= (bj * ((differencePressure_ ? pj - pi : pj) + Pi)) * gradPecm;
-      double work = (pi + 0.5 * Pi) * u.dot(gradRk);
+      acc -= (bj * pressure) * gradPecm;
+      double work = workPressure * u.dot(gradRk);
       if (heat_) {
         const double zij = 0.5 * (zeta_[i] + zeta_[jj]);
-        work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) * xij.dot(gradRk);
+        work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) *
+                xij.dot(rkHeatGradient_ ? gradRk : gradW);
       }
       de += bj * work;
     });

@@ -15,6 +15,14 @@
 //   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
 //   gradient = "kernel" (C_i held fixed, default) | "full" (C_i differentiated too) for
 //              grad W^PECM
+//   heat_gradient = "kernel" (default: H_ij . grad W_ij, x . grad W <= 0, heat flows from hot
+//              to cold only) | "rkpm" (H_ij . grad W^RKPM as printed; the order-2 corrected
+//              gradient changes sign inside the support and is anti-diffusive for some pairs:
+//              example 5 stops within nanoseconds)
+//   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
+//              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
+//              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
+//              (physics/common/AcousticRiemann.hpp)
 #include <vector>
 
 #include "framework/core/ModularizingFactors.hpp"
@@ -45,6 +53,9 @@ class PecmHydro final : public PhysicsModule<D> {
   int order_ = 2;
   bool differencePressure_ = false;
   bool fullGradient_ = true;
+  bool rkHeatGradient_ = false;    // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
+  bool riemann_ = false;           // pair_state = "riemann": every pair
+  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
   std::size_t matterCount_ = 0;
   std::vector<ModularizingFactors> own_;
   std::vector<ModularizingFactors> pair_;

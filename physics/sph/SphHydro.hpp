@@ -21,6 +21,16 @@
 //   dv_i/dt = -(1/rho_i) sum_j V_j (p_j - p_i) grad_i W_ij - sum_j m_j Pi_ij grad_i W_ij,
 // exact for linear pressure fields with a corrected gradient, not momentum-conserving; and
 // energy_form "difference": de_i/dt = (p_i/rho_i) sum_j V_j v_ij . grad W + the viscous half.
+// Option [METHOD] pair_state: "mean" (default: the forms above), "riemann" (every pair) or
+// "riemann-interface" (pairs of two different matters only): the contact SPH of Parshikov &
+// Medin (2002), with the pair's acoustic Riemann state (physics/common/AcousticRiemann.hpp) in
+// place of the pair means, v_j -> 2 v*_ij - v_i and p_i + p_j -> 2 P*_ij:
+//   drho_i/dt: v_ij -> 2 (v_i - v*_ij);  dv_i/dt = -(2/rho_i) sum_j V_j P*_ij grad W (symmetric)
+//   or -(2/rho_i) sum_j V_j (P*_ij - p_i) grad W (difference);
+//   de_i/dt = (2/rho_i) sum_j V_j P*_ij (v_i - v*_ij) . grad W (symmetric, own-pressure) or
+//   p_i in place of P*_ij (difference).
+// P*'s compression term replaces the artificial viscosity on those pairs (Pi_ij is not added).
+// With the plain kernel gradient and the symmetric forms momentum and total energy stay exact.
 // Time step (Monaghan 1989): dt_i = h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)), and
 // sqrt(h_i / |a_i|).
 //
@@ -67,7 +77,9 @@ class SphHydro final : public PhysicsModule<D> {
   bool summation_ = false;  // density by summation: no continuity rate
   bool differenceMomentum_ = false;
   bool differenceEnergy_ = false;
-  std::vector<double> zeta_;  // heat diffusivity per particle, real then ghost
+  bool riemann_ = false;           // pair_state = "riemann": every pair
+  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
+  std::vector<double> zeta_;       // heat diffusivity per particle, real then ghost
   StepLimit stableStep_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/scene/Scene.hpp"
+#include "physics/common/AcousticRiemann.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/ArtificialViscosity.hpp"
 #include "physics/common/TimeStepLimits.hpp"
@@ -18,12 +19,15 @@ SphHydro<D, Correction>::SphHydro(const RunSetup<D>& setup)
     : correction_(setup), matterCount_(setup.matters.size()) {
   const SphForms defaults = Correction::kDefaultForms;
   std::string energy = defaults.energy, continuity = defaults.continuity,
-              momentum = defaults.momentum;
+              momentum = defaults.momentum, pairState = "mean";
   if (auto options = setup.scene.root.optionalTable(Correction::kOptionsTable)) {
     energy = options->choice("energy_form", energy, {"symmetric", "own-pressure", "difference"});
     continuity = options->choice("continuity", continuity, {"mass", "volume"});
     momentum = options->choice("momentum_form", momentum, {"symmetric", "difference"});
+    pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});
   }
+  riemann_ = pairState == "riemann";
+  riemannInterface_ = pairState == "riemann-interface";
   ownPressure_ = energy == "own-pressure";
   differenceEnergy_ = energy == "difference";
   volumeContinuity_ = continuity == "volume";
@@ -31,7 +35,7 @@ SphHydro<D, Correction>::SphHydro(const RunSetup<D>& setup)
   summation_ = setup.requirements.densitySummation;
   for (const auto* m : setup.matters) {
     own_.push_back(m->factors());
-    viscosity_ |= m->factors().viscosityOn();
+    viscosity_ |= m->factors().viscosityOn() && !riemann_;
     heat_ |= m->factors().heatFluxOn();
   }
   for (const auto& a : own_) {
@@ -119,18 +123,30 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
         pij = q.pi;
         muMax = std::max(muMax, std::abs(q.mu));
       }
-      const double F = Ai + s.p[j] / (rhoj * rhoj) + pij;
       const double Vj = mj / rhoj;
-      drho += (volumeContinuity_ ? rhoi * Vj : mj) * vdotgradW;
-      if (differenceMomentum_) {
-        acc -= (Vj * (s.p[j] - s.p[i]) / rhoi + mj * pij) * gradW;
+      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+        // Parshikov & Medin (2002): v_j -> 2 v*_ij - v_i and p_i + p_j -> 2 P*_ij in every form.
+        const double Zi = rhoi * ci, Zj = rhoj * s.c[j];
+        const RiemannPairState<D> star =
+            acousticPairState<D>(xij, pair.r, vi, s.velocity(j), s.p[i], s.p[j], Zi, Zj);
+        const double rate = 2.0 * (vi - star.v).dot(gradW);
+        drho += (volumeContinuity_ ? rhoi * Vj : mj) * rate;
+        const double pressure = differenceMomentum_ ? star.p - s.p[i] : star.p;
+        acc -= (2.0 * Vj * pressure / rhoi) * gradW;
+        de += (differenceEnergy_ ? s.p[i] : star.p) * Vj / rhoi * rate;
       } else {
-        acc -= (mj * F) * gradW;
-      }
-      if (differenceEnergy_) {
-        de += (s.p[i] / rhoi * Vj + 0.5 * mj * pij) * vdotgradW;
-      } else {
-        de += ownPressure_ ? mj * (Ai + 0.5 * pij) * vdotgradW : 0.5 * mj * F * vdotgradW;
+        const double F = Ai + s.p[j] / (rhoj * rhoj) + pij;
+        drho += (volumeContinuity_ ? rhoi * Vj : mj) * vdotgradW;
+        if (differenceMomentum_) {
+          acc -= (Vj * (s.p[j] - s.p[i]) / rhoi + mj * pij) * gradW;
+        } else {
+          acc -= (mj * F) * gradW;
+        }
+        if (differenceEnergy_) {
+          de += (s.p[i] / rhoi * Vj + 0.5 * mj * pij) * vdotgradW;
+        } else {
+          de += ownPressure_ ? mj * (Ai + 0.5 * pij) * vdotgradW : 0.5 * mj * F * vdotgradW;
+        }
       }
       if constexpr (Heat) {
         de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), rhoij, r2, hij, f->eta, xij.dot(gradW),
