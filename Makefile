@@ -4,9 +4,9 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-program-options-dev \
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
-  python3-numpy python3-h5py python3-matplotlib
+  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev
 
-.PHONY: deps configure build run test clean paper convergence
+.PHONY: deps configure build run test clean paper convergence bench bench-micro
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -70,3 +70,31 @@ conv-sod-%:
 	@mkdir -p results/convergence/sod-$*
 	$(BUILD)/bin/pecm compare scenes/sod.toml --methods $(METHODS) --set discretization.dx=$* \
 	  --out results/convergence/sod-$* > results/convergence/sod-$*/compare.log 2>&1
+
+# Work-precision benchmarks (docs/benchmarks.md): pecm bench on scenes/bench/sod-1d.toml (a
+# ladder of N_left) and on ex4 (a ladder of dx), median of BENCH_REPEAT whole-process runs,
+# one thread; results/bench/<scene>-bench.{csv,md,png}.
+BENCH_REPEAT ?= 3
+BENCH_SOD_METHODS ?= sph,crksph
+BENCH_SOD_LADDER ?= 400,800,1600,3200
+BENCH_EX4_METHODS ?= sph,crksph,pecm
+BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4
+BENCH_INTEGRATORS ?= ssprk3-cfl,heun-euler-adaptive,bogacki-shampine-adaptive
+
+bench: build
+	@mkdir -p results/bench
+	OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench scenes/bench/sod-1d.toml --methods $(BENCH_SOD_METHODS) \
+	  --integrators $(BENCH_INTEGRATORS) --ladder discretization.n_left=$(BENCH_SOD_LADDER) \
+	  --repeat $(BENCH_REPEAT) --out results/bench
+	OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench scenes/paper/ex4.toml --methods $(BENCH_EX4_METHODS) \
+	  --integrators ssprk3-cfl --ladder discretization.dx=$(BENCH_EX4_LADDER) --repeat 1 \
+	  --set output.every=5e-5 --out results/bench
+	@lscpu | grep -E "Model name|^CPU\(s\)|Thread" > results/bench/machine.txt
+	@echo "wrote results/bench/ (tables: results/bench/*-bench.md)"
+
+# Microbenchmarks (Google Benchmark): neighbour build and one right-hand side per method and
+# dimension, time per particle and per listed pair.
+bench-micro: deps
+	cmake -S . -B $(BUILD)-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DPECM_BUILD_BENCH=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD)-bench -j $(JOBS) --target pecm_micro
+	$(BUILD)-bench/bin/pecm_micro --benchmark_min_time=0.2 | tee results/bench-micro.txt

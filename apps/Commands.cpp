@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "framework/core/Catalog.hpp"
@@ -85,9 +86,11 @@ int commandRun(const CommandOptions& options) {
       std::snprintf(buf, sizeof buf, " L1_%s=%.4e", kErrorFields[k], r.errors.l1[k]);
       errors += buf;
     }
-    std::printf("    gap_max %.4f   overheat %.4e\n", r.gapMax, r.overheat);
-    char buf[96];
-    std::snprintf(buf, sizeof buf, " gap_max=%.4f overheat=%.4e", r.gapMax, r.overheat);
+    std::printf("    mean_rho %.4e (unweighted)   gap_max %.4f   overheat %.4e\n",
+                r.errors.meanAbsRho, r.gapMax, r.overheat);
+    char buf[128];
+    std::snprintf(buf, sizeof buf, " mean_rho=%.4e gap_max=%.4f overheat=%.4e", r.errors.meanAbsRho,
+                  r.gapMax, r.overheat);
     errors += buf;
     if (r.time > r.validUntil && !l.scene->boundaryIsBuffer(0)) {
       std::printf("  note: a wave reaches the domain ends at t = %.4g, before t_end\n",
@@ -99,17 +102,48 @@ int commandRun(const CommandOptions& options) {
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }
-  std::printf("result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e\n",
-              s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel,
-              massDrift);
+  std::printf(
+      "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
+      "particles=%zu rhs_evals=%ld\n",
+      s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
+      s.particles, s.rhsEvaluations);
   return 0;
 }
 
-int commandCheck(const CommandOptions& options) {
+std::string csvQuote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+LoadedScene checkScene(const CommandOptions& options) {
   LoadedScene l = loadScene(options);
   RunOptions run;
   run.writeOutput = false;
   runScene(*l.scene, *l.catalog, run, /*run=*/false);
+  return l;
+}
+
+void runPlotScript(const std::string& script, const std::string& argument) {
+  const std::string python = "/usr/bin/python3";
+  if (!std::filesystem::exists(python) ||
+      std::system((python + " -c 'import matplotlib, h5py, numpy' >/dev/null 2>&1").c_str()) != 0) {
+    std::printf(
+        "  no figure: %s with matplotlib, h5py and numpy is not available (Debian "
+        "packages python3-matplotlib python3-h5py python3-numpy)\n",
+        python.c_str());
+    return;
+  }
+  const std::string command =
+      python + " " + std::string(PECM_APPS_DIR) + "/" + script + " " + argument;
+  std::fflush(stdout);
+  if (std::system(command.c_str()) != 0) {
+    std::printf("  the figure failed: %s\n", command.c_str());
+  }
+}
+
+int commandCheck(const CommandOptions& options) {
+  const LoadedScene l = checkScene(options);
   std::printf("%s: ok (D = %d, method %s, %zu matter tables)\n", options.scene.c_str(),
               l.scene->dimension, l.scene->method.c_str(), l.scene->matters.size());
   return 0;

@@ -17,10 +17,13 @@ struct CommandOptions {
   std::string outDir = "results";
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
-  bool outGiven = false;             // --out was on the command line
-  double time = -1.0;                // pecm exact --t
-  long samples = 1000;               // pecm exact --n
-  std::vector<std::string> methods;  // pecm compare --methods
+  bool outGiven = false;                 // --out was on the command line
+  double time = -1.0;                    // pecm exact --t
+  long samples = 1000;                   // pecm exact --n
+  std::vector<std::string> methods;      // pecm compare / bench --methods
+  std::vector<std::string> integrators;  // pecm bench --integrators
+  std::string ladder;                    // pecm bench --ladder KEY=V1,V2,...
+  long repeat = 3;                       // pecm bench --repeat
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -39,8 +42,19 @@ LoadedScene loadScene(const CommandOptions& options);
 void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t, long n,
                    const std::filesystem::path& out);
 
+// A CSV field in double quotes, inner quotes doubled.
+std::string csvQuote(const std::string& s);
+
+// Loads the scene and builds everything a run would, without running; throws on bad input.
+LoadedScene checkScene(const CommandOptions& options);
+
+// Runs apps/<script> with Debian's Python and one argument, if it and matplotlib, h5py and
+// numpy are there (otherwise says so).
+void runPlotScript(const std::string& script, const std::string& argument);
+
 int commandRun(const CommandOptions& options);
 int commandCompare(const CommandOptions& options);
+int commandBench(const CommandOptions& options);
 int commandCheck(const CommandOptions& options);
 int commandList(const CommandOptions& options);
 int commandExact(const CommandOptions& options);

@@ -31,12 +31,6 @@ std::string number(double v) {
   return buf;
 }
 
-std::string csvQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& rows) {
   const std::filesystem::path partial = path.string() + ".partial";
   std::ofstream f(partial);
@@ -44,7 +38,7 @@ void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& 
   f << "method,status,end_time";
   for (const char* q : kErrorFields) f << ",L1_" << q;
   for (const char* q : kErrorFields) f << ",L1n_" << q;
-  f << ",gap_max,overheat,dE_rel,dP_rel,steps,rhs_evals,rejected_steps,wall_s,message\n";
+  f << ",mean_rho,gap_max,overheat,dE_rel,dP_rel,steps,rhs_evals,rejected_steps,wall_s,message\n";
   for (const auto& r : rows) {
     const RunSummary& s = r.summary;
     const ErrorReport& e = s.report;
@@ -54,6 +48,7 @@ void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& 
       f << "," << (r.completed && e.haveExact ? number(e.errors.l1[k]) : "");
     for (std::size_t k = 0; k < kErrorFields.size(); ++k)
       f << "," << (r.completed && e.haveExact ? number(e.errors.l1n[k]) : "");
+    f << "," << (r.completed && e.haveExact ? number(e.errors.meanAbsRho) : "");
     if (r.completed) {
       f << "," << (e.haveExact ? number(e.gapMax) : "") << ","
         << (e.haveExact ? number(e.overheat) : "") << "," << number(e.dERel) << ","
@@ -111,25 +106,6 @@ void writeMarkdown(const std::filesystem::path& path, const std::string& title,
   f.close();
   if (!f) throw InputError("--out: write failed for " + path.string());
   std::filesystem::rename(partial, path);
-}
-
-// Draws the figure with Debian's Python if it and its matplotlib and h5py are there.
-void plot(const std::filesystem::path& csv) {
-  const std::string python = "/usr/bin/python3";
-  const std::string script = std::string(PECM_APPS_DIR) + "/plot_compare.py";
-  if (!std::filesystem::exists(python) ||
-      std::system((python + " -c 'import matplotlib, h5py, numpy' >/dev/null 2>&1").c_str()) != 0) {
-    std::printf(
-        "  no figure: %s with matplotlib, h5py and numpy is not available (Debian "
-        "packages python3-matplotlib python3-h5py python3-numpy)\n",
-        python.c_str());
-    return;
-  }
-  const std::string command = python + " " + script + " " + csv.string();
-  std::fflush(stdout);
-  if (std::system(command.c_str()) != 0) {
-    std::printf("  the figure failed: %s\n", command.c_str());
-  }
 }
 
 }  // namespace
@@ -191,7 +167,7 @@ int commandCompare(const CommandOptions& options) {
     } catch (const InputError& e) {
       std::printf("  no exact solution: %s\n", e.what());
     }
-    plot(csv);
+    runPlotScript("plot_compare.py", csv.string());
   }
   return 0;
 }

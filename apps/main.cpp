@@ -4,6 +4,8 @@
 //   pecm list [SCENE.toml] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
 //   pecm compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]
+//   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,...]
+//              [--repeat N] [--set KEY=VALUE]... [--out DIR]
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
 #include <unistd.h>
 
@@ -32,7 +34,10 @@ const char* kUsage =
     "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
     "  list [SCENE.toml] [--plugin FILE]...\n"
     "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
-    "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n";
+    "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
+    "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,heun-euler-adaptive,\n"
+    "        bogacki-shampine-adaptive] [--ladder KEY=V1,V2,...] [--repeat N] [--set ...] "
+    "[--out DIR]\n";
 
 }  // namespace
 
@@ -43,7 +48,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   pecm::CommandOptions options;
-  std::string methods;
+  std::string methods, integrators;
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("method", po::value<std::string>(&options.method),
                                                  "method (overrides run.method)")(
@@ -53,7 +58,11 @@ int main(int argc, char** argv) {
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
       "t", po::value<double>(&options.time), "time of the exact solution (pecm exact)")(
       "n", po::value<long>(&options.samples)->default_value(1000), "sample points (pecm exact)")(
-      "methods", po::value<std::string>(&methods), "comma-separated methods (pecm compare)")(
+      "methods", po::value<std::string>(&methods), "comma-separated methods (compare, bench)")(
+      "integrators", po::value<std::string>(&integrators),
+      "comma-separated integrator presets (pecm bench)")(
+      "ladder", po::value<std::string>(&options.ladder), "KEY=V1,V2,... (pecm bench)")(
+      "repeat", po::value<long>(&options.repeat)->default_value(3), "runs per rung (pecm bench)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
@@ -64,11 +73,15 @@ int main(int argc, char** argv) {
         po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(), vm);
     po::notify(vm);
     options.outGiven = !vm["out"].defaulted();
-    for (std::size_t b = 0; b < methods.size();) {
-      const std::size_t e = std::min(methods.find(',', b), methods.size());
-      if (e > b) options.methods.push_back(methods.substr(b, e - b));
-      b = e + 1;
-    }
+    auto split = [](const std::string& list, std::vector<std::string>& into) {
+      for (std::size_t b = 0; b < list.size();) {
+        const std::size_t e = std::min(list.find(',', b), list.size());
+        if (e > b) into.push_back(list.substr(b, e - b));
+        b = e + 1;
+      }
+    };
+    split(methods, options.methods);
+    split(integrators, options.integrators);
     if (vm.count("help")) {
       std::cout << kUsage << desc;
       return 0;
@@ -88,8 +101,9 @@ int main(int argc, char** argv) {
     if (command == "list") return pecm::commandList(options);
     if (command == "exact") return pecm::commandExact(options);
     if (command == "compare") return pecm::commandCompare(options);
+    if (command == "bench") return pecm::commandBench(options);
     std::cerr << "pecm: unknown command '" << command
-              << "'. Valid commands: check, compare, exact, list, run\n"
+              << "'. Valid commands: bench, check, compare, exact, list, run\n"
               << kUsage;
     return 2;
   } catch (const pecm::InputError& e) {

@@ -19,7 +19,7 @@ std::array<double, 4> values(const FluidState& q) {
 RiemannErrors riemannErrors(const RiemannProblem& problem, const io::SnapshotView& s, int D) {
   RiemannErrors r;
   std::array<double, 4> sum{};
-  double volume = 0.0;
+  double volume = 0.0, plainRho = 0.0;
   // The exact range over the domain: the fans are monotone between the outer and star states,
   // so the extremes are among those (and the cavity's zeros).
   const ExactRiemannSolver& solver = problem.solver();
@@ -44,8 +44,10 @@ RiemannErrors riemannErrors(const RiemannProblem& problem, const io::SnapshotVie
     const std::array<double, 4> q = {s.rho[i], s.v[D * i], s.p[i], s.e[i]};
     for (int k = 0; k < 4; ++k) sum[k] += V * std::abs(q[k] - exact[k]);
     volume += V;
+    plainRho += std::abs(q[0] - exact[0]);
     ++r.count;
   }
+  r.meanAbsRho = r.count > 0 ? plainRho / static_cast<double>(r.count) : kNaN;
   for (int k = 0; k < 4; ++k) {
     r.l1[k] = volume > 0.0 ? sum[k] / volume : kNaN;
     const double range = hi[k] - lo[k];

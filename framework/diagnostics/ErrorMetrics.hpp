@@ -3,6 +3,8 @@
 //   L1_q  = sum_i V_i |q_i - q_exact(x_i, t)| / sum_i V_i,  V_i = m_i / rho_i, for q in rho, u,
 //           p, e over the particles whose position lies in the scene's initial domain;
 //   L1n_q = L1_q / (max - min of the exact q over the domain);
+//   mean_rho = sum_i |rho_i - rho_exact(x_i, t)| / N over the same particles (unweighted: the
+//           measure of the equal-mass Sod benchmarks, docs/benchmarks.md);
 //   gap   = (x_first_right - x_last_left) / ((V_last_left + V_first_right) / 2) at the material
 //           interface (1: a continuous interface; > 1 separation; < 1 interpenetration);
 //   overheat = max_i (e_i - e_exact(x_i, t)) / e0 over the particles that started within 10
@@ -23,6 +25,7 @@ struct RiemannErrors {
   std::size_t count = 0;        // particles in the domain
   std::array<double, 4> l1{};   // rho, u, p, e
   std::array<double, 4> l1n{};  // normalised by the exact range
+  double meanAbsRho = 0.0;      // plain mean over the particles of |rho_i - rho_exact(x_i)|
 };
 
 RiemannErrors riemannErrors(const RiemannProblem& problem, const io::SnapshotView& s, int D);

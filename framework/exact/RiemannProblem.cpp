@@ -28,6 +28,13 @@ std::optional<RiemannProblem> RiemannProblem::of(
   return r;
 }
 
+bool RiemannProblem::restrictTo(double lo, double hi) {
+  if (lo < lo_ || hi > hi_ || !(lo < x0_ && x0_ < hi)) return false;
+  lo_ = lo;
+  hi_ = hi;
+  return true;
+}
+
 FluidState RiemannProblem::at(double x, double t) const {
   if (t <= 0.0) return solver_->sample(x < x0_ ? -kInfinity : kInfinity);
   return solver_->sample((x - x0_) / t);

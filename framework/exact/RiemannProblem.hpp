@@ -28,6 +28,10 @@ class RiemannProblem {
   const SubstantialMatter& right() const { return *right_; }
   const ExactRiemannSolver& solver() const { return *solver_; }
 
+  // Measures over [lo, hi] only ([metrics] window); false if that is not inside the domain
+  // or does not contain the interface.
+  bool restrictTo(double lo, double hi);
+
   FluidState at(double x, double t) const;
   double validUntil() const;
   // Wave pattern, star states, wave speeds and the tension rule of each side.

@@ -26,6 +26,13 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   } catch (const std::exception& e) {
     exactFailure_ = e.what();  // the run goes on without errors against an exact solution
   }
+  if (scene.metricsWindow && riemann_ &&
+      !riemann_->restrictTo((*scene.metricsWindow)[0], (*scene.metricsWindow)[1])) {
+    scene.root.table("metrics").fail(
+        "window", "must lie inside the initial domain [" + std::to_string(riemann_->lo()) + ", " +
+                      std::to_string(riemann_->hi()) +
+                      "] and contain the interface x = " + std::to_string(riemann_->interface()));
+  }
   buildBoundaries();
   buildParticles();
   initialX_.assign(cloud_.x(), cloud_.x() + D * cloud_.size());

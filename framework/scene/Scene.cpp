@@ -1,6 +1,7 @@
 #include "framework/scene/Scene.hpp"
 
 #include "framework/core/Errors.hpp"
+#include "framework/core/Types.hpp"
 #include "framework/kernels/Kernels.hpp"
 #include "framework/time/ButcherTables.hpp"
 
@@ -26,7 +27,25 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   }
 
   const SceneNode disc = root.table("discretization");
-  s.dx = disc.positive("dx");
+  s.matters = root.tableArray("matter");
+  if (s.matters.empty()) {
+    throw InputError(root.location() + ": the scene has no [[matter]] table; add at least one");
+  }
+  if (disc.has("n_left")) {
+    if (disc.has("dx")) disc.fail("n_left", "give either dx or n_left, not both");
+    const long n = disc.integer("n_left", 0);
+    if (n < 1) disc.fail("n_left", "must be >= 1 (got " + std::to_string(n) + ")");
+    // The leftmost matter: the region with the lowest x.
+    double lo = kInfinity, hi = 0.0;
+    for (const SceneNode& m : s.matters) {
+      const auto x = m.table("region").numbers("x");
+      if (x.size() == 2 && x[0] < lo) lo = x[0], hi = x[1];
+    }
+    if (!(hi > lo)) disc.fail("n_left", "needs a matter region with x = [low, high]");
+    s.dx = (hi - lo) / static_cast<double>(n);
+  } else {
+    s.dx = disc.positive("dx");
+  }
   s.hOverDx = disc.positive("h_over_dx", 1.5);
   const auto kernels = kernelNames();
   s.kernel = disc.string("kernel", "cubic_spline");
@@ -78,9 +97,13 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     s.bufferSafety = b->positive("buffer_safety", s.bufferSafety);
   }
 
-  s.matters = root.tableArray("matter");
-  if (s.matters.empty()) {
-    throw InputError(root.location() + ": the scene has no [[matter]] table; add at least one");
+  if (auto m = root.optionalTable("metrics")) {
+    if (m->has("window")) {
+      const auto w = m->numbers("window");
+      if (w.size() != 2 || !(w[1] > w[0]))
+        m->fail("window", "expected [low, high] with low < high");
+      s.metricsWindow = std::array<double, 2>{w[0], w[1]};
+    }
   }
   return s;
 }

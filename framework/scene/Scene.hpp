@@ -5,13 +5,17 @@
 //   plugins = ["libpecm_stiffened_gas.so"]     # optional
 //   [run]            t_end = 5.0e-5   method = "sph"   dimension = 1
 //   [discretization] dx = 5.0e-4  h_over_dx = 1.5  kernel = "cubic_spline"
+//                    (or n_left = 800: dx = the x length of the leftmost matter's region / 800)
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
 //   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
 //                    buffer_safety = 1.25
+//   [metrics]        window = [0.5, 1.5]   # x range the errors are measured over (default:
+//                                          # the whole initial domain)
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +50,7 @@ struct Scene {
   double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels
   std::vector<std::string> plugins;
   std::vector<SceneNode> matters;
+  std::optional<std::array<double, 2>> metricsWindow;
 
   // Reads and validates the framework-level keys (matter tables are validated when built).
   static Scene parse(std::shared_ptr<SceneDocument> document);

@@ -1,0 +1,203 @@
+// pecm bench SCENE --methods LIST [--integrators LIST] [--ladder KEY=V1,V2,...] [--repeat N]
+//            [--set KEY=VALUE]... [--out DIR]
+// Work-precision runs: every (method, integrator, ladder value) is run N times (default 3) as
+// a child process `pecm run` (so the time is the whole process's, start-up and output
+// included, and the peak memory its own: wait4's ru_maxrss). One row per combination in
+// DIR/<scene>-bench.csv: the median and the smallest wall time, steps, right-hand-side
+// evaluations, particles, peak RSS, L1 rho and mean_rho (docs/metrics.md), and the figure
+// DIR/<scene>-bench.png (apps/plot_bench.py): error against wall time, log-log, one line per
+// method and integrator. Integrators are named presets (kIntegrators below) or "scene" (the
+// scene's own [integrator]). Every combination is checked (pecm check) before anything runs.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "apps/Commands.hpp"
+#include "framework/core/Errors.hpp"
+
+extern char** environ;
+
+namespace pecm {
+
+namespace {
+
+struct IntegratorPreset {
+  const char* name;
+  std::vector<std::string> overrides;
+};
+
+const std::vector<IntegratorPreset> kIntegrators = {
+    {"scene", {}},
+    {"ssprk3-cfl", {"integrator.table=\"ssprk3\"", "integrator.step=\"cfl\""}},
+    {"heun-euler-adaptive",
+     {"integrator.table=\"ARKODE_HEUN_EULER_2_1_2\"", "integrator.step=\"adaptive\""}},
+    {"bogacki-shampine-adaptive",
+     {"integrator.table=\"ARKODE_BOGACKI_SHAMPINE_4_2_3\"", "integrator.step=\"adaptive\""}},
+};
+
+const IntegratorPreset& preset(const std::string& name) {
+  std::string valid;
+  for (const auto& p : kIntegrators) {
+    if (name == p.name) return p;
+    valid += (valid.empty() ? "" : ", ") + std::string(p.name);
+  }
+  throw InputError("--integrators: unknown integrator '" + name + "'. Valid integrators: " + valid);
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Child {
+  int status = -1;                            // exit code, or -1 if it did not exit normally
+  double wall = 0.0;                          // s
+  long peakKb = 0;                            // ru_maxrss
+  std::map<std::string, std::string> result;  // the key=value pairs of its result: line
+  std::string lastError;
+};
+
+// Runs `pecm run` with `args` in a child process, its output in `log`.
+Child runChild(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  std::vector<std::string> argv = {"/proc/self/exe", "run"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargs;
+  for (auto& a : argv) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  Child c;
+  pid_t pid = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, cargs.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("pecm bench: cannot start a child process");
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  c.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  c.peakKb = usage.ru_maxrss;
+  c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("result: ", 0) == 0) {
+      std::stringstream words(line.substr(8));
+      for (std::string w; words >> w;) {
+        const auto eq = w.find('=');
+        if (eq != std::string::npos) c.result[w.substr(0, eq)] = w.substr(eq + 1);
+      }
+    } else if (line.rfind("error: ", 0) == 0 || line.rfind("unstable: ", 0) == 0) {
+      c.lastError = line;
+    }
+  }
+  return c;
+}
+
+std::string field(const Child& c, const char* key) {
+  const auto it = c.result.find(key);
+  return it == c.result.end() ? "" : it->second;
+}
+
+}  // namespace
+
+int commandBench(const CommandOptions& options) {
+  if (options.methods.empty()) throw InputError("pecm bench: give the methods with --methods");
+  if (options.repeat < 1) throw InputError("pecm bench: --repeat must be at least 1");
+  std::vector<std::string> integrators = options.integrators;
+  if (integrators.empty()) integrators = {"scene"};
+  for (const auto& i : integrators) preset(i);
+  std::string ladderKey;
+  std::vector<std::string> ladder = {""};
+  if (!options.ladder.empty()) {
+    const auto eq = options.ladder.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--ladder: expected KEY=V1,V2,... (got '" + options.ladder + "')");
+    ladderKey = options.ladder.substr(0, eq);
+    ladder = splitList(options.ladder.substr(eq + 1));
+    if (ladder.empty()) throw InputError("--ladder: no values after '" + ladderKey + "='");
+  }
+  auto overridesFor = [&](const std::string& integrator, const std::string& value) {
+    std::vector<std::string> set = options.overrides;
+    for (const auto& o : preset(integrator).overrides) set.push_back(o);
+    if (!ladderKey.empty()) set.push_back(ladderKey + "=" + value);
+    return set;
+  };
+  // Check every combination before anything runs (the finest rung is checked by its run).
+  for (const auto& m : options.methods) {
+    for (const auto& i : integrators) {
+      CommandOptions o = options;
+      o.method = m;
+      o.overrides = overridesFor(i, ladder.front());
+      checkScene(o);
+    }
+  }
+  const std::filesystem::path out = options.outDir;
+  std::filesystem::create_directories(out / "bench-runs");
+  const std::string stem = std::filesystem::path(options.scene).stem().string();
+  const std::filesystem::path csv = out / (stem + "-bench.csv");
+  const std::filesystem::path partial = csv.string() + ".partial";
+  std::ofstream f(partial);
+  if (!f) throw InputError("--out: cannot write " + csv.string());
+  f << "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
+       "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,message\n";
+  for (const auto& m : options.methods) {
+    for (const auto& i : integrators) {
+      for (const auto& value : ladder) {
+        std::vector<std::string> args = {options.scene, "--method", m,
+                                         "--quiet",     "--out",    (out / "bench-runs").string()};
+        for (const auto& s : overridesFor(i, value)) args.insert(args.end(), {"--set", s});
+        std::vector<double> walls;
+        Child last;
+        for (long r = 0; r < options.repeat; ++r) {
+          last = runChild(args, out / "bench-runs" / (stem + "-" + m + "-" + i + ".log"));
+          if (last.status != 0) break;
+          walls.push_back(last.wall);
+        }
+        std::sort(walls.begin(), walls.end());
+        const bool ok = last.status == 0 && !walls.empty();
+        const double median = ok ? walls[walls.size() / 2] : 0.0;
+        std::printf("  %-16s %-26s %s%s%-8s %s\n", m.c_str(), i.c_str(), ladderKey.c_str(),
+                    ladderKey.empty() ? "" : "=", value.c_str(),
+                    ok ? ("median " + std::to_string(median) + " s, L1_rho " +
+                          field(last, "L1_rho") + ", mean_rho " + field(last, "mean_rho"))
+                             .c_str()
+                       : ("stopped: " + last.lastError).c_str());
+        std::fflush(stdout);
+        f << csvQuote(stem) << "," << m << "," << i << "," << ladderKey << "," << value << ","
+          << (ok ? "completed" : "stopped") << "," << field(last, "particles") << ","
+          << field(last, "steps") << "," << field(last, "rhs_evals") << ",";
+        if (ok) {
+          f << median << "," << walls.front() << "," << walls.size() << ","
+            << static_cast<double>(last.peakKb) / 1024.0;
+        } else {
+          f << ",,,";
+        }
+        f << "," << field(last, "L1_rho") << "," << field(last, "mean_rho") << ","
+          << csvQuote(ok ? "" : last.lastError) << "\n";
+      }
+    }
+  }
+  f.close();
+  if (!f) throw InputError("--out: write failed for " + csv.string());
+  std::filesystem::rename(partial, csv);
+  std::printf("  wrote %s\n", csv.c_str());
+  runPlotScript("plot_bench.py", csv.string());
+  return 0;
+}
+
+}  // namespace pecm

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Work-precision figure and tables of `pecm bench`: reads DIR/<scene>-bench.csv, writes
+DIR/<scene>-bench.png (error against median wall time, log-log, one line per method and
+integrator; mean_rho where the scene reports it, else L1 rho) and DIR/<scene>-bench.md (the
+rows and, for sod-1d, the first rung of each method and integrator that reaches each target
+error in TARGETS, with its time).
+
+usage: plot_bench.py DIR/<scene>-bench.csv
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+TARGETS = [2.3e-3, 6.1e-4, 2.3e-4]  # the peers' mean_rho on sod-1d (docs/benchmarks.md)
+
+
+def number(text):
+    return float(text) if text not in ("", None) else math.nan
+
+
+def main(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    metric = "mean_rho" if any(r["mean_rho"] for r in rows) else "L1_rho"
+    lines = {}
+    for r in rows:
+        if r["status"] != "completed":
+            continue
+        lines.setdefault((r["method"], r["integrator"]), []).append(
+            (number(r["wall_median_s"]), number(r[metric]), r))
+    stem = os.path.splitext(path)[0]
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for (method, integrator), points in sorted(lines.items()):
+        points.sort(key=lambda p: p[0])
+        ax.loglog([p[0] for p in points], [p[1] for p in points], "o-",
+                  label=f"{method}, {integrator}")
+    if metric == "mean_rho":
+        for t in TARGETS:
+            ax.axhline(t, color="grey", lw=0.6, ls=":")
+    ax.set_xlabel("wall time per run [s] (median, whole process)")
+    ax.set_ylabel(metric)
+    ax.set_title(os.path.basename(stem))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(stem + ".png", dpi=110)
+    print(f"  wrote {stem}.png")
+
+    with open(stem + ".md", "w") as out:
+        out.write(f"| method | integrator | {rows[0]['ladder_key'] or 'rung'} | particles | steps | "
+                  f"rhs evals | wall median [s] | peak RSS [MB] | L1 rho | mean_rho |\n")
+        out.write("|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            if r["status"] != "completed":
+                out.write(f"| {r['method']} | {r['integrator']} | {r['ladder_value']} | "
+                          f"stopped: {r['message']} | | | | | | |\n")
+                continue
+            out.write(f"| {r['method']} | {r['integrator']} | {r['ladder_value']} | "
+                      f"{r['particles']} | {r['steps']} | {r['rhs_evals']} | "
+                      f"{number(r['wall_median_s']):.4g} | {number(r['peak_rss_mb']):.1f} | "
+                      f"{number(r['L1_rho']):.3e} | {number(r['mean_rho']):.3e} |\n")
+        if os.path.basename(stem).startswith("sod-1d"):  # the peers' targets are sod-1d's
+            out.write("\nTime to reach mean_rho <= target (first rung that does; '-': none):\n\n")
+            out.write("| method | integrator | " + " | ".join(f"<= {t:g}" for t in TARGETS) + " |\n")
+            out.write("|---|---|" + "---|" * len(TARGETS) + "\n")
+            for (method, integrator), points in sorted(lines.items()):
+                cells = []
+                for t in TARGETS:
+                    hit = [p for p in sorted(points, key=lambda p: p[0]) if p[1] <= t]
+                    cells.append(f"{hit[0][0]:.3g} s ({hit[0][2]['ladder_value']})" if hit else "-")
+                out.write(f"| {method} | {integrator} | " + " | ".join(cells) + " |\n")
+    print(f"  wrote {stem}.md")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,110 @@
+// The benchmark scene scenes/bench/sod-1d.toml (equal-mass periodic Sod, discretization.n_left,
+// [metrics] window, mean_rho) and `pecm bench`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "framework/core/Errors.hpp"
+#include "tests/SourceScene.hpp"
+
+using namespace pecm;
+using pecm::test::SourceScene;
+
+namespace {
+
+const char* kScene = "scenes/bench/sod-1d.toml";
+
+}  // namespace
+
+// N_left = 200: 200 particles on [0, 1] and 25 of the same mass on [1, 2] (no buffers on a
+// periodic axis); the errors count only the particles in [0.5, 1.5], and mean_rho is the plain
+// mean of |rho_i - rho_exact(x_i)| over them (recomputed here from the particles).
+TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
+  SourceScene s(kScene, {"discretization.n_left=200"});
+  EXPECT_NEAR(s.scene.dx, 1.0 / 200.0, 1e-15);
+  Simulation<1> sim(s.scene, s.catalog);
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  ASSERT_EQ(r.particles, 225u);
+  const auto& c = sim.cloud();
+  EXPECT_NEAR(c.m[0], c.m[224], 1e-15);  // equal masses
+  const RiemannProblem& problem = *sim.riemannProblem();
+  EXPECT_EQ(problem.lo(), 0.5);
+  EXPECT_EQ(problem.hi(), 1.5);
+  EXPECT_EQ(problem.interface(), 1.0);
+  std::size_t inside = 0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double x = c.x()[i];
+    if (x < 0.5 || x > 1.5) continue;
+    ++inside;
+    sum += std::abs(c.rho()[i] - problem.at(x, r.endTime).rho);
+  }
+  EXPECT_EQ(r.report.errors.count, inside);
+  EXPECT_NEAR(r.report.errors.meanAbsRho, sum / static_cast<double>(inside), 1e-12);
+  // Regression of the scene's default (sph, ssprk3 at cfl 0.5): mean_rho 1.5636e-2, L1 2.2461e-2.
+  EXPECT_NEAR(r.report.errors.meanAbsRho, 1.5636e-2, 2e-4);
+  EXPECT_NEAR(r.report.errors.l1[0], 2.2461e-2, 2e-4);
+}
+
+TEST(BenchScene, BadResolutionAndWindowAreInputErrors) {
+  auto message = [](std::vector<std::string> set) {
+    try {
+      SourceScene s(kScene, std::move(set));
+      Simulation<1> sim(s.scene, s.catalog);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"discretization.dx=0.01"}).find("either dx or n_left"), std::string::npos);
+  EXPECT_NE(message({"discretization.n_left=0"}).find("n_left: must be >= 1"), std::string::npos);
+  const std::string outside = message({"metrics.window=[-0.5, 1.5]"});
+  EXPECT_NE(outside.find("metrics.window"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("inside the initial domain"), std::string::npos) << outside;
+}
+
+// pecm bench: one row per rung with the child run's numbers, errors falling with resolution;
+// an unknown integrator is found before anything runs.
+TEST(BenchCommand, OneRowPerRungAndNothingRunOnBadInput) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PECM_TEST_BINARY_DIR) / "bench_test";
+  fs::remove_all(dir);
+  const std::string pecm = std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm bench ";
+  const std::string scene = std::string(PECM_SOURCE_DIR) + "/" + kScene;
+  ASSERT_EQ(WEXITSTATUS(std::system((pecm + scene + " --methods sph --integrators ssprk3-cfl " +
+                                     "--ladder discretization.n_left=100,200 --repeat 1 --out " +
+                                     dir.string() + " >/dev/null 2>&1")
+                                        .c_str())),
+            0);
+  std::ifstream csv(dir / "sod-1d-bench.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("scene,method,integrator,ladder_key,ladder_value,status,particles,", 0),
+            0u);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][5], "completed");
+  EXPECT_EQ(rows[0][6], "113");  // 100 + 13 (12.5 spacings on [1, 2], rounded)
+  EXPECT_EQ(rows[1][6], "225");
+  const double coarse = std::stod(rows[0][14]), fine = std::stod(rows[1][14]);  // mean_rho
+  EXPECT_NEAR(fine, 1.5636e-2, 2e-4);
+  EXPECT_GT(coarse, 1.4 * fine);
+  EXPECT_GT(std::stod(rows[1][9]), 0.0);   // median wall time
+  EXPECT_GT(std::stod(rows[1][12]), 1.0);  // peak RSS, MB
+  const fs::path bad = fs::path(PECM_TEST_BINARY_DIR) / "bench_bad";
+  fs::remove_all(bad);
+  EXPECT_EQ(WEXITSTATUS(std::system((pecm + scene + " --methods sph --integrators nosuch --out " +
+                                     bad.string() + " >/dev/null 2>&1")
+                                        .c_str())),
+            2);
+  EXPECT_FALSE(fs::exists(bad));
+}
