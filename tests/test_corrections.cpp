@@ -61,7 +61,10 @@ struct Cloud {
     s.ghosts = &ghosts;
     s.neighbors = &list;
     s.kernel = CubicSplineKernel{};
+    refresh();
   }
+  // The pair loops read every particle j through the ghost set's real-then-ghost copy.
+  void refresh() { ghosts.update(x.data(), v.data(), rho.data(), e.data(), n); }
   std::vector<double> volumes() const {
     std::vector<double> V(n);
     for (std::size_t i = 0; i < n; ++i) V[i] = m[i] / rho[i];
@@ -195,6 +198,7 @@ TEST(ReproducingKernel, IsolatedParticleFallsBackWithoutNaN) {
   Cloud<1> cloud(20, 0.0, 1.0, 1.0, 1);
   cloud.x[0] = -10.0;  // far from everyone: only its self term
   cloud.list.build(cloud.x, cloud.n, cloud.n, 0.15, 0.0);
+  cloud.refresh();
   ReproducingKernel<1, 2> rk;
   rk.compute<CubicSplineKernel>(cloud.s, cloud.volumes());
   EXPECT_EQ(rk.fallbacks(), 2);  // order 2 -> 1 -> 0 for particle 0

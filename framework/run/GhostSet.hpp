@@ -3,6 +3,7 @@
 // Image k copies particle `source` (a real particle, or an earlier ghost for corner images) with
 // coordinate `axis` mapped to scale * x + offset and velocity component to scale * v.
 // Images are chosen at each neighbour-list rebuild; their values are refreshed every stage.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -25,36 +26,38 @@ class GhostSet {
   std::size_t size() const { return images_.size(); }
   const std::vector<GhostImage>& images() const { return images_; }
 
-  // Recomputes ghost positions, velocities, densities and energies from the n real particles.
+  // Copies the n real particles' positions, velocities, densities and energies into the
+  // contiguous real-then-ghost arrays (all*()) and recomputes the ghosts' from their sources.
   void update(const double* x, const double* v, const double* rho, const double* e, std::size_t n) {
     const std::size_t g = images_.size();
-    x_.resize(D * g);
-    v_.resize(D * g);
-    rho_.resize(g);
-    e_.resize(g);
+    n_ = n;
+    x_.resize(D * (n + g));
+    v_.resize(D * (n + g));
+    rho_.resize(n + g);
+    e_.resize(n + g);
+    std::copy(x, x + D * n, x_.begin());
+    std::copy(v, v + D * n, v_.begin());
+    std::copy(rho, rho + n, rho_.begin());
+    std::copy(e, e + n, e_.begin());
     for (std::size_t k = 0; k < g; ++k) {
       const GhostImage& im = images_[k];
-      const std::size_t s = static_cast<std::size_t>(im.source);
-      const bool real = s < n;
-      const double* xs = real ? x + D * s : x_.data() + D * (s - n);
-      const double* vs = real ? v + D * s : v_.data() + D * (s - n);
+      const std::size_t s = static_cast<std::size_t>(im.source);  // real, or an earlier ghost
+      const std::size_t t = n + k;
       for (int d = 0; d < D; ++d) {
-        x_[D * k + d] = xs[d];
-        v_[D * k + d] = vs[d];
+        x_[D * t + d] = x_[D * s + d];
+        v_[D * t + d] = v_[D * s + d];
       }
-      x_[D * k + im.axis] = im.scale * xs[im.axis] + im.offset;
-      v_[D * k + im.axis] = im.scale * vs[im.axis];
-      rho_[k] = real ? rho[s] : rho_[s - n];
-      e_[k] = real ? e[s] : e_[s - n];
+      x_[D * t + im.axis] = im.scale * x_[D * s + im.axis] + im.offset;
+      v_[D * t + im.axis] = im.scale * v_[D * s + im.axis];
+      rho_[t] = rho_[s];
+      e_[t] = e_[s];
     }
   }
 
-  // Refreshes the ghost densities from the real particles' rho (density summation).
+  // Refreshes the densities from the real particles' rho (density summation).
   void setDensity(const double* rho, std::size_t n) {
-    for (std::size_t k = 0; k < images_.size(); ++k) {
-      const std::size_t s = static_cast<std::size_t>(images_[k].source);
-      rho_[k] = s < n ? rho[s] : rho_[s - n];
-    }
+    std::copy(rho, rho + n, rho_.begin());
+    for (std::size_t k = 0; k < images_.size(); ++k) rho_[n + k] = rho_[images_[k].source];
   }
 
   // Fills the ghost part [n, n + size) of a per-particle array from the images' sources.
@@ -63,14 +66,21 @@ class GhostSet {
     for (std::size_t k = 0; k < images_.size(); ++k) a[n + k] = a[images_[k].source];
   }
 
-  const double* x() const { return x_.data(); }
-  const double* v() const { return v_.data(); }
-  const double* rho() const { return rho_.data(); }
-  const double* e() const { return e_.data(); }
+  // The ghosts' values (image k at [k]).
+  const double* x() const { return x_.data() + D * n_; }
+  const double* v() const { return v_.data() + D * n_; }
+  const double* rho() const { return rho_.data() + n_; }
+  const double* e() const { return e_.data() + n_; }
+  // Real then ghost, as of the last update: the pair loops' view of every particle j.
+  const double* xAll() const { return x_.data(); }
+  const double* vAll() const { return v_.data(); }
+  const double* rhoAll() const { return rho_.data(); }
+  const double* eAll() const { return e_.data(); }
 
  private:
   std::vector<GhostImage> images_;
-  std::vector<double> x_, v_, rho_, e_;
+  std::size_t n_ = 0;                  // real particles at the last update
+  std::vector<double> x_, v_, rho_, e_;  // real then ghost
 };
 
 }  // namespace pecm

@@ -47,22 +47,15 @@ struct StageContext {
   double* drho = nullptr;
   double* de = nullptr;
 
+  // Any particle j, real or ghost (the ghost set's contiguous copy of this stage's state).
   Eigen::Map<const Vec<D>> position(Index j) const {
-    const std::size_t k = static_cast<std::size_t>(j);
-    return Eigen::Map<const Vec<D>>(k < n ? x + D * k : ghosts->x() + D * (k - n));
+    return Eigen::Map<const Vec<D>>(ghosts->xAll() + D * static_cast<std::size_t>(j));
   }
   Eigen::Map<const Vec<D>> velocity(Index j) const {
-    const std::size_t k = static_cast<std::size_t>(j);
-    return Eigen::Map<const Vec<D>>(k < n ? v + D * k : ghosts->v() + D * (k - n));
+    return Eigen::Map<const Vec<D>>(ghosts->vAll() + D * static_cast<std::size_t>(j));
   }
-  double density(Index j) const {
-    const std::size_t k = static_cast<std::size_t>(j);
-    return k < n ? rho[k] : ghosts->rho()[k - n];
-  }
-  double energy(Index j) const {
-    const std::size_t k = static_cast<std::size_t>(j);
-    return k < n ? e[k] : ghosts->e()[k - n];
-  }
+  double density(Index j) const { return ghosts->rhoAll()[static_cast<std::size_t>(j)]; }
+  double energy(Index j) const { return ghosts->eAll()[static_cast<std::size_t>(j)]; }
   double* field(Field f) const { return derived[static_cast<int>(f)]; }
   // V_j = m_j / rho_j of every particle, real then ghost.
   void volumes(std::vector<double>& out) const {
