@@ -1,8 +1,10 @@
 #pragma once
-// Everything a physics module sees during one right-hand-side evaluation: the stage state (read
-// in place from ARKODE's stage vector for real particles, from the ghost set for ghosts), the
-// per-particle constants and derived fields, the neighbour lists, the kernel, and the rates
-// that modules add to (zeroed by the scheduler before the first module runs).
+// Everything a physics module sees during one right-hand-side evaluation: the stage state (x,
+// v, rho, e of the real particles in place in ARKODE's stage vector; position(j), velocity(j),
+// density(j), energy(j) of any particle j from the ghost set's contiguous real-then-ghost copy,
+// refreshed every stage), the per-particle constants and derived fields, the neighbour lists,
+// the kernel, and the rates that modules add to (zeroed by the scheduler before the first
+// module runs).
 #include <Eigen/Core>
 #include <array>
 #include <vector>
