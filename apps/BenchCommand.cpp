@@ -53,14 +53,6 @@ const IntegratorPreset& preset(const std::string& name) {
   throw InputError("--integrators: unknown integrator '" + name + "'. Valid integrators: " + valid);
 }
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 struct Child {
   int status = -1;                            // exit code, or -1 if it did not exit normally
   double wall = 0.0;                          // s

@@ -42,6 +42,9 @@ LoadedScene loadScene(const CommandOptions& options);
 void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t, long n,
                    const std::filesystem::path& out);
 
+// The items of a comma-separated list, empty items dropped.
+std::vector<std::string> splitList(const std::string& list);
+
 // A CSV field in double quotes, inner quotes doubled.
 std::string csvQuote(const std::string& s);
 

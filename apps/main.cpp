@@ -9,7 +9,6 @@
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
 #include <unistd.h>
 
-#include <algorithm>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <cstdio>
@@ -73,15 +72,8 @@ int main(int argc, char** argv) {
         po::command_line_parser(argc - 1, argv + 1).options(desc).positional(positional).run(), vm);
     po::notify(vm);
     options.outGiven = !vm["out"].defaulted();
-    auto split = [](const std::string& list, std::vector<std::string>& into) {
-      for (std::size_t b = 0; b < list.size();) {
-        const std::size_t e = std::min(list.find(',', b), list.size());
-        if (e > b) into.push_back(list.substr(b, e - b));
-        b = e + 1;
-      }
-    };
-    split(methods, options.methods);
-    split(integrators, options.integrators);
+    options.methods = pecm::splitList(methods);
+    options.integrators = pecm::splitList(integrators);
     if (vm.count("help")) {
       std::cout << kUsage << desc;
       return 0;

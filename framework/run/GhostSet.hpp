@@ -79,7 +79,7 @@ class GhostSet {
 
  private:
   std::vector<GhostImage> images_;
-  std::size_t n_ = 0;                  // real particles at the last update
+  std::size_t n_ = 0;                    // real particles at the last update
   std::vector<double> x_, v_, rho_, e_;  // real then ghost
 };
 

@@ -235,11 +235,9 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
   for (auto& f : derived_) {
     if (!f.empty()) f.resize(all);
   }
-  allPositions_.assign(x, x + D * n);
-  allPositions_.insert(allPositions_.end(), ghosts.x(), ghosts.x() + D * ghosts.size());
   radius_.resize(all);
   for (std::size_t k = 0; k < all; ++k) radius_[k] = support_ * cloud_.h[k];
-  neighbors_.build(allPositions_, n, radius_, skinFactor_);
+  neighbors_.build({ghosts.xAll(), D * all}, n, radius_, skinFactor_);
 }
 
 template <int D>

@@ -131,7 +131,6 @@ class Simulation {
   std::unique_ptr<Scheduler<D>> scheduler_;
   std::vector<std::vector<double>> derived_;  // derived fields by Field index (empty if unused)
   StageContext<D> stage_;
-  std::vector<double> allPositions_;
   std::vector<double> scratchRates_;
   bool haveRates_ = false;
   StepLimit stepLimit_;

@@ -39,7 +39,10 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     double lo = kInfinity, hi = 0.0;
     for (const SceneNode& m : s.matters) {
       const auto x = m.table("region").numbers("x");
-      if (x.size() == 2 && x[0] < lo) lo = x[0], hi = x[1];
+      if (x.size() == 2 && x[0] < lo) {
+        lo = x[0];
+        hi = x[1];
+      }
     }
     if (!(hi > lo)) disc.fail("n_left", "needs a matter region with x = [low, high]");
     s.dx = (hi - lo) / static_cast<double>(n);
