@@ -105,9 +105,9 @@ int commandRun(const CommandOptions& options) {
   }
   std::printf(
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
-      "particles=%zu rhs_evals=%ld\n",
+      "particles=%zu rhs_evals=%ld neighbor_builds=%ld\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
-      s.particles, s.rhsEvaluations);
+      s.particles, s.rhsEvaluations, s.neighborBuilds);
   return 0;
 }
 

@@ -64,7 +64,10 @@ struct Cloud {
     refresh();
   }
   // The pair loops read every particle j through the ghost set's real-then-ghost copy.
-  void refresh() { ghosts.update(x.data(), v.data(), rho.data(), e.data(), n); }
+  void refresh() {
+    ghosts.update(x.data(), v.data(), rho.data(), e.data(), n);
+    ghosts.updateVolumes(m.data());
+  }
   std::vector<double> volumes() const {
     std::vector<double> V(n);
     for (std::size_t i = 0; i < n; ++i) V[i] = m[i] / rho[i];

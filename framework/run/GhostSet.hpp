@@ -54,10 +54,18 @@ class GhostSet {
     }
   }
 
-  // Refreshes the densities from the real particles' rho (density summation).
-  void setDensity(const double* rho, std::size_t n) {
+  // Volumes V_k = m_k / rho_k of every particle from the masses m (real then ghost) and the
+  // densities of the last update: computed once per stage so that no pair loop divides.
+  void updateVolumes(const double* m) {
+    volume_.resize(rho_.size());
+    for (std::size_t k = 0; k < rho_.size(); ++k) volume_[k] = m[k] / rho_[k];
+  }
+
+  // Refreshes the densities and volumes from the real particles' rho (density summation).
+  void setDensity(const double* rho, std::size_t n, const double* m) {
     std::copy(rho, rho + n, rho_.begin());
     for (std::size_t k = 0; k < images_.size(); ++k) rho_[n + k] = rho_[images_[k].source];
+    updateVolumes(m);
   }
 
   // Fills the ghost part [n, n + size) of a per-particle array from the images' sources.
@@ -76,11 +84,13 @@ class GhostSet {
   const double* vAll() const { return v_.data(); }
   const double* rhoAll() const { return rho_.data(); }
   const double* eAll() const { return e_.data(); }
+  const double* volumeAll() const { return volume_.data(); }
 
  private:
   std::vector<GhostImage> images_;
   std::size_t n_ = 0;                    // real particles at the last update
   std::vector<double> x_, v_, rho_, e_;  // real then ghost
+  std::vector<double> volume_;           // real then ghost (updateVolumes)
 };
 
 }  // namespace pecm

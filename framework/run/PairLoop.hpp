@@ -19,8 +19,8 @@ struct PairGeometry {
 
 // Calls body(pair) for each neighbour j != i of owner i with 0 < r_ij < support h_ij.
 template <class K, int D, class Body>
-inline void forEachPair(const StageContext<D>& s, std::size_t i, const Vec<D>& xi, double hi,
-                        Body&& body) {
+[[gnu::flatten]] inline void forEachPair(const StageContext<D>& s, std::size_t i, const Vec<D>& xi,
+                                         double hi, Body&& body) {
   constexpr double support2 = K::kSupport * K::kSupport;
   for (Index j : s.neighbors->neighbors(i)) {
     PairGeometry<D> pair;

@@ -270,6 +270,7 @@ void Simulation<D>::prepareStage(double t, const double* y) {
     cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);
     if (variableH_) cloud_.ghosts.copyToGhosts(cloud_.h.data(), n);
   }
+  cloud_.ghosts.updateVolumes(cloud_.m.data());
   StageContext<D>& s = stage_;
   s.t = t;
   s.n = n;

@@ -6,6 +6,7 @@
 // the kernel, and the rates that modules add to (zeroed by the scheduler before the first
 // module runs).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -58,11 +59,13 @@ struct StageContext {
   }
   double density(Index j) const { return ghosts->rhoAll()[static_cast<std::size_t>(j)]; }
   double energy(Index j) const { return ghosts->eAll()[static_cast<std::size_t>(j)]; }
+  // V_j = m_j / rho_j (computed once per stage, and again after a density summation).
+  double volume(Index j) const { return ghosts->volumeAll()[static_cast<std::size_t>(j)]; }
   double* field(Field f) const { return derived[static_cast<int>(f)]; }
   // V_j = m_j / rho_j of every particle, real then ghost.
   void volumes(std::vector<double>& out) const {
     out.resize(nAll);
-    for (std::size_t j = 0; j < nAll; ++j) out[j] = m[j] / density(static_cast<Index>(j));
+    std::copy(ghosts->volumeAll(), ghosts->volumeAll() + nAll, out.begin());
   }
 };
 

@@ -28,7 +28,7 @@ template <int D>
 void DensitySummation<D>::evaluate(StageContext<D>& s) {
   std::visit([&](auto k) { sum<decltype(k), D>(s, rho_); }, s.kernel);
   s.rho = rho_.data();
-  s.ghosts->setDensity(rho_.data(), s.n);
+  s.ghosts->setDensity(rho_.data(), s.n, s.m);
 }
 
 template class DensitySummation<1>;

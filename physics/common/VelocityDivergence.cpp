@@ -15,7 +15,7 @@ void divergence(StageContext<D>& s) {
     double sum = 0.0;
     forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
       const Index j = pair.j;
-      sum += s.m[j] / s.density(j) * (s.velocity(j) - vi).dot(kernelGradient<K>(pair));
+      sum += s.volume(j) * (s.velocity(j) - vi).dot(kernelGradient<K>(pair));
     });
     divv[i] = sum;
   }

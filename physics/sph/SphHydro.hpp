@@ -61,10 +61,15 @@ class SphHydro final : public PhysicsModule<D> {
   long fallbacks() const { return correction_.fallbacks(); }
 
  private:
-  template <class K, bool Viscosity, bool Heat, class Gradient>
+  // Which pair state the sweep uses (pair_state): instantiated per value, so that the pair
+  // body holds no branch on the option.
+  enum class PairState { Mean, Riemann, RiemannInterface };
+  template <class K, bool Viscosity, bool Heat, PairState State, class Gradient>
   void sweep(StageContext<D>& s, const Gradient& gradient);
-  template <class K, bool Viscosity, bool Heat>
+  template <class K, bool Viscosity, bool Heat, PairState State>
   void run(StageContext<D>& s);
+  // Per-particle weights of the chosen forms (real then ghost), refreshed every stage.
+  void prepareWeights(const StageContext<D>& s);
 
   Correction correction_;
   std::size_t matterCount_ = 0;
@@ -77,9 +82,14 @@ class SphHydro final : public PhysicsModule<D> {
   bool summation_ = false;  // density by summation: no continuity rate
   bool differenceMomentum_ = false;
   bool differenceEnergy_ = false;
-  bool riemann_ = false;           // pair_state = "riemann": every pair
-  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
-  std::vector<double> zeta_;       // heat diffusivity per particle, real then ghost
+  PairState pairState_ = PairState::Mean;
+  // The forms as per-particle weights, so that the pair body has no branch on them:
+  //   momentum  m_j F_ij = B_j s_i + C_j t_i + m_j Pi_ij   (B_j = m_j A_j or V_j p_j, C_j = m_j
+  //             or V_j; s_i = 1 or 1/rho_i, t_i = A_i or -p_i/rho_i; A = p/rho^2)
+  //   energy    E_j u_i + G_j w_i + m_j Pi_ij / 2          (E_j = m_j A_j, G_j = m_j or V_j)
+  //   density   continuity_j (m_j or V_j), times rho_i after the sum for the volume form.
+  std::vector<double> momentumB_, energyE_;  // B_j, E_j
+  std::vector<double> zeta_;                 // heat diffusivity per particle, real then ghost
   StepLimit stableStep_;
 };
 

@@ -26,8 +26,9 @@ SphHydro<D, Correction>::SphHydro(const RunSetup<D>& setup)
     momentum = options->choice("momentum_form", momentum, {"symmetric", "difference"});
     pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});
   }
-  riemann_ = pairState == "riemann";
-  riemannInterface_ = pairState == "riemann-interface";
+  pairState_ = pairState == "riemann"             ? PairState::Riemann
+               : pairState == "riemann-interface" ? PairState::RiemannInterface
+                                                  : PairState::Mean;
   ownPressure_ = energy == "own-pressure";
   differenceEnergy_ = energy == "difference";
   volumeContinuity_ = continuity == "volume";
@@ -35,7 +36,7 @@ SphHydro<D, Correction>::SphHydro(const RunSetup<D>& setup)
   summation_ = setup.requirements.densitySummation;
   for (const auto* m : setup.matters) {
     own_.push_back(m->factors());
-    viscosity_ |= m->factors().viscosityOn() && !riemann_;
+    viscosity_ |= m->factors().viscosityOn() && pairState_ != PairState::Riemann;
     heat_ |= m->factors().heatFluxOn();
   }
   for (const auto& a : own_) {
@@ -52,7 +53,16 @@ FieldSet SphHydro<D, Correction>::reads() const {
 }
 
 template <int D, class Correction>
-void SphHydro<D, Correction>::evaluate(StageContext<D>& s) {
+void SphHydro<D, Correction>::prepareWeights(const StageContext<D>& s) {
+  momentumB_.resize(s.nAll);
+  energyE_.resize(s.nAll);
+  const double* V = s.ghosts->volumeAll();
+  for (std::size_t j = 0; j < s.nAll; ++j) {
+    const double rho = s.density(static_cast<Index>(j));
+    const double mA = s.m[j] * s.p[j] / (rho * rho);
+    momentumB_[j] = differenceMomentum_ ? V[j] * s.p[j] : mA;
+    energyE_[j] = mA;
+  }
   if (heat_) {
     const double* divv = s.field(Field::VelocityDivergence);
     zeta_.resize(s.nAll);
@@ -61,31 +71,69 @@ void SphHydro<D, Correction>::evaluate(StageContext<D>& s) {
       zeta_[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], f.g1, f.g2);
     }
   }
+}
+
+template <int D, class Correction>
+void SphHydro<D, Correction>::evaluate(StageContext<D>& s) {
+  prepareWeights(s);
   std::visit(
       [&](auto k) {
         using K = decltype(k);
-        if (viscosity_ && heat_)
-          run<K, true, true>(s);
-        else if (viscosity_)
-          run<K, true, false>(s);
-        else if (heat_)
-          run<K, false, true>(s);
-        else
-          run<K, false, false>(s);
+        // A viscosity never meets pair_state = "riemann" (P* holds the dissipation).
+        switch (pairState_) {
+          case PairState::Riemann:
+            if (heat_)
+              run<K, false, true, PairState::Riemann>(s);
+            else
+              run<K, false, false, PairState::Riemann>(s);
+            return;
+          case PairState::RiemannInterface:
+            if (viscosity_ && heat_)
+              run<K, true, true, PairState::RiemannInterface>(s);
+            else if (viscosity_)
+              run<K, true, false, PairState::RiemannInterface>(s);
+            else if (heat_)
+              run<K, false, true, PairState::RiemannInterface>(s);
+            else
+              run<K, false, false, PairState::RiemannInterface>(s);
+            return;
+          case PairState::Mean:
+            if (viscosity_ && heat_)
+              run<K, true, true, PairState::Mean>(s);
+            else if (viscosity_)
+              run<K, true, false, PairState::Mean>(s);
+            else if (heat_)
+              run<K, false, true, PairState::Mean>(s);
+            else
+              run<K, false, false, PairState::Mean>(s);
+            return;
+        }
       },
       s.kernel);
 }
 
 template <int D, class Correction>
-template <class K, bool Viscosity, bool Heat>
+template <class K, bool Viscosity, bool Heat, typename SphHydro<D, Correction>::PairState State>
 void SphHydro<D, Correction>::run(StageContext<D>& s) {
   correction_.template apply<K>(
-      s, [&](const auto& gradient) { sweep<K, Viscosity, Heat>(s, gradient); });
+      s, [&](const auto& gradient) { sweep<K, Viscosity, Heat, State>(s, gradient); });
 }
 
 template <int D, class Correction>
-template <class K, bool Viscosity, bool Heat, class Gradient>
+template <class K, bool Viscosity, bool Heat, typename SphHydro<D, Correction>::PairState State,
+          class Gradient>
 void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient) {
+  // The forms' per-particle weights (see prepareWeights); pointers chosen once per sweep.
+  const double* V = s.ghosts->volumeAll();
+  const double* continuityW = volumeContinuity_ ? V : s.m;
+  const double* momentumC = differenceMomentum_ ? V : s.m;
+  const double* energyG = differenceEnergy_ ? V : s.m;
+  const double* B = momentumB_.data();
+  const double* E = energyE_.data();
+  const bool symmetricEnergy = !ownPressure_ && !differenceEnergy_;
+  const double energyU = symmetricEnergy ? 0.5 : 0.0;
+  const double riemannOwnEnergy = differenceEnergy_ ? 1.0 : 0.0;  // p_i (1) or P* (0)
+  const double riemannShift = differenceMomentum_ ? 1.0 : 0.0;    // P* - p_i (1) or P* (0)
   StepLimit limit;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
@@ -95,62 +143,68 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
     const double ci = s.c[i];
     const double hi = s.h[i];
     const double ei = s.e[i];
-    const double Ai = s.p[i] / (rhoi * rhoi);
-    const std::size_t mi = static_cast<std::size_t>(s.matter[i]);
+    const double pi = s.p[i];
+    const double invRhoi = 1.0 / rhoi;
+    const double Ai = pi * invRhoi * invRhoi;
+    const double momentumS = differenceMomentum_ ? invRhoi : 1.0;
+    const double momentumT = differenceMomentum_ ? -pi * invRhoi : Ai;
+    const double energyW = differenceEnergy_ ? pi * invRhoi : (ownPressure_ ? Ai : 0.5 * Ai);
+    const std::int32_t matterI = s.matter[i];
+    const std::size_t mi = static_cast<std::size_t>(matterI);
     double drho = 0.0;
     double de = 0.0;
     Vec<D> acc = Vec<D>::Zero();
     double muMax = 0.0;
     forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
       const Index j = pair.j;
+      const std::size_t jj = static_cast<std::size_t>(j);
       const Vec<D>& xij = pair.xij;
       const double r2 = pair.r2, hij = pair.hij;
       const Vec<D> gradW = gradient.template pair<K>(i, xij, pair.r, hij, kernelGradient<K>(pair));
-      const Vec<D> vij = vi - s.velocity(j);
-      const double rhoj = s.density(j);
-      const double mj = s.m[j];
-      const double vdotgradW = vij.dot(gradW);
-      double pij = 0.0;  // Pi_ij
+      const double mj = s.m[jj];
       double rhoij = 0.0;
       const ModularizingFactors* f = nullptr;
       if constexpr (Viscosity || Heat) {
-        rhoij = 0.5 * (rhoi + rhoj);
-        f = &pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[j])];
+        rhoij = 0.5 * (rhoi + s.density(j));
+        f = &pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[jj])];
       }
-      if constexpr (Viscosity) {
-        const ViscosityTerm q = monaghanViscosity(vij.dot(xij), r2, hij, 0.5 * (ci + s.c[j]), rhoij,
-                                                  f->alpha, f->beta, f->eps);
-        pij = q.pi;
-        muMax = std::max(muMax, std::abs(q.mu));
-      }
-      const double Vj = mj / rhoj;
-      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+      auto meanPair = [&] {
+        const Vec<D> vij = vi - s.velocity(j);
+        const double vdotgradW = vij.dot(gradW);
+        double pij = 0.0;  // Pi_ij
+        if constexpr (Viscosity) {
+          const ViscosityTerm q = monaghanViscosity(vij.dot(xij), r2, hij, 0.5 * (ci + s.c[jj]),
+                                                    rhoij, f->alpha, f->beta, f->eps);
+          pij = q.pi;
+          muMax = std::max(muMax, std::abs(q.mu));
+        }
+        drho += continuityW[jj] * vdotgradW;
+        acc -= (B[jj] * momentumS + momentumC[jj] * momentumT + mj * pij) * gradW;
+        de += (E[jj] * energyU + energyG[jj] * energyW + 0.5 * mj * pij) * vdotgradW;
+      };
+      auto riemannPair = [&] {
         // Parshikov & Medin (2002): v_j -> 2 v*_ij - v_i and p_i + p_j -> 2 P*_ij in every form.
-        const double Zi = rhoi * ci, Zj = rhoj * s.c[j];
-        const RiemannPairState<D> star =
-            acousticPairState<D>(xij, pair.r, vi, s.velocity(j), s.p[i], s.p[j], Zi, Zj);
+        const RiemannPairState<D> star = acousticPairState<D>(
+            xij, pair.r, vi, s.velocity(j), pi, s.p[jj], rhoi * ci, s.density(j) * s.c[jj]);
         const double rate = 2.0 * (vi - star.v).dot(gradW);
-        drho += (volumeContinuity_ ? rhoi * Vj : mj) * rate;
-        const double pressure = differenceMomentum_ ? star.p - s.p[i] : star.p;
-        acc -= (2.0 * Vj * pressure / rhoi) * gradW;
-        de += (differenceEnergy_ ? s.p[i] : star.p) * Vj / rhoi * rate;
+        const double VjOverRhoi = V[jj] * invRhoi;
+        drho += continuityW[jj] * rate;
+        acc -= (2.0 * VjOverRhoi * (star.p - riemannShift * pi)) * gradW;
+        de += (star.p + riemannOwnEnergy * (pi - star.p)) * VjOverRhoi * rate;
+      };
+      if constexpr (State == PairState::Mean) {
+        meanPair();
+      } else if constexpr (State == PairState::Riemann) {
+        riemannPair();
       } else {
-        const double F = Ai + s.p[j] / (rhoj * rhoj) + pij;
-        drho += (volumeContinuity_ ? rhoi * Vj : mj) * vdotgradW;
-        if (differenceMomentum_) {
-          acc -= (Vj * (s.p[j] - s.p[i]) / rhoi + mj * pij) * gradW;
-        } else {
-          acc -= (mj * F) * gradW;
-        }
-        if (differenceEnergy_) {
-          de += (s.p[i] / rhoi * Vj + 0.5 * mj * pij) * vdotgradW;
-        } else {
-          de += ownPressure_ ? mj * (Ai + 0.5 * pij) * vdotgradW : 0.5 * mj * F * vdotgradW;
-        }
+        if (s.matter[jj] != matterI)
+          riemannPair();
+        else
+          meanPair();
       }
       if constexpr (Heat) {
-        de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), rhoij, r2, hij, f->eta, xij.dot(gradW),
-                                ei, s.energy(j));
+        de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[jj]), rhoij, r2, hij, f->eta,
+                                xij.dot(gradW), ei, s.energy(j));
       }
     });
     if constexpr (Gradient::kSelfTerm) {
@@ -158,6 +212,7 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
       // (v_ii = 0, x_ii = 0, p_i - p_i = 0 elsewhere).
       if (!differenceMomentum_) acc -= (s.m[i] * 2.0 * Ai) * gradient.template self<K>(i, hi);
     }
+    if (volumeContinuity_) drho *= rhoi;
     if (!summation_) s.drho[i] += drho;
     limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : drho), ii, "density change");
     s.de[i] += de;
