@@ -12,9 +12,11 @@
 // reproduce the gradients of the same fields to round-off: the gradient is that of the
 // approximation sum_j w_j f_j W^R(x - x_j) at x = x_i, particles held fixed. x_ij = x_i - x_j;
 // coordinates are scaled by h_i inside P so that M_i is well scaled. An ill-conditioned M_i (a free
-// surface, a vacuum edge, an isolated particle: LDLT reciprocal condition number below 1e-12) falls
-// back to order n - 1, down to 0 (Shepard normalisation); the number of fallbacks is counted.
+// surface, a vacuum edge, an isolated particle: reciprocal 1-norm condition number below 1e-12,
+// from the explicit inverse) falls back to order n - 1, down to 0 (Shepard normalisation); the
+// number of fallbacks is counted.
 #include <Eigen/Dense>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -84,7 +86,14 @@ class ReproducingKernel {
 
   // Coefficients of the owners [0, n) of s with weights w (real then ghost, size nAll).
   template <class Kernel>
-  void compute(const StageContext<D>& s, std::span<const double> w);
+  void compute(const StageContext<D>& s, std::span<const double> w) {
+    computeMany<Kernel, 1>(s, {w}, {this});
+  }
+  // The coefficients of N corrections with different weights (PECM's volume- and mass-weighted
+  // kernels) in one pass over the pairs: W, grad W and P(x_ij) are shared.
+  template <class Kernel, std::size_t N>
+  static void computeMany(const StageContext<D>& s, const std::array<std::span<const double>, N>& w,
+                          const std::array<ReproducingKernel*, N>& out);
 
   const RkCoefficients<D, Order>& operator[](std::size_t i) const { return coefficients_[i]; }
   // Extends the coefficients to the ghosts [n, nAll): a periodic image copies its source, a
@@ -115,9 +124,19 @@ class ReproducingKernel {
   }
   Vec<D> gradient(std::size_t i, const Vec<D>& xij, double W, const Vec<D>& gradW) const {
     const auto& c = coefficients_[i];
-    const typename Basis::Vector P = Basis::values(xij, c.h);
-    const typename Basis::Jacobian dP = Basis::gradients(xij, c.h);
+    return gradient(i, Basis::values(xij, c.h), Basis::gradients(xij, c.h), W, gradW);
+  }
+  // The same with the basis P(x_ij) and its Jacobian already evaluated at the owner's h_i (pair
+  // loops that apply several corrections of the same owner share them).
+  Vec<D> gradient(std::size_t i, const typename Basis::Vector& P,
+                  const typename Basis::Jacobian& dP, double W, const Vec<D>& gradW) const {
+    const auto& c = coefficients_[i];
     return (c.dC.transpose() * P + dP.transpose() * c.C) * W + c.C.dot(P) * gradW;
+  }
+  Vec<D> kernelGradient(std::size_t i, const typename Basis::Vector& P,
+                        const typename Basis::Jacobian& dP, double W, const Vec<D>& gradW) const {
+    const auto& c = coefficients_[i];
+    return dP.transpose() * c.C * W + c.C.dot(P) * gradW;
   }
   // The kernel-only gradient C_i^T grad_i [P(x_ij) W_ij], coefficients held fixed (the reading
   // of an integration by parts in which the correction is a function of x_i - x_j alone).
@@ -133,6 +152,8 @@ class ReproducingKernel {
   }
 
  private:
+  void solveOwner(std::size_t i, double h, const Eigen::Matrix<double, K, K>& M,
+                  const std::array<Eigen::Matrix<double, K, K>, D>& dM);
   template <int Ord>
   bool solve(const Eigen::Matrix<double, K, K>& M,
              const std::array<Eigen::Matrix<double, K, K>, D>& dM,

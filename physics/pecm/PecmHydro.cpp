@@ -72,13 +72,13 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
+        const std::array<std::span<const double>, 2> weights{std::span<const double>(volumes_),
+                                                             masses};
         if (order_ == 1) {
-          volume1_.template compute<K>(s, volumes_);
-          mass1_.template compute<K>(s, masses);
+          ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
           sweep<K, 1>(s, volume1_, mass1_);
         } else {
-          volume2_.template compute<K>(s, volumes_);
-          mass2_.template compute<K>(s, masses);
+          ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
           sweep<K, 2>(s, volume2_, mass2_);
         }
       },
@@ -112,9 +112,12 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const double r2 = pair.r2, hij = pair.hij;
       const double W = kernelValue<K, D>(pair.r, hij);
       const Vec<D> gradW = kernelGradient<K>(pair);
-      const Vec<D> gradRk = volumeRk.gradient(i, xij, W, gradW);
-      const Vec<D> gradPecm = fullGradient_ ? massRk.gradient(i, xij, W, gradW)
-                                            : massRk.kernelGradient(i, xij, W, gradW);
+      using Basis = RkBasis<D, Order>;
+      const typename Basis::Vector P = Basis::values(xij, hi);
+      const typename Basis::Jacobian dP = Basis::gradients(xij, hi);
+      const Vec<D> gradRk = volumeRk.gradient(i, P, dP, W, gradW);
+      const Vec<D> gradPecm = fullGradient_ ? massRk.gradient(i, P, dP, W, gradW)
+                                            : massRk.kernelGradient(i, P, dP, W, gradW);
       const std::size_t jj = static_cast<std::size_t>(j);
       const ModularizingFactors& f =
           pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[j])];
