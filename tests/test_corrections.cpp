@@ -244,3 +244,41 @@ TEST(Msph, ReproducesQuadraticGradients) {
     EXPECT_LT(msphGradientError<3>(8, degree), 1e-7) << degree;
   }
 }
+
+// The moment tables: every entry of P(y) P(y)^T and of its derivative d/dx_g is the monomial
+// (and monomial derivative) that RkMoments assembles, for a point y off every axis.
+template <int D, int Order>
+void expectMomentsMatchBasis() {
+  using Basis = RkBasis<D, Order>;
+  using Moments = RkMoments<D, Order>;
+  using Matrix = Eigen::Matrix<double, Basis::K, Basis::K>;
+  Vec<D> x;
+  for (int a = 0; a < D; ++a) x[a] = 0.37 - 0.21 * a;
+  const double h = 0.8;
+  std::array<double, Moments::Q> q;
+  std::array<std::array<double, Moments::Q>, D> dq;
+  Moments::values(x, h, q, dq);
+  Matrix M;
+  std::array<Matrix, D> dM;
+  Moments::assemble(q, dq, M, dM);
+  const auto P = Basis::values(x, h);
+  const auto dP = Basis::gradients(x, h);
+  EXPECT_LT((M - P * P.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+  for (int g = 0; g < D; ++g) {
+    const Matrix expected = dP.col(g) * P.transpose() + P * dP.col(g).transpose();
+    EXPECT_LT((dM[g] - expected).cwiseAbs().maxCoeff(), 1e-15) << "axis " << g;
+  }
+}
+
+TEST(RkMoments, DistinctMonomialsAssembleTheMomentMatrix) {
+  EXPECT_EQ((RkMoments<1, 2>::Q), 5);
+  EXPECT_EQ((RkMoments<2, 2>::Q), 15);
+  EXPECT_EQ((RkMoments<3, 2>::Q), 35);
+  EXPECT_EQ((RkMoments<3, 1>::Q), 10);
+  expectMomentsMatchBasis<1, 1>();
+  expectMomentsMatchBasis<1, 2>();
+  expectMomentsMatchBasis<2, 1>();
+  expectMomentsMatchBasis<2, 2>();
+  expectMomentsMatchBasis<3, 1>();
+  expectMomentsMatchBasis<3, 2>();
+}

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "framework/run/StageContext.hpp"
+#include "physics/common/RkMoments.hpp"
 
 namespace pecm {
 

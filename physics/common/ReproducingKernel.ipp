@@ -52,53 +52,52 @@ void ReproducingKernel<D, Order>::computeMany(const StageContext<D>& s,
                                               const std::array<std::span<const double>, N>& w,
                                               const std::array<ReproducingKernel*, N>& out) {
   using Matrix = Eigen::Matrix<double, K, K>;
+  using Moments = RkMoments<D, Order>;
+  constexpr int Q = Moments::Q;
   for (auto* rk : out) rk->coefficients_.resize(s.n);
   const double support2 = Kernel::kSupport * Kernel::kSupport;
-  std::array<Matrix, N> M;
-  std::array<std::array<Matrix, D>, N> dM;
+  std::array<std::array<double, Q>, N> m;
+  std::array<std::array<std::array<double, Q>, D>, N> dm;
+  std::array<double, Q> q;
+  std::array<std::array<double, Q>, D> dq;
+  // One pair's (or the self term's) share of every moment, times its weight.
+  auto add = [&](std::size_t j, const Vec<D>& xij, double hi, double W, const Vec<D>& gradW) {
+    Moments::values(xij, hi, q, dq);
+    for (std::size_t k = 0; k < N; ++k) {
+      const double wj = w[k][j];
+      const double wW = wj * W;
+      for (int a = 0; a < Q; ++a) m[k][a] += wW * q[a];
+      for (int g = 0; g < D; ++g) {
+        const double wG = wj * gradW[g];
+        for (int a = 0; a < Q; ++a) dm[k][g][a] += wW * dq[g][a] + wG * q[a];
+      }
+    }
+  };
+  Matrix M;
+  std::array<Matrix, D> dM;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Vec<D> xi = s.position(static_cast<Index>(i));
     const double hi = s.h[i];
+    for (std::size_t k = 0; k < N; ++k) {
+      m[k].fill(0.0);
+      for (auto& row : dm[k]) row.fill(0.0);
+    }
     // Self term: x_ii = 0, P(0) = e_1, grad W(0) = 0, but d_g P(0) != 0.
-    const double Wii = kernelValue<Kernel, D>(0.0, hi);
-    const typename Basis::Vector P0 = Basis::values(Vec<D>::Zero(), hi);
-    const typename Basis::Jacobian dP0 = Basis::gradients(Vec<D>::Zero(), hi);
-    const Matrix PP0 = P0 * P0.transpose();
-    std::array<Matrix, D> sym0;
-    for (int g = 0; g < D; ++g) {
-      const Matrix a = dP0.col(g) * P0.transpose();
-      sym0[g] = a + a.transpose();
-    }
-    for (std::size_t q = 0; q < N; ++q) {
-      const double wi = w[q][i] * Wii;
-      M[q] = wi * PP0;
-      for (int g = 0; g < D; ++g) dM[q][g] = wi * sym0[g];
-    }
+    add(i, Vec<D>::Zero(), hi, kernelValue<Kernel, D>(0.0, hi), Vec<D>::Zero());
     for (Index j : s.neighbors->neighbors(i)) {
       const Vec<D> xij = xi - s.position(j);
       const double r2 = xij.squaredNorm();
       const double hij = 0.5 * (hi + s.h[j]);
       if (r2 >= support2 * hij * hij) continue;
       const double r = std::sqrt(r2);
-      const double W = kernelValue<Kernel, D>(r, hij);
       const Vec<D> gradW =
           r > 0.0 ? Vec<D>((kernelDerivative<Kernel, D>(r, hij) / r) * xij) : Vec<D>::Zero();
-      const typename Basis::Vector P = Basis::values(xij, hi);
-      const typename Basis::Jacobian dP = Basis::gradients(xij, hi);
-      const Matrix PP = P * P.transpose();
-      std::array<Matrix, D> term;
-      for (int g = 0; g < D; ++g) {
-        const Matrix a = dP.col(g) * P.transpose();
-        term[g] = (a + a.transpose()) * W + PP * gradW[g];
-      }
-      const Matrix PPW = PP * W;
-      for (std::size_t q = 0; q < N; ++q) {
-        const double wj = w[q][static_cast<std::size_t>(j)];
-        M[q] += wj * PPW;
-        for (int g = 0; g < D; ++g) dM[q][g] += wj * term[g];
-      }
+      add(static_cast<std::size_t>(j), xij, hi, kernelValue<Kernel, D>(r, hij), gradW);
     }
-    for (std::size_t q = 0; q < N; ++q) out[q]->solveOwner(i, hi, M[q], dM[q]);
+    for (std::size_t k = 0; k < N; ++k) {
+      Moments::assemble(m[k], dm[k], M, dM);
+      out[k]->solveOwner(i, hi, M, dM);
+    }
   }
 }
 
