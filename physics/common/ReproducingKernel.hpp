@@ -134,6 +134,10 @@ class ReproducingKernel {
     const auto& c = coefficients_[i];
     return (c.dC.transpose() * P + dP.transpose() * c.C) * W + c.C.dot(P) * gradW;
   }
+  // (d C_i)^T P(x_ij): the coefficients' share of the full gradient, divided by W_ij.
+  Vec<D> coefficientGradient(std::size_t i, const typename Basis::Vector& P) const {
+    return coefficients_[i].dC.transpose() * P;
+  }
   Vec<D> kernelGradient(std::size_t i, const typename Basis::Vector& P,
                         const typename Basis::Jacobian& dP, double W, const Vec<D>& gradW) const {
     const auto& c = coefficients_[i];

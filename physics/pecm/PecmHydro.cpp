@@ -30,8 +30,9 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
     heatGradient = options->choice("heat_gradient", heatGradient, {"kernel", "rkpm"});
   }
   rkHeatGradient_ = heatGradient == "rkpm";
-  riemann_ = pairState == "riemann";
-  riemannInterface_ = pairState == "riemann-interface";
+  pairState_ = pairState == "riemann"             ? PairState::Riemann
+               : pairState == "riemann-interface" ? PairState::RiemannInterface
+                                                  : PairState::Mean;
   differencePressure_ = pressure == "difference";
   fullGradient_ = gradient == "full";
   for (const auto* m : setup.matters) {
@@ -76,10 +77,10 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
                                                              masses};
         if (order_ == 1) {
           ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
-          sweep<K, 1>(s, volume1_, mass1_);
+          dispatch<K, 1>(s, volume1_, mass1_);
         } else {
           ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
-          sweep<K, 2>(s, volume2_, mass2_);
+          dispatch<K, 2>(s, volume2_, mass2_);
         }
       },
       s.kernel);
@@ -87,8 +88,44 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
 
 template <int D>
 template <class K, int Order>
+void PecmHydro<D>::dispatch(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
+                            const ReproducingKernel<D, Order>& massRk) {
+  auto withState = [&]<bool Heat, bool Adjust, bool Full>() {
+    switch (pairState_) {
+      case PairState::Mean:
+        return sweep<K, Order, Heat, Adjust, Full, PairState::Mean>(s, volumeRk, massRk);
+      case PairState::Riemann:
+        return sweep<K, Order, Heat, Adjust, Full, PairState::Riemann>(s, volumeRk, massRk);
+      case PairState::RiemannInterface:
+        return sweep<K, Order, Heat, Adjust, Full, PairState::RiemannInterface>(s, volumeRk,
+                                                                                massRk);
+    }
+  };
+  auto withGradient = [&]<bool Heat, bool Adjust>() {
+    if (fullGradient_)
+      withState.template operator()<Heat, Adjust, true>();
+    else
+      withState.template operator()<Heat, Adjust, false>();
+  };
+  if (heat_ && adjust_)
+    withGradient.template operator()<true, true>();
+  else if (heat_)
+    withGradient.template operator()<true, false>();
+  else if (adjust_)
+    withGradient.template operator()<false, true>();
+  else
+    withGradient.template operator()<false, false>();
+}
+
+template <int D>
+template <class K, int Order, bool Heat, bool Adjust, bool FullGradient,
+          typename PecmHydro<D>::PairState State>
 void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
                          const ReproducingKernel<D, Order>& massRk) {
+  // Readings as coefficients: p_j - kPressure p_i; the heat flux's gradient
+  // grad W + kHeatRk (grad W^RKPM - grad W).
+  const double kPressure = differencePressure_ ? 1.0 : 0.0;
+  const double kHeatRk = rkHeatGradient_ ? 1.0 : 0.0;
   StepLimit limit;
   for (std::size_t i = 0; i < s.n; ++i) {
     const Index ii = static_cast<Index>(i);
@@ -116,8 +153,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const typename Basis::Vector P = Basis::values(xij, hi);
       const typename Basis::Jacobian dP = Basis::gradients(xij, hi);
       const Vec<D> gradRk = volumeRk.gradient(i, P, dP, W, gradW);
-      const Vec<D> gradPecm = fullGradient_ ? massRk.gradient(i, P, dP, W, gradW)
-                                            : massRk.kernelGradient(i, P, dP, W, gradW);
+      Vec<D> gradPecm = massRk.kernelGradient(i, P, dP, W, gradW);
+      if constexpr (FullGradient) gradPecm += W * massRk.coefficientGradient(i, P);
       const std::size_t jj = static_cast<std::size_t>(j);
       const ModularizingFactors& f =
           pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[j])];
@@ -126,18 +163,19 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const double cij = 0.5 * (ci + s.c[j]);
       const double pj = s.p[j];
       const double bj = volumes_[jj];
-      const double vdotx = vij.dot(xij);
-      Vec<D> u = vij;                                        // v_ij + Phi_ij
-      double pressure = differencePressure_ ? pj - pi : pj;  // p_j (- p_i) + Pi_ij
-      double workPressure = pi;                              // p_i + Pi_ij / 2
-      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+      Vec<D> u = vij;                         // v_ij + Phi_ij
+      double pressure = pj - kPressure * pi;  // p_j (- p_i) + Pi_ij
+      double workPressure = pi;               // p_i + Pi_ij / 2
+      auto riemannPair = [&] {
         // The pair's acoustic Riemann state replaces Pi and Phi: v_j -> 2 v* - v_i and
         // p_j -> 2 P* - p_i (physics/common/AcousticRiemann.hpp).
         const RiemannPairState<D> star = acousticPairState<D>(xij, pair.r, vi, s.velocity(j), pi,
                                                               pj, rhoi * ci, s.density(j) * s.c[j]);
         u = 2.0 * (vi - star.v);
-        pressure = differencePressure_ ? 2.0 * (star.p - pi) : 2.0 * star.p - pi;
-      } else {
+        pressure = 2.0 * star.p - pi - kPressure * pi;
+      };
+      auto meanPair = [&] {
+        const double vdotx = vij.dot(xij);
         if (vdotx < 0.0) {  // viscous pressure (a pressure, not divided by rho)
           const double mu = hij * vdotx / (r2 + f.eps * hij * hij);
           const double Pi = (-f.alpha * cij * mu + f.beta * mu * mu) * rhoij;
@@ -145,16 +183,26 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
           pressure += Pi;
           workPressure += 0.5 * Pi;
         }
-        if (adjust_)
+        if constexpr (Adjust)
           u += (f.delta * hij * (pi - pj) / ((r2 + f.theta * hij * hij) * cij * rhoij)) * xij;
+      };
+      if constexpr (State == PairState::Mean) {
+        meanPair();
+      } else if constexpr (State == PairState::Riemann) {
+        riemannPair();
+      } else {
+        if (s.matter[j] != s.matter[i])
+          riemannPair();
+        else
+          meanPair();
       }
       drho += bj * u.dot(gradRk);
       acc -= (bj * pressure) * gradPecm;
       double work = workPressure * u.dot(gradRk);
-      if (heat_) {
+      if constexpr (Heat) {
         const double zij = 0.5 * (zeta_[i] + zeta_[jj]);
         work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) *
-                xij.dot(rkHeatGradient_ ? gradRk : gradW);
+                xij.dot(gradW + kHeatRk * (gradRk - gradW));
       }
       de += bj * work;
     });

@@ -46,16 +46,22 @@ class PecmHydro final : public PhysicsModule<D> {
   long fallbacks() const;
 
  private:
+  // The pair state (pair_state), heat flux, velocity adjustment and gradient reading are template
+  // parameters and the pressure and heat-gradient readings per-sweep coefficients: the pair body
+  // has no branch on an option.
+  enum class PairState { Mean, Riemann, RiemannInterface };
   template <class K, int Order>
+  void dispatch(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
+                const ReproducingKernel<D, Order>& massRk);
+  template <class K, int Order, bool Heat, bool Adjust, bool FullGradient, PairState State>
   void sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
              const ReproducingKernel<D, Order>& massRk);
 
   int order_ = 2;
   bool differencePressure_ = false;
   bool fullGradient_ = true;
-  bool rkHeatGradient_ = false;    // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
-  bool riemann_ = false;           // pair_state = "riemann": every pair
-  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
+  bool rkHeatGradient_ = false;  // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
+  PairState pairState_ = PairState::Mean;
   std::size_t matterCount_ = 0;
   std::vector<ModularizingFactors> own_;
   std::vector<ModularizingFactors> pair_;
