@@ -6,7 +6,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
   python3-numpy python3-h5py python3-matplotlib libbenchmark-dev
 
-.PHONY: deps configure build run test clean paper convergence bench bench-micro
+.PHONY: deps configure build run test clean paper convergence bench bench-sod bench-ex4 bench-micro
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -71,26 +71,50 @@ conv-sod-%:
 	$(BUILD)/bin/pecm compare scenes/sod.toml --methods $(METHODS) --set discretization.dx=$* \
 	  --out results/convergence/sod-$* > results/convergence/sod-$*/compare.log 2>&1
 
-# Work-precision benchmarks (docs/benchmarks.md): pecm bench on scenes/bench/sod-1d.toml (a
-# ladder of N_left) and on ex4 (a ladder of dx), median of BENCH_REPEAT whole-process runs,
-# one thread; results/bench/<scene>-bench.{csv,md,png}.
+# Work-precision benchmarks (docs/benchmarks.md), one thread per run, two runs at a time:
+#  - sod-1d (scenes/bench/sod-1d.toml): SSP-RK3 ladders of N_left, sph median of BENCH_REPEAT,
+#    crksph one run per rung; the adaptive integrators at N_left = 800;
+#  - ex4 (sph, pecm): a ladder of dx down to 0.125 mm; ex4 with each optional part switched off
+#    (results/bench/optional/); peak memory at N = 1e6 in 1D and 3D (results/bench/memory/).
+# Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}.
 BENCH_REPEAT ?= 3
-BENCH_SOD_METHODS ?= sph,crksph
-BENCH_SOD_LADDER ?= 400,800,1600,3200
-BENCH_EX4_METHODS ?= sph,crksph,pecm
-BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4
-BENCH_INTEGRATORS ?= ssprk3-cfl,heun-euler-adaptive,bogacki-shampine-adaptive
+BENCH_SOD_LADDER ?= 400,800,1600,3200,6400,12800
+BENCH_EX4_METHODS ?= sph,pecm
+BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4,2.5e-4,1.25e-4
+PECM_BENCH = OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench
+EX4_OFF = ex4:
+EX4_OFF_HEAT = heat-flux-off:matter.metal.factors.g1=0;matter.metal.factors.g2=0;matter.products.factors.g1=0;matter.products.factors.g2=0
+EX4_OFF_ADJUST = velocity-adjustment-off:matter.metal.factors.delta=0;matter.products.factors.delta=0
+EX4_OFF_ORDER = order-1-correction:pecm.order=1
+EX4_OFF_OUTPUT = output-off:output.every=1.0
 
 bench: build
 	@mkdir -p results/bench
-	OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench scenes/bench/sod-1d.toml --methods $(BENCH_SOD_METHODS) \
-	  --integrators $(BENCH_INTEGRATORS) --ladder discretization.n_left=$(BENCH_SOD_LADDER) \
-	  --repeat $(BENCH_REPEAT) --out results/bench
-	OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench scenes/paper/ex4.toml --methods $(BENCH_EX4_METHODS) \
-	  --integrators ssprk3-cfl --ladder discretization.dx=$(BENCH_EX4_LADDER) --repeat 1 \
-	  --set output.every=5e-5 --out results/bench
+	@$(MAKE) --no-print-directory -j 2 bench-sod bench-ex4
 	@lscpu | grep -E "Model name|^CPU\(s\)|Thread" > results/bench/machine.txt
-	@echo "wrote results/bench/ (tables: results/bench/*-bench.md)"
+	@echo "wrote results/bench/ (tables: results/bench/*-bench.md, optional/, memory/)"
+
+bench-sod:
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph --integrators ssprk3-cfl \
+	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat $(BENCH_REPEAT) --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods crksph --integrators ssprk3-cfl \
+	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph \
+	  --integrators heun-euler-adaptive,bogacki-shampine-adaptive --ladder discretization.n_left=800 \
+	  --repeat 1 --append --out results/bench
+
+bench-ex4:
+	$(PECM_BENCH) scenes/paper/ex4.toml --methods $(BENCH_EX4_METHODS) --integrators ssprk3-cfl \
+	  --ladder discretization.dx=$(BENCH_EX4_LADDER) --repeat 1 --set output.every=5e-5 --out results/bench
+	@mkdir -p results/bench/optional results/bench/memory
+	$(PECM_BENCH) scenes/paper/ex4.toml --methods pecm --repeat 1 --out results/bench/optional \
+	  --variant "$(EX4_OFF)" --variant "$(EX4_OFF_HEAT)" --variant "$(EX4_OFF_ADJUST)" \
+	  --variant "$(EX4_OFF_ORDER)" --variant "$(EX4_OFF_OUTPUT)"
+	$(PECM_BENCH) scenes/bench/ex4-metal-only.toml --methods pecm --repeat 1 --out results/bench/optional \
+	  --variant "one-matter:"
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph,pecm --repeat 1 --out results/bench/memory \
+	  --ladder discretization.n_left=888889 --set run.t_end=1e-6 --set output.every=1e-6
+	$(PECM_BENCH) scenes/bench/memory-3d.toml --methods sph --repeat 1 --out results/bench/memory
 
 # Microbenchmarks (Google Benchmark): neighbour build and one right-hand side per method and
 # dimension, time per particle and per listed pair.

@@ -1,5 +1,8 @@
-// pecm bench SCENE --methods LIST [--integrators LIST] [--ladder KEY=V1,V2,...] [--repeat N]
-//            [--set KEY=VALUE]... [--out DIR]
+// pecm bench SCENE --methods LIST [--integrators LIST] [--ladder KEY=V1,V2,... |
+//            --variant NAME:KEY=V[;KEY=V]...] [--repeat N] [--append] [--set KEY=VALUE]...
+//            [--out DIR]
+// --append adds the rows to an existing DIR/<scene>-bench.csv (rungs run with different
+// --repeat or methods in one table).
 // Work-precision runs: every (method, integrator, ladder value) is run N times (default 3) as
 // a child process `pecm run` (so the time is the whole process's, start-up and output
 // included, and the peak memory its own: wait4's ru_maxrss). One row per combination in
@@ -123,10 +126,36 @@ int commandBench(const CommandOptions& options) {
     ladder = splitList(options.ladder.substr(eq + 1));
     if (ladder.empty()) throw InputError("--ladder: no values after '" + ladderKey + "='");
   }
+  // --variant NAME:KEY=V;KEY=V: each variant is a rung of its own overrides (ladder_key
+  // "variant", ladder_value NAME); "NAME:" alone is the scene as it is.
+  std::map<std::string, std::vector<std::string>> variantOverrides;
+  if (!options.variants.empty()) {
+    if (!options.ladder.empty())
+      throw InputError("pecm bench: give --ladder or --variant, not both");
+    ladderKey = "variant";
+    ladder.clear();
+    for (const auto& v : options.variants) {
+      const auto colon = v.find(':');
+      if (colon == std::string::npos || colon == 0)
+        throw InputError("--variant: expected NAME:KEY=V[;KEY=V]... (got '" + v + "')");
+      const std::string name = v.substr(0, colon);
+      if (variantOverrides.count(name)) throw InputError("--variant: '" + name + "' given twice");
+      ladder.push_back(name);
+      auto& set = variantOverrides[name];
+      std::stringstream rest(v.substr(colon + 1));
+      for (std::string o; std::getline(rest, o, ';');) {
+        if (!o.empty()) set.push_back(o);
+      }
+    }
+  }
   auto overridesFor = [&](const std::string& integrator, const std::string& value) {
     std::vector<std::string> set = options.overrides;
     for (const auto& o : preset(integrator).overrides) set.push_back(o);
-    if (!ladderKey.empty()) set.push_back(ladderKey + "=" + value);
+    if (!variantOverrides.empty()) {
+      for (const auto& o : variantOverrides.at(value)) set.push_back(o);
+    } else if (!ladderKey.empty()) {
+      set.push_back(ladderKey + "=" + value);
+    }
     return set;
   };
   // Check every combination before anything runs (the finest rung is checked by its run).
@@ -134,8 +163,11 @@ int commandBench(const CommandOptions& options) {
     for (const auto& i : integrators) {
       CommandOptions o = options;
       o.method = m;
-      o.overrides = overridesFor(i, ladder.front());
-      checkScene(o);
+      for (const auto& rung :
+           variantOverrides.empty() ? std::vector<std::string>{ladder.front()} : ladder) {
+        o.overrides = overridesFor(i, rung);
+        checkScene(o);
+      }
     }
   }
   const std::filesystem::path out = options.outDir;
@@ -145,8 +177,18 @@ int commandBench(const CommandOptions& options) {
   const std::filesystem::path partial = csv.string() + ".partial";
   std::ofstream f(partial);
   if (!f) throw InputError("--out: cannot write " + csv.string());
-  f << "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
-       "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,message\n";
+  const std::string header =
+      "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
+      "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,message";
+  f << header << "\n";
+  if (options.append && std::filesystem::exists(csv)) {  // keep the earlier rows
+    std::ifstream old(csv);
+    std::string line;
+    if (!std::getline(old, line) || line != header) {
+      throw InputError("--append: " + csv.string() + " is not a pecm bench table");
+    }
+    while (std::getline(old, line)) f << line << "\n";
+  }
   for (const auto& m : options.methods) {
     for (const auto& i : integrators) {
       for (const auto& value : ladder) {

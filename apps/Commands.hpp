@@ -23,7 +23,9 @@ struct CommandOptions {
   std::vector<std::string> methods;      // pecm compare / bench --methods
   std::vector<std::string> integrators;  // pecm bench --integrators
   std::string ladder;                    // pecm bench --ladder KEY=V1,V2,...
+  std::vector<std::string> variants;     // pecm bench --variant NAME:KEY=V[;KEY=V]...
   long repeat = 3;                       // pecm bench --repeat
+  bool append = false;                   // pecm bench --append
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;

@@ -4,7 +4,8 @@
 //   pecm list [SCENE.toml] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
 //   pecm compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]
-//   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,...]
+//   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,... |
+//   --variant NAME:KEY=V;...]
 //              [--repeat N] [--set KEY=VALUE]... [--out DIR]
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
 #include <unistd.h>
@@ -35,8 +36,8 @@ const char* kUsage =
     "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
     "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
     "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,heun-euler-adaptive,\n"
-    "        bogacki-shampine-adaptive] [--ladder KEY=V1,V2,...] [--repeat N] [--set ...] "
-    "[--out DIR]\n";
+    "        bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant NAME:KEY=V;KEY=V]...\n"
+    "        [--repeat N] [--append] [--set ...] [--out DIR]\n";
 
 }  // namespace
 
@@ -61,7 +62,10 @@ int main(int argc, char** argv) {
       "integrators", po::value<std::string>(&integrators),
       "comma-separated integrator presets (pecm bench)")(
       "ladder", po::value<std::string>(&options.ladder), "KEY=V1,V2,... (pecm bench)")(
+      "variant", po::value<std::vector<std::string>>(&options.variants)->composing(),
+      "NAME:KEY=V[;KEY=V]..., a named set of overrides as one rung (pecm bench)")(
       "repeat", po::value<long>(&options.repeat)->default_value(3), "runs per rung (pecm bench)")(
+      "append", po::bool_switch(&options.append), "add rows to the existing table (pecm bench)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;

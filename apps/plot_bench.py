@@ -38,10 +38,14 @@ def main(path):
             (number(r["wall_median_s"]), number(r[metric]), r))
     stem = os.path.splitext(path)[0]
     fig, ax = plt.subplots(figsize=(7, 5))
+    variants = rows[0]["ladder_key"] == "variant"  # named override sets: points, not a line
     for (method, integrator), points in sorted(lines.items()):
         points.sort(key=lambda p: p[0])
-        ax.loglog([p[0] for p in points], [p[1] for p in points], "o-",
+        ax.loglog([p[0] for p in points], [p[1] for p in points], "o" if variants else "o-",
                   label=f"{method}, {integrator}")
+        if variants:
+            for wall, error, r in points:
+                ax.annotate(r["ladder_value"], (wall, error), fontsize=7)
     if metric == "mean_rho":
         for t in TARGETS:
             ax.axhline(t, color="grey", lw=0.6, ls=":")

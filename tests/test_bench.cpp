@@ -23,7 +23,7 @@ const char* kScene = "scenes/bench/sod-1d.toml";
 // periodic axis); the errors count only the particles in [0.5, 1.5], and mean_rho is the plain
 // mean of |rho_i - rho_exact(x_i)| over them (recomputed here from the particles).
 TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
-  SourceScene s(kScene, {"discretization.n_left=200"});
+  SourceScene s(kScene, {"discretization.n_left=200", "run.method=\"sph\""});
   EXPECT_NEAR(s.scene.dx, 1.0 / 200.0, 1e-15);
   Simulation<1> sim(s.scene, s.catalog);
   const RunSummary r = pecm::test::runWithoutOutput(sim);
@@ -44,7 +44,7 @@ TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
   }
   EXPECT_EQ(r.report.errors.count, inside);
   EXPECT_NEAR(r.report.errors.meanAbsRho, sum / static_cast<double>(inside), 1e-12);
-  // Regression of the scene's default (sph, ssprk3 at cfl 0.5): mean_rho 1.5636e-2, L1 2.2461e-2.
+  // Regression of sph (ssprk3 at cfl 0.5): mean_rho 1.5636e-2, L1 2.2461e-2.
   EXPECT_NEAR(r.report.errors.meanAbsRho, 1.5636e-2, 2e-4);
   EXPECT_NEAR(r.report.errors.l1[0], 2.2461e-2, 2e-4);
 }
@@ -100,6 +100,31 @@ TEST(BenchCommand, OneRowPerRungAndNothingRunOnBadInput) {
   EXPECT_GT(coarse, 1.4 * fine);
   EXPECT_GT(std::stod(rows[1][9]), 0.0);   // median wall time
   EXPECT_GT(std::stod(rows[1][12]), 1.0);  // peak RSS, MB
+  // --variant rungs appended to the same table: the heat-flux-off run differs from the scene.
+  ASSERT_EQ(
+      WEXITSTATUS(std::system(
+          (pecm + scene + " --methods sph --repeat 1 --append --set discretization.n_left=100 " +
+           "--variant scene: --variant \"no-heat:matter.left.factors.g1=0;" +
+           "matter.left.factors.g2=0;matter.right.factors.g1=0;matter.right.factors.g2=0\" " +
+           "--out " + dir.string() + " >/dev/null 2>&1")
+              .c_str())),
+      0);
+  std::ifstream appended(dir / "sod-1d-bench.csv");
+  std::vector<std::vector<std::string>> all;
+  std::getline(appended, line);  // header
+  while (std::getline(appended, line)) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    all.push_back(cells);
+  }
+  ASSERT_EQ(all.size(), 4u);  // the two ladder rows, then the two variants
+  EXPECT_EQ(all[2][3], "variant");
+  EXPECT_EQ(all[2][4], "scene");
+  EXPECT_EQ(all[3][4], "no-heat");
+  EXPECT_EQ(all[3][6], "113");
+  EXPECT_EQ(all[2][14], all[0][14]);  // the scene at n_left = 100: the first rung's mean_rho
+  EXPECT_NE(all[3][14], all[2][14]);
   const fs::path bad = fs::path(PECM_TEST_BINARY_DIR) / "bench_bad";
   fs::remove_all(bad);
   EXPECT_EQ(WEXITSTATUS(std::system((pecm + scene + " --methods sph --integrators nosuch --out " +
