@@ -166,3 +166,38 @@ TEST(Crksph, PeriodicSodConservesMomentumAndEnergy) {
   EXPECT_LT(coarse, 3e-5);
   EXPECT_GT(coarse / fine, 4.0);
 }
+
+// The limited reconstruction of CRKSPH's viscosity: in a linear compression v = -0.5 (x - 0.5)
+// the midpoint velocities of every interior pair coincide, so Q vanishes and the heating
+// rates equal those without viscosity (cl = cq = 0) to round-off; without the reconstruction
+// Q heats the gas (a uniform Q exerts no force, so the test compares de/dt).
+TEST(Crksph, LimitedReconstructionSwitchesTheViscosityOffInLinearFlow) {
+  auto rates = [](std::vector<std::string> set) {
+    set.insert(set.end(), {"run.method=\"crksph\"", "boundary.x=\"wall\""});
+    SceneSetup s(kUniform, set);
+    Simulation<1> sim(s.scene, s.catalog);
+    std::vector<double> y = sim.cloud().state, ydot(y.size());
+    const auto& L = sim.cloud().layout;
+    for (std::size_t i = 0; i < L.n; ++i) L.v(y.data())[i] = -0.5 * (L.x(y.data())[i] - 0.5);
+    sim.rhs(0.0, y.data(), ydot.data());
+    std::vector<double> dv;
+    for (std::size_t i = 0; i < L.n; ++i) {
+      const double x = L.x(y.data())[i];
+      if (x > 0.1 && x < 0.9) dv.push_back(L.e(ydot.data())[i]);
+    }
+    return dv;
+  };
+  const auto limited = rates({"crksph.reconstruction=\"limited\""});
+  const auto inviscid = rates({"crksph.cl=0.0", "crksph.cq=0.0"});
+  const auto plain = rates({});
+  ASSERT_EQ(limited.size(), inviscid.size());
+  double diff = 0.0, plainDiff = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < limited.size(); ++k) {
+    diff = std::max(diff, std::abs(limited[k] - inviscid[k]));
+    plainDiff = std::max(plainDiff, std::abs(plain[k] - inviscid[k]));
+    scale = std::max(scale, std::abs(plain[k]));
+  }
+  EXPECT_LT(diff, 1e-10);
+  EXPECT_GT(plainDiff, 1e-3 * scale);  // the heating by Q of a 0.5 / s compression
+  EXPECT_GT(scale, 0.0);
+}

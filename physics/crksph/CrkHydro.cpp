@@ -22,6 +22,39 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
         options->choice("pair_state", "mean", {"mean", "riemann", "riemann-interface"});
     riemann_ = pairState == "riemann";
     riemannInterface_ = pairState == "riemann-interface";
+    reconstruct_ = options->choice("reconstruction", "none", {"none", "limited"}) == "limited";
+  }
+  etaCrit_ = 1.0 / setup.scene.hOverDx;
+  etaFold_ = 0.2 * etaCrit_;
+}
+
+template <int D>
+template <class K>
+void CrkHydro<D>::velocityGradient(const StageContext<D>& s) {
+  using Tensor = Eigen::Matrix<double, D, D>;
+  gradV_.resize(s.nAll);
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const Vec<D> xi = s.position(static_cast<Index>(i));
+    const Vec<D> vi = s.velocity(static_cast<Index>(i));
+    Tensor g = Tensor::Zero();
+    forEachPair<K>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
+      const Vec<D> gi =
+          rk_.gradient(i, pair.xij, kernelValue<K, D>(pair.r, pair.hij), kernelGradient<K>(pair));
+      g += (s.volume(pair.j) * (s.velocity(pair.j) - vi)) * gi.transpose();
+    });
+    gradV_[i] = g;
+  }
+  // Ghosts: a periodic image copies its source; a mirror across axis a flips v_a and x_a, so
+  // the entries with exactly one index a change sign.
+  const auto& images = s.ghosts->images();
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    Tensor g = gradV_[static_cast<std::size_t>(images[k].source)];
+    if (images[k].scale < 0.0) {
+      const int a = images[k].axis;
+      g.row(a) *= -1.0;
+      g.col(a) *= -1.0;
+    }
+    gradV_[s.n + k] = g;
   }
 }
 
@@ -43,6 +76,7 @@ void CrkHydro<D>::evaluate(StageContext<D>& s) {
         using K = decltype(k);
         rk_.template compute<K>(s, volumes_);
         rk_.extendToGhosts(s);
+        if (reconstruct_) velocityGradient<K>(s);
         sweep<K>(s);
       },
       s.kernel);
@@ -85,7 +119,20 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
         return;
       }
       const double hj = s.h[j];
-      const double vx = vij.dot(xij);
+      double vx = vij.dot(xij);
+      if (reconstruct_) {
+        const Vec<D> half = 0.5 * xij;
+        const Vec<D> di = gradV_[i] * half, dj = gradV_[jj] * half;
+        const double gi2 = half.dot(di), gj2 = half.dot(dj);
+        double phi = 0.0;
+        if (gi2 * gj2 > 0.0) {
+          const double r = std::min(gi2 / gj2, gj2 / gi2);
+          phi = 4.0 * r / ((1.0 + r) * (1.0 + r));
+          const double eta = pair.r / std::max(hi, hj);
+          if (eta < etaCrit_) phi *= std::exp(-std::pow((eta - etaCrit_) / etaFold_, 2));
+        }
+        vx = (vij - phi * (di + dj)).dot(xij);
+      }
       const double mui = std::min(0.0, vx / hi / (r2 / (hi * hi) + kEps2));
       const double muj = std::min(0.0, vx / hj / (r2 / (hj * hj) + kEps2));
       const double Qi = rhoi * (-cl_ * ci * mui + cq_ * mui * mui);

@@ -22,8 +22,16 @@
 // i (the two shares add up to -F_ij . v_ij: exact total energy) and v_ij -> 2 (v_i - v*_ij) in
 // the mass equation; no Q on those pairs.
 // The coefficients of ghosts come from their sources (mirrored across walls).
-// Not included: the limited velocity-gradient reconstruction of the viscosity, and the heat
-// flux of the matters' factors (CRKSPH has none).
+// [crksph] reconstruction = "limited" | "none" (default): with "limited" the viscosity sees
+// the velocities reconstructed to the pair's midpoint (Frontiere, Raskin & Owen 2017, section
+// 2.3; Spheral's CRKSPHMonaghanGingoldViscosity):
+//   v_i -> v_i - phi_ij (dv_i) x_ij / 2,   v_j -> v_j + phi_ij (dv_j) x_ij / 2,
+//   dv_i = sum_j V_j (v_j - v_i) (x) grad_i W^R_ij  (exact for linear velocity fields),
+//   phi_ij = 4 r / (1 + r)^2 (van Leer), r = min(g_i / g_j, g_j / g_i), g = x_ij . dv x_ij,
+//   phi_ij = 0 where g_i g_j <= 0, and phi_ij times exp(-((eta_ij - eta_c) / eta_f)^2) where
+//   eta_ij = r_ij / max(h_i, h_j) < eta_c = 1 / h_over_dx (eta_f = eta_c / 5),
+// so that Q vanishes in smooth (linear) flow and keeps its full strength at a shock.
+// Not included: the heat flux of the matters' factors (CRKSPH has none).
 #include <vector>
 
 #include "framework/run/PhysicsModule.hpp"
@@ -58,7 +66,13 @@ class CrkHydro final : public PhysicsModule<D> {
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;
   double splitWidth_ = 0.1;
-  bool riemann_ = false;           // pair_state = "riemann": every pair
+  template <class K>
+  void velocityGradient(const StageContext<D>& s);
+
+  bool reconstruct_ = false;  // reconstruction = "limited"
+  double etaCrit_ = 1.0 / 1.5, etaFold_ = 0.2 / 1.5;
+  std::vector<Eigen::Matrix<double, D, D>> gradV_;  // dv_a / dx_b, real then ghost
+  bool riemann_ = false;                            // pair_state = "riemann": every pair
   bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
   ReproducingKernel<D, 1> rk_;
   std::vector<double> volumes_;
