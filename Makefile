@@ -73,12 +73,14 @@ conv-sod-%:
 
 # Work-precision benchmarks (docs/benchmarks.md), one thread per run, two runs at a time:
 #  - sod-1d (scenes/bench/sod-1d.toml): SSP-RK3 ladders of N_left, sph median of BENCH_REPEAT,
-#    crksph one run per rung; the adaptive integrators at N_left = 800;
+#    crksph (the scene's limited Q, and plain Q as crksph/plain-Q) one run per rung; the
+#    adaptive integrators at N_left = 800;
 #  - ex4 (sph, pecm): a ladder of dx down to 0.125 mm; ex4 with each optional part switched off
 #    (results/bench/optional/); peak memory at N = 1e6 in 1D and 3D (results/bench/memory/).
 # Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}.
 BENCH_REPEAT ?= 3
 BENCH_SOD_LADDER ?= 400,800,1600,3200,6400,12800
+BENCH_SOD_PLAIN_LADDER ?= 400,800,1600,3200,6400
 BENCH_EX4_METHODS ?= sph,pecm
 BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4,2.5e-4,1.25e-4
 PECM_BENCH = OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench
@@ -99,6 +101,9 @@ bench-sod:
 	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat $(BENCH_REPEAT) --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods crksph --integrators ssprk3-cfl \
 	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods crksph --integrators ssprk3-cfl --tag plain-Q \
+	  --set crksph.reconstruction='"none"' --ladder discretization.n_left=$(BENCH_SOD_PLAIN_LADDER) \
+	  --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph \
 	  --integrators heun-euler-adaptive,bogacki-shampine-adaptive --ladder discretization.n_left=800 \
 	  --repeat 1 --append --out results/bench
@@ -107,13 +112,12 @@ bench-ex4:
 	$(PECM_BENCH) scenes/paper/ex4.toml --methods $(BENCH_EX4_METHODS) --integrators ssprk3-cfl \
 	  --ladder discretization.dx=$(BENCH_EX4_LADDER) --repeat 1 --set output.every=5e-5 --out results/bench
 	@mkdir -p results/bench/optional results/bench/memory
-	$(PECM_BENCH) scenes/paper/ex4.toml --methods pecm --repeat 1 --out results/bench/optional \
+	$(PECM_BENCH) scenes/paper/ex4.toml --methods pecm --repeat $(BENCH_REPEAT) --out results/bench/optional \
 	  --variant "$(EX4_OFF)" --variant "$(EX4_OFF_HEAT)" --variant "$(EX4_OFF_ADJUST)" \
 	  --variant "$(EX4_OFF_ORDER)" --variant "$(EX4_OFF_OUTPUT)"
-	$(PECM_BENCH) scenes/bench/ex4-metal-only.toml --methods pecm --repeat 1 --out results/bench/optional \
+	$(PECM_BENCH) scenes/bench/ex4-metal-only.toml --methods pecm --repeat $(BENCH_REPEAT) --out results/bench/optional \
 	  --variant "one-matter:"
-	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph,pecm --repeat 1 --out results/bench/memory \
-	  --ladder discretization.n_left=888889 --set run.t_end=1e-6 --set output.every=1e-6
+	$(PECM_BENCH) scenes/bench/memory-1d.toml --methods sph,crksph,pecm --repeat 1 --out results/bench/memory
 	$(PECM_BENCH) scenes/bench/memory-3d.toml --methods sph --repeat 1 --out results/bench/memory
 
 # Microbenchmarks (Google Benchmark): neighbour build and one right-hand side per method and

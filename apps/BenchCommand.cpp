@@ -1,8 +1,10 @@
 // pecm bench SCENE --methods LIST [--integrators LIST] [--ladder KEY=V1,V2,... |
-//            --variant NAME:KEY=V[;KEY=V]...] [--repeat N] [--append] [--set KEY=VALUE]...
+//            --variant NAME:KEY=V[;KEY=V]...] [--repeat N] [--append] [--tag NAME]
+//            [--set KEY=VALUE]...
 //            [--out DIR]
 // --append adds the rows to an existing DIR/<scene>-bench.csv (rungs run with different
-// --repeat or methods in one table).
+// --repeat or methods in one table); --tag NAME writes the method as METHOD/NAME, so that runs
+// of one method with different --set options stay apart in the table and the figure.
 // Work-precision runs: every (method, integrator, ladder value) is run N times (default 3) as
 // a child process `pecm run` (so the time is the whole process's, start-up and output
 // included, and the peak memory its own: wait4's ru_maxrss). One row per combination in
@@ -212,9 +214,10 @@ int commandBench(const CommandOptions& options) {
                              .c_str()
                        : ("stopped: " + last.lastError).c_str());
         std::fflush(stdout);
-        f << csvQuote(stem) << "," << m << "," << i << "," << ladderKey << "," << value << ","
-          << (ok ? "completed" : "stopped") << "," << field(last, "particles") << ","
-          << field(last, "steps") << "," << field(last, "rhs_evals") << ",";
+        f << csvQuote(stem) << "," << m << (options.tag.empty() ? "" : "/" + options.tag) << ","
+          << i << "," << ladderKey << "," << value << "," << (ok ? "completed" : "stopped") << ","
+          << field(last, "particles") << "," << field(last, "steps") << ","
+          << field(last, "rhs_evals") << ",";
         if (ok) {
           f << median << "," << walls.front() << "," << walls.size() << ","
             << static_cast<double>(last.peakKb) / 1024.0;

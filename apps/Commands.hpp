@@ -26,6 +26,7 @@ struct CommandOptions {
   std::vector<std::string> variants;     // pecm bench --variant NAME:KEY=V[;KEY=V]...
   long repeat = 3;                       // pecm bench --repeat
   bool append = false;                   // pecm bench --append
+  std::string tag;                       // pecm bench --tag
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;

@@ -37,7 +37,7 @@ const char* kUsage =
     "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
     "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,heun-euler-adaptive,\n"
     "        bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant NAME:KEY=V;KEY=V]...\n"
-    "        [--repeat N] [--append] [--set ...] [--out DIR]\n";
+    "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]\n";
 
 }  // namespace
 
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       "NAME:KEY=V[;KEY=V]..., a named set of overrides as one rung (pecm bench)")(
       "repeat", po::value<long>(&options.repeat)->default_value(3), "runs per rung (pecm bench)")(
       "append", po::bool_switch(&options.append), "add rows to the existing table (pecm bench)")(
+      "tag", po::value<std::string>(&options.tag), "method column METHOD/TAG (pecm bench)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;

@@ -100,15 +100,16 @@ TEST(BenchCommand, OneRowPerRungAndNothingRunOnBadInput) {
   EXPECT_GT(coarse, 1.4 * fine);
   EXPECT_GT(std::stod(rows[1][9]), 0.0);   // median wall time
   EXPECT_GT(std::stod(rows[1][12]), 1.0);  // peak RSS, MB
-  // --variant rungs appended to the same table: the heat-flux-off run differs from the scene.
-  ASSERT_EQ(
-      WEXITSTATUS(std::system(
-          (pecm + scene + " --methods sph --repeat 1 --append --set discretization.n_left=100 " +
-           "--variant scene: --variant \"no-heat:matter.left.factors.g1=0;" +
-           "matter.left.factors.g2=0;matter.right.factors.g1=0;matter.right.factors.g2=0\" " +
-           "--out " + dir.string() + " >/dev/null 2>&1")
-              .c_str())),
-      0);
+  // --variant rungs appended to the same table under a --tag: the no-heat run differs from the
+  // scene.
+  ASSERT_EQ(WEXITSTATUS(std::system(
+                (pecm + scene +
+                 " --methods sph --repeat 1 --append --tag t --set discretization.n_left=100 " +
+                 "--variant scene: --variant \"no-heat:matter.left.factors.g1=0;" +
+                 "matter.left.factors.g2=0;matter.right.factors.g1=0;matter.right.factors.g2=0\" " +
+                 "--out " + dir.string() + " >/dev/null 2>&1")
+                    .c_str())),
+            0);
   std::ifstream appended(dir / "sod-1d-bench.csv");
   std::vector<std::vector<std::string>> all;
   std::getline(appended, line);  // header
@@ -119,6 +120,8 @@ TEST(BenchCommand, OneRowPerRungAndNothingRunOnBadInput) {
     all.push_back(cells);
   }
   ASSERT_EQ(all.size(), 4u);  // the two ladder rows, then the two variants
+  EXPECT_EQ(all[0][1], "sph");
+  EXPECT_EQ(all[2][1], "sph/t");  // --tag
   EXPECT_EQ(all[2][3], "variant");
   EXPECT_EQ(all[2][4], "scene");
   EXPECT_EQ(all[3][4], "no-heat");

@@ -126,10 +126,14 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
         const double gi2 = half.dot(di), gj2 = half.dot(dj);
         double phi = 0.0;
         if (gi2 * gj2 > 0.0) {
-          const double r = std::min(gi2 / gj2, gj2 / gi2);
+          const double ai = std::abs(gi2), aj = std::abs(gj2);
+          const double r = std::min(ai, aj) / std::max(ai, aj);  // min(g_i / g_j, g_j / g_i)
           phi = 4.0 * r / ((1.0 + r) * (1.0 + r));
           const double eta = pair.r / std::max(hi, hj);
-          if (eta < etaCrit_) phi *= std::exp(-std::pow((eta - etaCrit_) / etaFold_, 2));
+          if (eta < etaCrit_) {
+            const double fold = (eta - etaCrit_) / etaFold_;
+            phi *= std::exp(-fold * fold);
+          }
         }
         vx = (vij - phi * (di + dj)).dot(xij);
       }
