@@ -77,7 +77,8 @@ conv-sod-%:
 #    adaptive integrators at N_left = 800;
 #  - ex4 (sph, pecm): a ladder of dx down to 0.125 mm; ex4 with each optional part switched off
 #    (results/bench/optional/); peak memory at N = 1e6 in 1D and 3D (results/bench/memory/).
-# Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}.
+# Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}, and the tables and figures of
+# docs/benchmarks.md (apps/bench_doc.py fills its <!-- bench:NAME --> blocks).
 BENCH_REPEAT ?= 3
 BENCH_SOD_LADDER ?= 400,800,1600,3200,6400,12800
 BENCH_SOD_PLAIN_LADDER ?= 400,800,1600,3200,6400
@@ -94,7 +95,8 @@ bench: build
 	@mkdir -p results/bench
 	@$(MAKE) --no-print-directory -j 2 bench-sod bench-ex4
 	@lscpu | grep -E "Model name|^CPU\(s\)|Thread" > results/bench/machine.txt
-	@echo "wrote results/bench/ (tables: results/bench/*-bench.md, optional/, memory/)"
+	/usr/bin/python3 apps/bench_doc.py results/bench docs/benchmarks.md docs/figures
+	@echo "wrote results/bench/ (tables: results/bench/*-bench.md, optional/, memory/) and docs/benchmarks.md's tables"
 
 bench-sod:
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph --integrators ssprk3-cfl \

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "framework/core/Errors.hpp"
@@ -135,4 +136,38 @@ TEST(BenchCommand, OneRowPerRungAndNothingRunOnBadInput) {
                                         .c_str())),
             2);
   EXPECT_FALSE(fs::exists(bad));
+}
+
+// apps/bench_doc.py (make bench): a block of the doc is replaced by its table, bytes per particle
+// = peak RSS / particles; the text around it is kept; an unknown block is an error.
+TEST(BenchDoc, FillsTheDocsBlocksFromTheResults) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PECM_TEST_BINARY_DIR) / "bench_doc_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "results" / "memory");
+  const std::string header =
+      "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
+      "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,message\n";
+  std::ofstream(dir / "results" / "memory" / "memory-1d-bench.csv")
+      << header << "\"memory-1d\",sph,scene,,,completed,1000000,4,13,4.2,4.2,1,550.0,,,\"\"\n";
+  std::ofstream(dir / "results" / "memory" / "memory-3d-bench.csv")
+      << header << "\"memory-3d\",sph,scene,,,completed,1000000,2,7,37,37,1,1915.0,,,\"\"\n";
+  std::ofstream(dir / "doc.md") << "before\n<!-- bench:memory -->\nold\n<!-- /bench -->\nafter\n";
+  const std::string script = "/usr/bin/python3 " + std::string(PECM_SOURCE_DIR) +
+                             "/apps/bench_doc.py " + (dir / "results").string() + " ";
+  ASSERT_EQ(WEXITSTATUS(std::system(
+                (script + (dir / "doc.md").string() + " " + dir.string() + " >/dev/null").c_str())),
+            0);
+  std::ifstream in(dir / "doc.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(doc.rfind("before\n<!-- bench:memory -->\n| scene |", 0), 0u) << doc;
+  EXPECT_NE(doc.find("| memory-1d | sph | 1000000 | 550 | 577 | 400 |"), std::string::npos) << doc;
+  EXPECT_NE(doc.find("| memory-3d | sph | 1000000 | 1915 | 2008 | 2048 |"), std::string::npos);
+  EXPECT_EQ(doc.find("old"), std::string::npos);
+  EXPECT_NE(doc.find("<!-- /bench -->\nafter\n"), std::string::npos);
+  std::ofstream(dir / "bad.md") << "<!-- bench:nosuch -->\n<!-- /bench -->\n";
+  EXPECT_NE(
+      WEXITSTATUS(std::system(
+          (script + (dir / "bad.md").string() + " " + dir.string() + " 2>/dev/null").c_str())),
+      0);
 }
