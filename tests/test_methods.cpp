@@ -43,7 +43,7 @@ struct SceneSetup {
 
 }  // namespace
 
-class EveryMethod : public ::testing::TestWithParam<const char*> {};
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryMethod, UniformStateStaysAtRest) {
   SceneSetup s(kUniform, {std::string("run.method=\"") + GetParam() + "\""});
@@ -66,7 +66,13 @@ TEST_P(EveryMethod, UniformStateStaysAtRest) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                          ::testing::Values("sph", "rkpm", "cspm", "pecm", "pecm-consistent",
-                                           "crksph", "msph"));
+                                           "crksph", "msph"),
+                         [](const auto& param) {
+                           std::string name = param.param;
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
 
 namespace {
 

@@ -13,7 +13,7 @@
 using namespace pecm;
 using pecm::test::SourceScene;
 
-class PaperScene : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+class PaperScene : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(PaperScene, RunsToTheEndAtOneMillimetre) {
   const auto [method, scene] = GetParam();
@@ -37,8 +37,8 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, PaperScene,
                                             ::testing::Values("ex1", "ex2", "ex3", "ex4",
                                                               "ex4-ideal", "ex5", "ex5-ideal")),
                          [](const auto& param) {
-                           std::string name = std::string(std::get<0>(param.param)) + "_" +
-                                              std::get<1>(param.param);
+                           std::string name =
+                               std::get<0>(param.param) + "_" + std::get<1>(param.param);
                            for (char& ch : name)
                              if (ch == '-') ch = '_';
                            return name;
