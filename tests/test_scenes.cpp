@@ -1,13 +1,16 @@
-// Bad scenes: `pecm check` must exit with 2 and name the file, the key (with its line), and
-// what would be valid. One table, one small scene per case.
+// Bad scenes: `pecm check` and `pecm run` must exit with 2, name the file, the key (with its
+// line) and what would be valid, and write nothing. One small scene per case in
+// tests/data/bad_scenes/.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -19,13 +22,6 @@ std::string matter(const std::string& name, const std::string& x, const std::str
          " }\nrho = 1.0\n" + (extra.empty() ? "p = 1.0\n" : extra) + "eos = " + eos + "\n";
 }
 const std::string kGood = kRun + kDisc + matter("a", "[0.0, 0.5]") + matter("b", "[0.5, 1.0]");
-
-struct Case {
-  const char* name;
-  std::string text;
-  std::vector<std::string> expected;  // substrings of the error message
-  std::vector<std::string> extraArgs = {};
-};
 
 struct Result {
   int code;
@@ -42,97 +38,69 @@ Result runPecm(const std::string& args) {
   return {WEXITSTATUS(status), out};
 }
 
+// The corpus tests/data/bad_scenes/NAME.toml: each file ends with its case, comment lines
+// `# expect: TEXT` (substrings of the message) and `# args: ARGS` (extra command-line words).
+struct Case {
+  std::string name;
+  std::filesystem::path file;
+  std::vector<std::string> expected;
+  std::string args;
+};
+
+std::vector<Case> corpus() {
+  std::vector<Case> cases;
+  const std::filesystem::path dir =
+      std::filesystem::path(PECM_SOURCE_DIR) / "tests/data/bad_scenes";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    Case c{entry.path().stem().string(), entry.path(), {}, ""};
+    std::ifstream in(entry.path());
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# expect: ", 0) == 0) c.expected.push_back(line.substr(10));
+      if (line.rfind("# args: ", 0) == 0) c.args = line.substr(8);
+    }
+    cases.push_back(c);
+  }
+  std::sort(cases.begin(), cases.end(),
+            [](const Case& a, const Case& b) { return a.name < b.name; });
+  return cases;
+}
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.file.string();
+}
+
 class BadScene : public testing::TestWithParam<Case> {};
 
-TEST_P(BadScene, ExitsWithTwoAndNamesTheProblem) {
+// pecm check and pecm run exit with 2, name the file and the problem, and run writes nothing.
+TEST_P(BadScene, ExitsWithTwoNamesTheProblemAndWritesNothing) {
   const Case& c = GetParam();
-  const auto dir = std::filesystem::temp_directory_path() / "pecm_bad_scenes";
-  std::filesystem::create_directories(dir);
-  const auto file = dir / (std::string(c.name) + ".toml");
-  std::ofstream(file) << c.text;
-  std::string args = "check " + file.string();
-  for (const auto& a : c.extraArgs) args += " " + a;
-  const Result r = runPecm(args);
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(file.string()), std::string::npos) << "file not named: " << r.output;
-  for (const auto& e : c.expected) {
-    EXPECT_NE(r.output.find(e), std::string::npos) << "missing '" << e << "' in: " << r.output;
+  ASSERT_FALSE(c.expected.empty()) << c.file << " has no '# expect:' line";
+  const Result check = runPecm("check " + c.file.string() + " " + c.args);
+  EXPECT_EQ(check.code, 2) << check.output;
+  // A command-line error (an expectation starting with "--") names the option, not the file.
+  if (c.expected.front().rfind("--", 0) != 0) {
+    EXPECT_NE(check.output.find(c.file.string()), std::string::npos)
+        << "file not named: " << check.output;
   }
+  for (const auto& e : c.expected) {
+    EXPECT_NE(check.output.find(e), std::string::npos)
+        << "missing '" << e << "' in: " << check.output;
+  }
+  const auto out = std::filesystem::temp_directory_path() / "pecm_bad_scene_runs" / c.name;
+  std::filesystem::remove_all(out);
+  const Result run = runPecm("run " + c.file.string() + " " + c.args + " --out " + out.string());
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_EQ(run.output, check.output);
+  EXPECT_FALSE(std::filesystem::exists(out)) << "pecm run wrote " << out;
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
+TEST(BadScene, TheCorpusHoldsAtLeastFortyCases) {
+  EXPECT_GE(corpus().size(), 40u);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Table, BadScene,
-    testing::Values(
-        Case{"syntax", "[run\nt_end = 1\n", {"TOML syntax error", ".toml:1:"}},
-        Case{"unknown_key",
-             replace(kGood, "t_end", "t_edn = 1.0\nt_end"),
-             {".toml:2:", "unknown key 'run.t_edn'", "did you mean 't_end'?"}},
-        Case{"wrong_type",
-             replace(kGood, "t_end = 1.0e-3", "t_end = \"soon\""),
-             {".toml:2:", "run.t_end: expected a number, got a string"}},
-        Case{"negative_density",
-             replace(kGood, "rho = 1.0", "rho = -1.0"),
-             {".toml:10:", "matter[0].rho: must be > 0"}},
-        Case{"gamma_le_one",
-             replace(kGood, "gamma = 1.4", "gamma = 1.0"),
-             {"matter[0].eos.gamma: must be > 1"}},
-        Case{"empty_region",
-             replace(kGood, "[0.0, 0.5]", "[0.5, 0.5]"),
-             {"matter[0].region.x: empty region"}},
-        Case{"overlap",
-             replace(kGood, "[0.5, 1.0]", "[0.4, 1.0]"),
-             {".toml:16:", "matter[1].region: overlaps the region of matter 'a'"}},
-        Case{"unknown_class",
-             replace(kGood, "\"fluid\"", "\"flud\""),
-             {"matter[0].class", "unknown matter class 'flud'", "did you mean 'fluid'?",
-              "Valid matter class names: fluid"}},
-        Case{"unknown_eos",
-             replace(kGood, "\"ideal-gas\"", "\"ideal_gas\""),
-             {"matter[0].eos.type", "unknown EOS 'ideal_gas'", "ideal-gas, linear-mie-gruneisen"}},
-        Case{"unknown_method",
-             replace(kGood, "\"sph\"", "\"sphh\""),
-             {".toml:3:", "unknown method 'sphh'", "did you mean 'sph'?", "Valid method names"}},
-        Case{"missing_plugin",
-             "plugins = [\"libnot_there.so\"]\n" + kGood,
-             {".toml:1:", "plugins", "plugin 'libnot_there.so' not found", "PECM_PLUGIN_PATH"}},
-        Case{"not_a_plugin",
-             "plugins = [\"libpecm_materials.so\"]\n" + kGood,
-             {"is not a pecm plugin"}},
-        Case{"e_and_p",
-             replace(kGood, "p = 1.0", "p = 1.0\ne = 2.5"),
-             {"matter[0]", "exactly one of 'e' (J/kg) and 'p' (Pa)"}},
-        Case{"missing_t_end",
-             replace(kGood, "t_end = 1.0e-3\n", ""),
-             {"missing required key 'run.t_end'"}},
-        Case{"unknown_kernel",
-             replace(kGood, "dx = 0.01", "dx = 0.01\nkernel = \"cubic\""),
-             {"discretization.kernel: unknown kernel \"cubic\"", "cubic_spline"}},
-        Case{"bad_dimension",
-             replace(kGood, "method", "dimension = 4\nmethod"),
-             {"run.dimension: must be 1, 2 or 3"}},
-        Case{"unknown_boundary",
-             kGood + "[boundary]\nx = \"mirror\"\n",
-             {"boundary.x", "unknown boundary 'mirror'", "Valid boundary names"}},
-        Case{"half_periodic",
-             kGood + "[boundary]\nx = [\"periodic\", \"wall\"]\n",
-             {"periodic must be set on both faces"}},
-        Case{"cfl_too_large",
-             kGood + "[integrator]\ncfl = 1.5\n",
-             {"integrator.cfl: must be in (0, 1]"}},
-        Case{"unknown_table",
-             kGood + "[outptu]\nevery = 1.0\n",
-             {"unknown key 'outptu'", "did you mean 'output'?"}},
-        Case{"unknown_option", kGood, {"unknown key 'run.t_ned'"}, {"--set run.t_ned=1"}},
-        Case{"bad_butcher_table",
-             kGood + "[integrator]\ntable = \"rk5\"\n",
-             {"integrator.table", "unknown Butcher table 'rk5'", "ssprk3"}}),
-    [](const testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, testing::ValuesIn(corpus()),
+                         [](const testing::TestParamInfo<Case>& p) { return p.param.name; });
 
 TEST(GoodScene, ChecksAndShippedScenesAreValid) {
   const auto dir = std::filesystem::temp_directory_path() / "pecm_bad_scenes";
@@ -144,6 +112,26 @@ TEST(GoodScene, ChecksAndShippedScenesAreValid) {
     const Result r = runPecm(std::string("check ") + PECM_SOURCE_DIR + "/scenes/" + s + ".toml");
     EXPECT_EQ(r.code, 0) << s << ": " << r.output;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// An output folder that cannot be made (its parent is a file) is bad input too: exit 2 before
+// anything is written.
+TEST(BadOutput, AnUnwritableOutputFolderExitsWithTwo) {
+  const auto dir = std::filesystem::temp_directory_path() / "pecm_bad_output";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "good.toml") << kGood;
+  std::ofstream(dir / "a_file") << "not a folder\n";
+  const auto out = dir / "a_file" / "results";
+  const Result r = runPecm("run " + (dir / "good.toml").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out " + out.string() + ": cannot write the output folder"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // The time loop of a Simulation: steps with ARKODE, snapshots at every output time, history
 // rows, periodic wrapping, progress and clean stops on signals.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -49,7 +51,15 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   std::unique_ptr<io::Hdf5Writer> h5;
   std::unique_ptr<io::XdmfWriter> xdmf;
   if (options.writeOutput) {
-    std::filesystem::create_directories(options.outDir);
+    // An output folder that cannot be made or written is bad input (exit 2), found before
+    // anything is written.
+    std::error_code failed;
+    std::filesystem::create_directories(options.outDir, failed);
+    if (failed || access(options.outDir.c_str(), W_OK) != 0) {
+      throw InputError("--out " + options.outDir.string() + ": cannot write the output folder (" +
+                       (failed ? failed.message() : std::string("no write permission")) +
+                       "); give a folder that can be created and written");
+    }
     const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
     summary.h5File = options.outDir / (stem + ".h5");
     summary.xdmfFile = options.outDir / (stem + ".xdmf");
