@@ -105,9 +105,10 @@ int commandRun(const CommandOptions& options) {
   }
   std::printf(
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
-      "particles=%zu rhs_evals=%ld neighbor_builds=%ld\n",
+      "particles=%zu rhs_evals=%ld neighbor_builds=%ld integrator_bytes_per_particle=%.0f\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
-      s.particles, s.rhsEvaluations, s.neighborBuilds);
+      s.particles, s.rhsEvaluations, s.neighborBuilds,
+      8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles));
   return 0;
 }
 

@@ -48,6 +48,11 @@ TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
   // Regression of sph (ssprk3 at cfl 0.5): mean_rho 1.5636e-2, L1 2.2461e-2.
   EXPECT_NEAR(r.report.errors.meanAbsRho, 1.5636e-2, 2e-4);
   EXPECT_NEAR(r.report.errors.l1[0], 2.2461e-2, 2e-4);
+  // SSP-RK3 in ARKODE's ERKStep keeps 12 state-sized vectors (4 doubles per particle in 1D):
+  // the 384 bytes per particle of docs/benchmarks.md, plus the table's few constants.
+  const long state = 4 * static_cast<long>(r.particles);
+  EXPECT_GE(r.integratorReals, 12 * state);
+  EXPECT_LT(r.integratorReals, 12 * state + 200);
 }
 
 TEST(BenchScene, BadResolutionAndWindowAreInputErrors) {

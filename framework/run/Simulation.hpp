@@ -39,7 +39,8 @@ struct RunSummary {
   std::string method;
   long steps = 0;
   long rhsEvaluations = 0;
-  long rejectedSteps = 0;  // steps retried with half the step (a stage was not physical)
+  long integratorReals = 0;  // ARKODE's workspace, in doubles
+  long rejectedSteps = 0;    // steps retried with half the step (a stage was not physical)
   long neighborBuilds = 0;
   double wallSeconds = 0.0;
   double endTime = 0.0;

@@ -157,6 +157,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.momentumScale = std::max(scale0, momentumScale(cloud_));
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations();
+  summary.integratorReals = integrator.workspaceReals();
   summary.rejectedSteps = integrator.rejectedSteps();
   summary.neighborBuilds = neighbors_.buildCount();
   summary.endTime = t;

@@ -174,6 +174,12 @@ void ArkodeIntegrator::reset() {
   check(ERKStepReset(memory_, t_, y_), "ERKStepReset");
 }
 
+long ArkodeIntegrator::workspaceReals() const {
+  long reals = 0, integers = 0;
+  ERKStepGetWorkSpace(memory_, &reals, &integers);
+  return reals;
+}
+
 long ArkodeIntegrator::rhsEvaluations() const {
   long n = 0;
   ERKStepGetNumRhsEvals(memory_, &n);

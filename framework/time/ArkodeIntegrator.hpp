@@ -47,6 +47,8 @@ class ArkodeIntegrator {
   double lastStep() const { return lastStep_; }
   long steps() const { return steps_; }
   long rhsEvaluations() const;
+  // Reals ARKODE holds for the integration (ERKStepGetWorkSpace: its state-sized vectors).
+  long workspaceReals() const;
   // Steps undone and retried with half the step (step rejection).
   long rejectedSteps() const { return rejected_; }
   int order() const { return order_; }

@@ -20,8 +20,9 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
                                       {"equal", "energy-weighted"}) == "energy-weighted";
     const std::string pairState =
         options->choice("pair_state", "mean", {"mean", "riemann", "riemann-interface"});
-    riemann_ = pairState == "riemann";
-    riemannInterface_ = pairState == "riemann-interface";
+    pairState_ = pairState == "riemann"             ? PairState::Riemann
+                 : pairState == "riemann-interface" ? PairState::RiemannInterface
+                                                    : PairState::Mean;
     reconstruct_ = options->choice("reconstruction", "none", {"none", "limited"}) == "limited";
   }
   etaCrit_ = 1.0 / setup.scene.hOverDx;
@@ -77,13 +78,29 @@ void CrkHydro<D>::evaluate(StageContext<D>& s) {
         rk_.template compute<K>(s, volumes_);
         rk_.extendToGhosts(s);
         if (reconstruct_) velocityGradient<K>(s);
-        sweep<K>(s);
+        dispatch<K>(s);
       },
       s.kernel);
 }
 
 template <int D>
 template <class K>
+void CrkHydro<D>::dispatch(StageContext<D>& s) {
+  auto withState = [&]<bool Reconstruct, bool EnergyWeighted>() {
+    switch (pairState_) {
+      case PairState::Mean:
+        return sweep<K, Reconstruct, EnergyWeighted, PairState::Mean>(s);
+      case PairState::Riemann:
+        return sweep<K, Reconstruct, EnergyWeighted, PairState::Riemann>(s);
+      case PairState::RiemannInterface:
+        return sweep<K, Reconstruct, EnergyWeighted, PairState::RiemannInterface>(s);
+    }
+  };
+  withFlags(withState, reconstruct_, energyWeighted_);
+}
+
+template <int D>
+template <class K, bool Reconstruct, bool EnergyWeighted, typename CrkHydro<D>::PairState State>
 void CrkHydro<D>::sweep(StageContext<D>& s) {
   constexpr double kEps2 = 0.01;
   StepLimit limit;
@@ -106,7 +123,8 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       const Vec<D> gi = rk_.gradient(i, xij, W, gradW);
       const Vec<D> gj = rk_.gradient(jj, Vec<D>(-xij), W, Vec<D>(-gradW));
       const Vec<D> vij = vi - s.velocity(j);
-      if (riemann_ || (riemannInterface_ && s.matter[j] != s.matter[i])) {
+      if (State == PairState::Riemann ||
+          (State == PairState::RiemannInterface && s.matter[j] != s.matter[i])) {
         // The pair's acoustic Riemann state: p_i + p_j + Q_i + Q_j -> 2 P*, each side receives
         // the work of the contact pressure on its own motion relative to v*, v_ij -> 2 (v_i - v*)
         // in the mass equation (physics/common/AcousticRiemann.hpp).
@@ -120,7 +138,7 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       }
       const double hj = s.h[j];
       double vx = vij.dot(xij);
-      if (reconstruct_) {
+      if constexpr (Reconstruct) {
         const Vec<D> half = 0.5 * xij;
         const Vec<D> di = gradV_[i] * half, dj = gradV_[jj] * half;
         const double gi2 = half.dot(di), gj2 = half.dot(dj);
@@ -145,8 +163,10 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       const Vec<D> Fij = (-0.5 * Vi * volumes_[jj] * (pi + s.p[j] + Qi + Qj)) * (gi - gj);
       force += Fij;
       const double pairWork = -Fij.dot(vij);
-      work += (energyWeighted_ ? workShare(s.m[i], s.m[j], s.e[i], s.energy(j), pairWork) : 0.5) *
-              pairWork;
+      if constexpr (EnergyWeighted)
+        work += workShare(s.m[i], s.m[j], s.e[i], s.energy(j), pairWork) * pairWork;
+      else
+        work += 0.5 * pairWork;
       drho += volumes_[jj] * vij.dot(gi);
     });
     const double mi = s.m[i];

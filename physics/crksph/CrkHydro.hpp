@@ -57,23 +57,25 @@ class CrkHydro final : public PhysicsModule<D> {
   long fallbacks() const { return rk_.fallbacks(); }
 
  private:
-  template <class K>
+  // The pair state, the viscosity's reconstruction and the work split are template parameters
+  // of the sweep (no branch on an option per pair).
+  enum class PairState { Mean, Riemann, RiemannInterface };
+  template <class K, bool Reconstruct, bool EnergyWeighted, PairState State>
   void sweep(StageContext<D>& s);
-
+  template <class K>
+  void dispatch(StageContext<D>& s);
+  template <class K>
+  void velocityGradient(const StageContext<D>& s);
   // Fraction of a pair's work -F_ij . v_ij that particle i receives.
   double workShare(double mi, double mj, double ei, double ej, double pairWork) const;
 
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;
   double splitWidth_ = 0.1;
-  template <class K>
-  void velocityGradient(const StageContext<D>& s);
-
   bool reconstruct_ = false;  // reconstruction = "limited"
   double etaCrit_ = 1.0 / 1.5, etaFold_ = 0.2 / 1.5;
   std::vector<Eigen::Matrix<double, D, D>> gradV_;  // dv_a / dx_b, real then ghost
-  bool riemann_ = false;                            // pair_state = "riemann": every pair
-  bool riemannInterface_ = false;  // pair_state = "riemann-interface": pairs of two matters
+  PairState pairState_ = PairState::Mean;
   ReproducingKernel<D, 1> rk_;
   std::vector<double> volumes_;
   StepLimit stableStep_;

@@ -101,20 +101,7 @@ void PecmHydro<D>::dispatch(StageContext<D>& s, const ReproducingKernel<D, Order
                                                                                 massRk);
     }
   };
-  auto withGradient = [&]<bool Heat, bool Adjust>() {
-    if (fullGradient_)
-      withState.template operator()<Heat, Adjust, true>();
-    else
-      withState.template operator()<Heat, Adjust, false>();
-  };
-  if (heat_ && adjust_)
-    withGradient.template operator()<true, true>();
-  else if (heat_)
-    withGradient.template operator()<true, false>();
-  else if (adjust_)
-    withGradient.template operator()<false, true>();
-  else
-    withGradient.template operator()<false, false>();
+  withFlags(withState, heat_, adjust_, fullGradient_);
 }
 
 template <int D>

@@ -79,35 +79,19 @@ void SphHydro<D, Correction>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
-        // A viscosity never meets pair_state = "riemann" (P* holds the dissipation).
-        switch (pairState_) {
-          case PairState::Riemann:
-            if (heat_)
-              run<K, false, true, PairState::Riemann>(s);
-            else
-              run<K, false, false, PairState::Riemann>(s);
-            return;
-          case PairState::RiemannInterface:
-            if (viscosity_ && heat_)
-              run<K, true, true, PairState::RiemannInterface>(s);
-            else if (viscosity_)
-              run<K, true, false, PairState::RiemannInterface>(s);
-            else if (heat_)
-              run<K, false, true, PairState::RiemannInterface>(s);
-            else
-              run<K, false, false, PairState::RiemannInterface>(s);
-            return;
-          case PairState::Mean:
-            if (viscosity_ && heat_)
-              run<K, true, true, PairState::Mean>(s);
-            else if (viscosity_)
-              run<K, true, false, PairState::Mean>(s);
-            else if (heat_)
-              run<K, false, true, PairState::Mean>(s);
-            else
-              run<K, false, false, PairState::Mean>(s);
-            return;
-        }
+        auto withState = [&]<bool Viscosity, bool Heat>() {
+          switch (pairState_) {
+            case PairState::Riemann:
+              // A viscosity never meets pair_state = "riemann" (P* holds the dissipation).
+              if constexpr (!Viscosity) run<K, false, Heat, PairState::Riemann>(s);
+              return;
+            case PairState::RiemannInterface:
+              return run<K, Viscosity, Heat, PairState::RiemannInterface>(s);
+            case PairState::Mean:
+              return run<K, Viscosity, Heat, PairState::Mean>(s);
+          }
+        };
+        withFlags(withState, viscosity_, heat_);
       },
       s.kernel);
 }
