@@ -51,6 +51,7 @@ int commandRun(const CommandOptions& options) {
   RunOptions run;
   run.outDir = options.outDir;
   run.interrupt = options.interrupt;
+  run.restartFile = options.restart;
   auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   if (options.progress) {
     run.progress = [&](const Progress& p) {
@@ -105,10 +106,12 @@ int commandRun(const CommandOptions& options) {
   }
   std::printf(
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
-      "particles=%zu rhs_evals=%ld neighbor_builds=%ld integrator_bytes_per_particle=%.0f\n",
+      "particles=%zu rhs_evals=%ld neighbor_builds=%ld integrator_bytes_per_particle=%.0f "
+      "inversion_steps=%ld inversion_depth=%.3e\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
       s.particles, s.rhsEvaluations, s.neighborBuilds,
-      8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles));
+      8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles),
+      s.orderInversionSteps, s.deepestInversion);
   return 0;
 }
 

@@ -13,6 +13,7 @@ namespace pecm {
 
 struct CommandOptions {
   std::string scene;
+  std::string restart;  // pecm run --restart FILE.h5
   std::string method;
   std::string outDir = "results";
   std::vector<std::string> overrides;

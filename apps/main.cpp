@@ -1,5 +1,6 @@
 // The pecm command line program (contract: ARCHITECTURE.md section 3).
 //   pecm run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]
+//            [--restart FILE.h5]
 //   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
 //   pecm list [SCENE.toml] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
@@ -7,7 +8,8 @@
 //   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,... |
 //   --variant NAME:KEY=V;...]
 //              [--repeat N] [--set KEY=VALUE]... [--out DIR]
-// Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 1 anything else.
+// Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 130/143 stopped by
+// SIGINT/SIGTERM (after a final snapshot), 1 anything else.
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -23,14 +25,15 @@ namespace po = boost::program_options;
 namespace {
 
 volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onSignal(int) {
-  gInterrupted = 1;
+extern "C" void onSignal(int signal) {
+  gInterrupted = signal;
 }
 
 const char* kUsage =
     "usage: pecm <command> [options]\n"
     "commands:\n"
     "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]\n"
+    "      [--restart FILE.h5]\n"
     "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
     "  list [SCENE.toml] [--plugin FILE]...\n"
     "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
       "override a scene key: --set discretization.dx=2.5e-4")(
       "out", po::value<std::string>(&options.outDir)->default_value("results"), "output directory")(
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "restart", po::value<std::string>(&options.restart),
+      "continue the run of this output file from its last snapshot (pecm run)")(
       "t", po::value<double>(&options.time), "time of the exact solution (pecm exact)")(
       "n", po::value<long>(&options.samples)->default_value(1000), "sample points (pecm exact)")(
       "methods", po::value<std::string>(&methods), "comma-separated methods (compare, bench)")(
@@ -109,6 +114,9 @@ int main(int argc, char** argv) {
   } catch (const pecm::UnstableError& e) {
     std::cerr << "unstable: " << e.what() << "\n";
     return 3;
+  } catch (const pecm::InterruptedError& e) {
+    std::cerr << "interrupted: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -8,6 +8,7 @@ add_library(pecm_framework SHARED
   exact/Hugoniot.cpp
   exact/Isentrope.cpp
   exact/RiemannProblem.cpp
+  io/Hdf5Reader.cpp
   io/Hdf5Writer.cpp
   io/XdmfWriter.cpp
   kernels/Kernels.cpp
@@ -17,6 +18,8 @@ add_library(pecm_framework SHARED
   run/Scheduler.cpp
   run/Simulation.cpp
   run/SimulationRun.cpp
+  run/RunGuards.cpp
+  run/Restart.cpp
   scene/Scene.cpp
   scene/SceneDocument.cpp
   scene/SceneNode.cpp

@@ -49,8 +49,8 @@ struct Particles {
     h.assign(n, 1.0);
   }
   io::SnapshotView view() const {
-    return {t,        0,        x.size(), x.data(), v.data(),      rho.data(), e.data(),
-            p.data(), c.data(), h.data(), m.data(), matter.data(), id.data()};
+    return {t,        0,        x.size(), x.data(),      v.data(),  rho.data(), e.data(), p.data(),
+            c.data(), h.data(), m.data(), matter.data(), id.data(), "complete", {}};
   }
 };
 

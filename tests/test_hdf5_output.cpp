@@ -62,7 +62,7 @@ struct SnapshotData {
   SnapshotView view() const {
     return {time,        step,          matter.size(), f[0].data(), f[1].data(),
             f[2].data(), f[3].data(),   f[4].data(),   f[5].data(), f[6].data(),
-            f[7].data(), matter.data(), id.data()};
+            f[7].data(), matter.data(), id.data(),     "complete",  {}};
   }
 };
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/PecmCommand.hpp"
+
 namespace {
 
 const std::string kRun = "[run]\nt_end = 1.0e-3\nmethod = \"sph\"\n";
@@ -23,20 +25,8 @@ std::string matter(const std::string& name, const std::string& x, const std::str
 }
 const std::string kGood = kRun + kDisc + matter("a", "[0.0, 0.5]") + matter("b", "[0.5, 1.0]");
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result runPecm(const std::string& args) {
-  const std::string cmd = std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using Result = pecm::test::CommandResult;
+using pecm::test::runPecm;
 
 // The corpus tests/data/bad_scenes/NAME.toml: each file ends with its case, comment lines
 // `# expect: TEXT` (substrings of the message) and `# args: ARGS` (extra command-line words).

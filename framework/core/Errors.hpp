@@ -30,4 +30,16 @@ class StepCollapseError : public UnstableError {
   using UnstableError::UnstableError;
 };
 
+// The run was stopped by a signal (SIGINT, SIGTERM) after finishing its step and writing a final
+// snapshot. Exit code 128 + signal (130, 143).
+class InterruptedError : public std::runtime_error {
+ public:
+  InterruptedError(const std::string& what, int signal)
+      : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 }  // namespace pecm

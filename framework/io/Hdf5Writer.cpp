@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include "framework/io/Hdf5Support.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -20,6 +22,9 @@ static_assert(std::is_same_v<int, herr_t>, "H5Handle::Closer must return herr_t"
 
 namespace fs = std::filesystem;
 
+using detail::check;
+using detail::ErrorPrintSilencer;
+
 namespace {
 
 constexpr const char* kPartialName = ".partial";
@@ -28,43 +33,6 @@ constexpr const char* kHistoryNames[] = {"time",    "mass",     "momentum",
 constexpr std::size_t kMomentum = 2;  // index of the momentum dataset in kHistoryNames
 constexpr hsize_t kHistoryChunkRows = 256;
 constexpr hsize_t kZerosMaxChunkRows = 65536;
-
-// Suppresses HDF5's automatic error printing while alive; errors are reported by exceptions.
-class ErrorPrintSilencer {
- public:
-  ErrorPrintSilencer() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ErrorPrintSilencer(const ErrorPrintSilencer&) = delete;
-  ErrorPrintSilencer& operator=(const ErrorPrintSilencer&) = delete;
-  ~ErrorPrintSilencer() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-herr_t innermostError(unsigned n, const H5E_error2_t* err, void* out) {
-  if (n == 0 && err != nullptr) {
-    auto* text = static_cast<std::string*>(out);
-    *text = std::string(err->func_name ? err->func_name : "?") + ": " +
-            (err->desc ? err->desc : "unknown error");
-  }
-  return 0;
-}
-
-// Returns status unchanged, or throws naming the file and the HDF5 call if it signals failure.
-template <class T>
-T check(T status, const char* call, const fs::path& file) {
-  if (status >= 0) return status;
-  std::string detail;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermostError, &detail);
-  H5Eclear2(H5E_DEFAULT);
-  std::string message = "HDF5 call " + std::string(call) + " failed for '" + file.string() + "'";
-  if (!detail.empty()) message += " (" + detail + ")";
-  throw std::runtime_error(message);
-}
 
 H5Handle dataspace(const std::vector<hsize_t>& dims, const fs::path& file,
                    const std::vector<hsize_t>& maxDims = {}) {
@@ -93,6 +61,9 @@ void writeAttribute(hid_t object, const char* name, hid_t fileType, hid_t memTyp
 
 void writeStringAttribute(hid_t object, const char* name, const std::string& value,
                           const fs::path& file) {
+  if (check(H5Aexists(object, name), "H5Aexists", file) > 0) {
+    check(H5Adelete(object, name), "H5Adelete", file);
+  }
   H5Handle type = utf8StringType(file);
   const char* text = value.c_str();
   writeAttribute(object, name, type.get(), type.get(), &text, file);
@@ -221,6 +192,8 @@ Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
   writeAttribute(root, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT32, &dimension, path_);
   writeStringAttribute(root, "units", "SI", path_);
   writeStringAttribute(root, "scene", info.sceneText, path_);
+  writeStringAttribute(root, "status", "running", path_);
+  writeStringAttribute(root, "status_reason", "", path_);
 
   auto createGroup = [this](hid_t parent, const char* name) {
     return H5Handle(
@@ -243,6 +216,52 @@ Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
     history_[k] = createExtendible(history.get(), kHistoryNames[k], historyRowShape(k, dimension_),
                                    kHistoryChunkRows, path_);
   }
+  check(H5Fflush(root, H5F_SCOPE_LOCAL), "H5Fflush", path_);
+}
+
+Hdf5Writer::Hdf5Writer(const fs::path& file, Resume resume) : path_(file) {
+  ErrorPrintSilencer silencer;
+  file_ = H5Handle(check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen", path_),
+                   H5Fclose);
+  const hid_t root = file_.get();
+  H5Handle attr(check(H5Aopen(root, "dimension", H5P_DEFAULT), "H5Aopen", path_), H5Aclose);
+  std::int32_t dimension = 1;
+  check(H5Aread(attr.get(), H5T_NATIVE_INT32, &dimension), "H5Aread", path_);
+  dimension_ = dimension;
+  snapshots_ =
+      H5Handle(check(H5Gopen2(root, "snapshots", H5P_DEFAULT), "H5Gopen2", path_), H5Gclose);
+  const hid_t snapshots = snapshots_.get();
+  if (linkExists(snapshots, kPartialName, path_)) {
+    check(H5Ldelete(snapshots, kPartialName, H5P_DEFAULT), "H5Ldelete", path_);
+  }
+  for (std::size_t k = resume.keep;; ++k) {
+    const std::string name = snapshotName(k);
+    if (!linkExists(snapshots, name.c_str(), path_)) break;
+    check(H5Ldelete(snapshots, name.c_str(), H5P_DEFAULT), "H5Ldelete", path_);
+  }
+  snapshotCount_ = resume.keep;
+  if (linkExists(root, "errors", path_))
+    check(H5Ldelete(root, "errors", H5P_DEFAULT), "H5Ldelete", path_);
+  for (std::size_t k = 0; k < history_.size(); ++k) {
+    const std::string name = std::string("history/") + kHistoryNames[k];
+    history_[k] =
+        H5Handle(check(H5Dopen2(root, name.c_str(), H5P_DEFAULT), "H5Dopen2", path_), H5Dclose);
+    check(H5Dset_extent(history_[k].get(),
+                        withRows(resume.keep, historyRowShape(k, dimension_)).data()),
+          "H5Dset_extent", path_);
+  }
+  historyRows_ = resume.keep;
+  if (linkExists(root, "xdmf", path_)) {
+    zeros_ =
+        H5Handle(check(H5Dopen2(root, "xdmf/zeros", H5P_DEFAULT), "H5Dopen2", path_), H5Dclose);
+    H5Handle space(check(H5Dget_space(zeros_.get()), "H5Dget_space", path_), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), "H5Sget_simple_extent_dims",
+          path_);
+    zerosRows_ = dims[0];
+  }
+  writeStringAttribute(root, "status", "running", path_);
+  writeStringAttribute(root, "status_reason", "", path_);
   check(H5Fflush(root, H5F_SCOPE_LOCAL), "H5Fflush", path_);
 }
 
@@ -277,6 +296,8 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     const std::int64_t step = s.step;
     writeAttribute(g, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &s.time, path_);
     writeAttribute(g, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, path_);
+    writeStringAttribute(g, "status", s.status, path_);
+    if (!s.reason.empty()) writeStringAttribute(g, "reason", s.reason, path_);
 
     const hsize_t n = s.n;
     const std::vector<hsize_t> vectorDims{n, static_cast<hsize_t>(dimension_)};
@@ -355,6 +376,14 @@ void Hdf5Writer::writeZeros(std::size_t n) {
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
   zerosRows_ = std::max(zerosRows_, n);
+}
+
+void Hdf5Writer::setStatus(const std::string& status, const std::string& reason) {
+  requireOpen("setStatus");
+  ErrorPrintSilencer silencer;
+  writeStringAttribute(file_.get(), "status", status, path_);
+  writeStringAttribute(file_.get(), "status_reason", reason, path_);
+  check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
 }
 
 void Hdf5Writer::flush() {

@@ -39,6 +39,12 @@ class H5Handle {
 class Hdf5Writer {
  public:
   Hdf5Writer(const std::filesystem::path& file, const RunInfo& info);  // truncates/creates
+  // Continues an existing output file (a restart): keeps its first `keep` snapshots and history
+  // rows, removes the later ones, any snapshot being written and /errors; status "running".
+  struct Resume {
+    std::size_t keep;
+  };
+  Hdf5Writer(const std::filesystem::path& file, Resume resume);
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
   Hdf5Writer(Hdf5Writer&&) noexcept = default;
@@ -52,6 +58,9 @@ class Hdf5Writer {
   void writeErrors(const ErrorRecord& errors);
   // Ensures /xdmf/zeros (rows x 1 float64) has at least n rows; used by XDMF for D = 1.
   void writeZeros(std::size_t n);
+  // Sets the root attributes `status` ("running" from creation, then "complete", "aborted" or
+  // "interrupted") and `status_reason`.
+  void setStatus(const std::string& status, const std::string& reason = {});
   void flush();
   void close();  // idempotent; the destructor calls it
 

@@ -42,6 +42,10 @@ struct SnapshotView {
   const double* m = nullptr;
   const std::int32_t* matter = nullptr;
   const std::int64_t* id = nullptr;
+  // "complete" for a snapshot at an output time; the last snapshot of a run that stopped is
+  // "aborted" (a guard stopped it, `reason` says why) or "interrupted" (a signal).
+  std::string status = "complete";
+  std::string reason;
 };
 
 // Global conserved quantities at one output time; only the first D momentum components are stored.

@@ -18,6 +18,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
                             std::span<const double> radius, double skin) {
   const std::size_t nAll = radius.size();
   ++builds_;
+  stale_ = false;
   extended_.resize(nAll);
   double cut = 0.0;
   for (std::size_t k = 0; k < nAll; ++k) {
@@ -112,7 +113,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    double range) const {
-  if (builds_ == 0 || nOwners != ownerCount()) return true;
+  if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
   double slack = kInfinity;
   for (std::size_t i = 0; i < nOwners; ++i) slack = std::min(slack, extended_[i] - range);
   return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
@@ -121,7 +122,7 @@ bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwner
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    std::span<const double> radius) const {
-  if (builds_ == 0 || nOwners != ownerCount()) return true;
+  if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
   // A pair that interacts now (r < max(R_i, R_j), say R_k) was closer than R_k + 2 d_max at the
   // build, d_max the largest displacement since; it is listed if that is <= E_k.
   double slack = kInfinity;

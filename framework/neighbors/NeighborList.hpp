@@ -40,6 +40,9 @@ class NeighborList {
   const std::vector<Index>& flat() const { return neighbors_; }
   std::size_t ownerCount() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   long buildCount() const { return builds_; }
+  // Makes the next needsRebuild true (a restart point: the lists are rebuilt from the state
+  // there, as a run restarted there builds them).
+  void invalidate() { stale_ = true; }
   // The largest listed distance max_k E_k of the last build.
   double listRange() const { return listRange_; }
 
@@ -53,6 +56,7 @@ class NeighborList {
   std::vector<double> extended_;        // E_k of every point, at the build
   double listRange_ = 0.0;
   long builds_ = 0;
+  bool stale_ = false;
   // Work arrays of the cell list, kept to avoid reallocations.
   std::vector<double> uniform_;
   std::vector<std::size_t> cellOf_;

@@ -25,6 +25,7 @@ template <int D>
 void checkPhysicalState(const StageContext<D>& s,
                         const std::vector<const SubstantialMatter*>& matters) {
   for (const SubstantialMatter* m : matters) {
+    const Eos& eos = m->eos();
     for (Index i = m->begin(); i < m->end(); ++i) {
       const double rho = s.rho[i];
       const double e = s.e[i];
@@ -32,6 +33,13 @@ void checkPhysicalState(const StageContext<D>& s,
         unphysical(s.t, i, *m, "a non-positive or non-finite density", rho, e);
       }
       if (!std::isfinite(e)) unphysical(s.t, i, *m, "a non-finite specific energy", rho, e);
+      if (const double eMin = eos.minimumEnergy(rho); e < eMin) {
+        std::ostringstream what;
+        what.precision(6);
+        what << "a specific energy below the bound of its EOS (" << eos.typeName()
+             << ": e >= " << eMin << " J/kg at this density)";
+        unphysical(s.t, i, *m, what.str(), rho, e);
+      }
       for (int d = 0; d < D; ++d) {
         if (!std::isfinite(s.x[D * i + d]) || !std::isfinite(s.v[D * i + d])) {
           unphysical(s.t, i, *m, "a non-finite position or velocity", rho, e);

@@ -14,6 +14,7 @@
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 #include "framework/exact/RiemannProblem.hpp"
+#include "framework/io/Hdf5Reader.hpp"
 #include "framework/io/OutputTypes.hpp"
 #include "framework/neighbors/NeighborList.hpp"
 #include "framework/run/ParticleCloud.hpp"
@@ -32,7 +33,8 @@ struct RunOptions {
   std::string outStem;  // output files OUTDIR/<outStem>.h5/.xdmf; empty: the scene's stem
   bool writeOutput = true;
   std::function<void(const Progress&)> progress;          // called after every step
-  const volatile std::sig_atomic_t* interrupt = nullptr;  // set by a signal handler: stop cleanly
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // a signal's number: stop cleanly
+  std::filesystem::path restartFile;  // continue the run of this output file (--restart)
 };
 
 struct RunSummary {
@@ -42,6 +44,8 @@ struct RunSummary {
   long integratorReals = 0;  // ARKODE's workspace, in doubles
   long rejectedSteps = 0;    // steps retried with half the step (a stage was not physical)
   long neighborBuilds = 0;
+  long orderInversionSteps = 0;   // 1D: steps that ended with neighbours out of order
+  double deepestInversion = 0.0;  // the deepest passing, in smoothing lengths
   double wallSeconds = 0.0;
   double endTime = 0.0;
   std::size_t particles = 0;
@@ -108,6 +112,8 @@ class Simulation {
   void beginStep();
   void rebuildNeighbors(const double* x, const double* v, const double* rho, const double* e);
   io::SnapshotView snapshot(double t, long step) const;
+  // Sets the state (x, v, e, rho, h) to a snapshot's (a restart).
+  void restoreState(const io::SnapshotData& s);
   void finishReport(RunSummary& summary) const;
 
   const Scene& scene_;

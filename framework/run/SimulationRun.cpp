@@ -12,6 +12,8 @@
 #include "framework/io/XdmfWriter.hpp"
 #include "framework/run/Conservation.hpp"
 #include "framework/run/EosModule.hpp"
+#include "framework/run/Restart.hpp"
+#include "framework/run/RunGuards.hpp"
 #include "framework/run/Simulation.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
 
@@ -37,6 +39,20 @@ io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
 }
 
 template <int D>
+void Simulation<D>::restoreState(const io::SnapshotData& s) {
+  const std::size_t n = cloud_.size();
+  std::copy(s.x.begin(), s.x.end(), cloud_.x());
+  std::copy(s.v.begin(), s.v.end(), cloud_.v());
+  std::copy(s.e.begin(), s.e.end(), cloud_.e());
+  // Under summation the state's rho is not used (its rate is zero) and keeps its initial value.
+  if (!densitySummation_) std::copy(s.rho.begin(), s.rho.end(), cloud_.rho());
+  std::copy(s.h.begin(), s.h.begin() + static_cast<std::ptrdiff_t>(n), cloud_.h.begin());
+  double hMax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) hMax = std::max(hMax, cloud_.h[i]);
+  if (variableH_) range_ = support_ * hMax;
+}
+
+template <int D>
 RunSummary Simulation<D>::run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&] {
@@ -47,6 +63,14 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.particles = cloud_.size();
   summary.modules = scheduler_->moduleNames();
   summary.exactFailure = exactFailure_;
+
+  std::optional<RestartPoint> restart;
+  if (!options.restartFile.empty()) {
+    std::optional<std::pair<int, int>> gapMatters;
+    if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
+    restart = readRestartPoint(options.restartFile, D, cloud_.size(), cloud_.id.data(),
+                               cloud_.matter.data(), scene_.tEnd, gapMatters);
+  }
 
   std::unique_ptr<io::Hdf5Writer> h5;
   std::unique_ptr<io::XdmfWriter> xdmf;
@@ -71,13 +95,27 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     for (const auto& m : matters_) {
       info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
     }
-    h5 = std::make_unique<io::Hdf5Writer>(summary.h5File, info);
-    if (D == 1) h5->writeZeros(cloud_.size());
     xdmf =
         std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
+    if (restart) {
+      // The run goes on in the output file: a copy of the restart file unless it is that file.
+      std::error_code same;
+      if (!std::filesystem::equivalent(options.restartFile, summary.h5File, same)) {
+        std::filesystem::copy_file(options.restartFile, summary.h5File,
+                                   std::filesystem::copy_options::overwrite_existing);
+      }
+      h5 = std::make_unique<io::Hdf5Writer>(summary.h5File,
+                                            io::Hdf5Writer::Resume{restart->index + 1});
+      for (const io::SnapshotInfo& s : restart->kept) {
+        xdmf->addSnapshot(s.name, s.time, cloud_.size());
+      }
+    } else {
+      h5 = std::make_unique<io::Hdf5Writer>(summary.h5File, info);
+      if (D == 1) h5->writeZeros(cloud_.size());
+    }
   }
   ErrorReport& report = summary.report;
-  auto output = [&](double t, long step) {
+  auto output = [&](double t, long step, const std::string& status, const std::string& reason) {
     updateDerived();
     const io::HistoryRow row = conservationTotals(cloud_, t);
     if (riemann_) {
@@ -86,7 +124,10 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
           interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
     }
     if (h5) {
-      h5->writeSnapshot(snapshot(t, step));
+      io::SnapshotView view = snapshot(t, step);
+      view.status = status;
+      view.reason = reason;
+      h5->writeSnapshot(view);
       h5->appendHistory(row);
       char name[16];
       std::snprintf(name, sizeof name, "%06zu", h5->snapshotCount() - 1);
@@ -96,9 +137,20 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   };
 
   double t = 0.0;
-  updateSummedDensity(t);
-  summary.initial = output(t, 0);
-  const double scale0 = momentumScale(cloud_);
+  double scale0 = 0.0;
+  if (restart) {
+    restoreState(restart->state);
+    t = restart->state.time;
+    updateSummedDensity(t);
+    summary.initial = restart->initial;
+    scale0 = restart->initialMomentumScale;
+    report.gapTimes = restart->gapTimes;
+    report.gaps = restart->gaps;
+  } else {
+    updateSummedDensity(t);
+    summary.initial = output(t, 0, "complete", {});
+    scale0 = momentumScale(cloud_);
+  }
   ArkodeIntegrator integrator(
       cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
       [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
@@ -107,51 +159,84 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
         prepareStage(tt, y);
         checkPhysicalState(stage_, matterView_);
       });
+  RunGuards<D> guards(scene_.guards, matterView_,
+                      scene_.boundary[0][0] == "periodic" ? domain_.length(0) : 0.0);
+  guards.start(initialX_.data(), cloud_.size());
+  if (restart) integrator.setSteps(restart->state.step);
+
+  // A run that stops writes the state it stopped at as a last snapshot marked with the reason
+  // (if that state is finite) and the file's status; earlier snapshots stay as they are.
+  auto stop = [&](const std::string& status, const std::string& reason) {
+    if (!h5) return;
+    bool finite = true;
+    for (double value : cloud_.state) finite &= std::isfinite(value);
+    try {
+      if (finite) output(t, integrator.steps(), status, reason);
+    } catch (const std::exception&) {
+      finite = false;
+    }
+    h5->setStatus(status, finite ? reason
+                                 : reason +
+                                       " (the state it stopped at is not finite and was "
+                                       "not written)");
+    h5->close();
+  };
 
   const double tEnd = scene_.tEnd;
   const double every = scene_.outputEvery;
-  long nextOutput = 1;
   const double tolerance = 1e-12 * tEnd;
-  // A stable step below kCollapse of the first one stops the run (reliability: a collapsing
-  // step is an instability, not a slow run).
-  constexpr double kCollapse = 1e-6;
-  double firstStableStep = 0.0;
-  while (t < tEnd - tolerance) {
-    const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
-    beginStep();
-    try {
-      t = integrator.step(tOut);
-    } catch (const StepCollapseError& e) {
-      throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+  long nextOutput = 1;
+  while (static_cast<double>(nextOutput) * every <= t + tolerance) ++nextOutput;
+  try {
+    while (t < tEnd - tolerance) {
+      const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
+      beginStep();
+      try {
+        t = integrator.step(tOut);
+      } catch (const StepCollapseError& e) {
+        throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+      }
+      guards.afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
+                       describeStepLimit());
+      bool wrapped = false;
+      for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
+      if (wrapped) integrator.reset();
+      updateSummedDensity(t);
+      prepareStage(t, cloud_.state.data());
+      if (options.progress) {
+        options.progress({t, tEnd, integrator.lastStep(), wall(), integrator.steps()});
+      }
+      if (t >= tOut - tolerance) {
+        output(t, integrator.steps(), "complete", {});
+        ++nextOutput;
+        // A snapshot is a restart point: the run goes on from it as a run restarted there does
+        // (neighbour lists rebuilt, first stable step from the rates at this state, ARKODE reset),
+        // so that a restart reproduces the uninterrupted run bitwise.
+        neighbors_.invalidate();
+        haveRates_ = false;
+        integrator.reset();
+      }
+      if (options.interrupt && *options.interrupt) {
+        const int signal = *options.interrupt;
+        std::ostringstream s;
+        s << "stopped by signal " << signal << " at t = " << t << " s after " << integrator.steps()
+          << " steps";
+        if (h5) {
+          s << "; " << summary.h5File.string()
+            << " holds every snapshot so far, the last one at this time";
+        }
+        if (t < tOut - tolerance) {
+          stop("interrupted", s.str());
+        } else if (h5) {
+          h5->setStatus("interrupted", s.str());
+          h5->close();
+        }
+        throw InterruptedError(s.str(), signal);
+      }
     }
-    if (firstStableStep == 0.0) firstStableStep = stepLimit_.dt;
-    if (stepLimit_.dt < kCollapse * firstStableStep) {
-      std::ostringstream s;
-      s.precision(6);
-      s << "the time step collapsed at t = " << t << " s, step " << integrator.steps()
-        << ": the stable step " << stepLimit_.dt << " s is below " << kCollapse
-        << " of the first one (" << firstStableStep << " s); " << describeStepLimit();
-      throw UnstableError(s.str());
-    }
-    bool wrapped = false;
-    for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
-    if (wrapped) integrator.reset();
-    updateSummedDensity(t);
-    prepareStage(t, cloud_.state.data());
-    if (options.progress) {
-      options.progress({t, tEnd, integrator.lastStep(), wall(), integrator.steps()});
-    }
-    if (t >= tOut - tolerance) {
-      output(t, integrator.steps());
-      ++nextOutput;
-    }
-    if (options.interrupt && *options.interrupt) {
-      if (t < tOut - tolerance) output(t, integrator.steps());
-      std::ostringstream s;
-      s << "interrupted at t = " << t << " s after " << integrator.steps() << " steps";
-      if (h5) s << "; " << summary.h5File.string() << " holds every snapshot written so far";
-      throw std::runtime_error(s.str());
-    }
+  } catch (const UnstableError& e) {
+    stop("aborted", e.what());
+    throw;
   }
   summary.final = conservationTotals(cloud_, t);
   summary.momentumScale = std::max(scale0, momentumScale(cloud_));
@@ -161,9 +246,12 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.rejectedSteps = integrator.rejectedSteps();
   summary.neighborBuilds = neighbors_.buildCount();
   summary.endTime = t;
+  summary.orderInversionSteps = guards.inversionSteps();
+  summary.deepestInversion = guards.deepestInversion();
   finishReport(summary);
   if (h5) {
     h5->writeErrors(errorRecord(report));
+    h5->setStatus("complete");
     h5->close();
   }
   summary.wallSeconds = wall();

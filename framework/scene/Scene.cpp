@@ -100,6 +100,16 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     s.bufferSafety = b->positive("buffer_safety", s.bufferSafety);
   }
 
+  if (auto g = root.optionalTable("guards")) {
+    s.guards.particleOrder = g->boolean("particle_order", s.guards.particleOrder);
+    s.guards.orderTolerance = g->positive("order_tolerance", s.guards.orderTolerance, true);
+    s.guards.collapse = g->positive("dt_collapse", s.guards.collapse);
+    if (s.guards.collapse >= 1.0) {
+      g->fail("dt_collapse", "must be in (0, 1): a fraction of the first stable step (got " +
+                                 std::to_string(s.guards.collapse) + ")");
+    }
+  }
+
   if (auto m = root.optionalTable("metrics")) {
     if (m->has("window")) {
       const auto w = m->numbers("window");

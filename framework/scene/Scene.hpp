@@ -11,6 +11,10 @@
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
 //   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
 //                    buffer_safety = 1.25
+//   [guards]         particle_order = true   # stop when 1D particles pass each other by
+//                    order_tolerance = 0.5   # more than this many smoothing lengths
+//                    dt_collapse = 1e-6      # stop when the stable step falls below this
+//                                            # fraction of the first one
 //   [metrics]        window = [0.5, 1.5]   # x range the errors are measured over (default:
 //                                          # the whole initial domain)
 #include <array>
@@ -33,6 +37,13 @@ struct IntegratorSettings {
   long maxSteps = 50'000'000;
 };
 
+// Per-step checks of a run (RunGuards, docs/stability.md).
+struct GuardSettings {
+  bool particleOrder = true;
+  double orderTolerance = 0.5;
+  double collapse = 1e-6;
+};
+
 struct Scene {
   Scene(std::shared_ptr<SceneDocument> doc, SceneNode rootNode)
       : document(std::move(doc)), root(std::move(rootNode)) {}
@@ -45,6 +56,7 @@ struct Scene {
   double hOverDx = 1.5;
   std::string kernel = "cubic_spline";
   IntegratorSettings integrator;
+  GuardSettings guards;
   double outputEvery = 0.0;
   std::array<std::array<std::string, 2>, 3> boundary;  // [axis][side]
   double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels

@@ -46,6 +46,8 @@ class ArkodeIntegrator {
   double time() const { return t_; }
   double lastStep() const { return lastStep_; }
   long steps() const { return steps_; }
+  // Sets the step count (a restart continues the count of the run it continues).
+  void setSteps(long steps) { steps_ = steps; }
   long rhsEvaluations() const;
   // Reals ARKODE holds for the integration (ERKStepGetWorkSpace: its state-sized vectors).
   long workspaceReals() const;

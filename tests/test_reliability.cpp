@@ -1,0 +1,250 @@
+// Reliability (docs/stability.md, docs/output-format.md): the per-step guards stop a run with
+// exit code 3 and an aborted last snapshot; signals stop it with 130/143 and an interrupted one;
+// a restart from a snapshot reproduces the uninterrupted run bitwise; the same run twice writes
+// the same numbers.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "framework/core/Errors.hpp"
+#include "framework/io/Hdf5Reader.hpp"
+#include "framework/run/EosModule.hpp"
+#include "framework/run/RunGuards.hpp"
+#include "tests/PecmCommand.hpp"
+#include "tests/SourceScene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pecm;
+
+using Result = test::CommandResult;
+
+Result pecmCommand(const std::string& args, const std::string& prefix = "") {
+  return test::runPecm(args + " --quiet", prefix);
+}
+
+std::string scene(const std::string& file) {
+  return std::string(PECM_SOURCE_DIR) + "/" + file;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(PECM_TEST_BINARY_DIR) / "reliability" / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+bool allFinite(const std::vector<double>& values) {
+  for (double v : values)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+// Every field of two snapshots equal bit for bit.
+void expectSameFields(const io::SnapshotData& a, const io::SnapshotData& b,
+                      const std::string& what) {
+  EXPECT_EQ(a.time, b.time) << what;
+  EXPECT_EQ(a.step, b.step) << what;
+  EXPECT_EQ(a.x, b.x) << what << ": x";
+  EXPECT_EQ(a.v, b.v) << what << ": v";
+  EXPECT_EQ(a.rho, b.rho) << what << ": rho";
+  EXPECT_EQ(a.e, b.e) << what << ": e";
+  EXPECT_EQ(a.p, b.p) << what << ": p";
+  EXPECT_EQ(a.h, b.h) << what << ": h";
+  EXPECT_EQ(a.id, b.id) << what << ": id";
+}
+
+// cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate by
+// more than half a smoothing length (docs/stability.md).
+TEST(Guards, ParticlesPassingEachOtherStopTheRunWithAnAbortedSnapshot) {
+  const fs::path out = freshDir("order");
+  const Result r = pecmCommand("run " + scene("scenes/paper/ex4-ideal.toml") +
+                               " --method cspm --set discretization.dx=1e-3 --out " + out.string());
+  ASSERT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("unstable: particles passed each other at t = "), std::string::npos)
+      << r.output;
+  for (const char* part : {", step ", "of matter 'metal'", "of matter 'products'",
+                           "smoothing lengths right of", "order_tolerance = 0.5", "likely cause"}) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
+  }
+  io::Hdf5Reader file(out / "ex4-ideal.h5");
+  EXPECT_EQ(file.attribute("status"), "aborted");
+  EXPECT_NE(file.attribute("status_reason").find("particles passed each other"), std::string::npos);
+  const auto& list = file.snapshots();
+  ASSERT_GE(list.size(), 2u);
+  for (std::size_t k = 0; k + 1 < list.size(); ++k) EXPECT_EQ(list[k].status, "complete") << k;
+  const io::SnapshotData last = file.read(list.size() - 1);
+  EXPECT_EQ(last.status, "aborted");
+  EXPECT_NE(last.reason.find("particles passed each other"), std::string::npos);
+  EXPECT_GT(last.time, list[list.size() - 2].time);
+  EXPECT_LT(last.time, 5e-5);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const io::SnapshotData s = file.read(k);
+    EXPECT_TRUE(allFinite(s.x) && allFinite(s.v) && allFinite(s.rho) && allFinite(s.e) &&
+                allFinite(s.p) && allFinite(s.c))
+        << "snapshot " << k;
+  }
+  EXPECT_EQ(file.history().size(), list.size());
+}
+
+// The order check on a hand-made 1D state: shallow passings are counted, a deep one stops the
+// run; in a periodic domain a particle wrapped across the period's end is still in order.
+TEST(Guards, OrderCheckCountsShallowPassingsAndIsCyclicWhenPeriodic) {
+  test::SourceScene s("scenes/sod.toml", {"discretization.dx=0.1", "boundary.x=\"periodic\""});
+  Simulation<1> sim(s.scene, s.catalog);
+  ParticleCloud<1> cloud = sim.cloud();
+  const std::size_t n = cloud.size();
+  ASSERT_GE(n, 4u);
+  std::vector<double> x0(cloud.x(), cloud.x() + n);
+  const double h = cloud.h[0];
+  const double length = 1.0;  // sod.toml: [0, 0.5] and [0.5, 1]
+  {
+    RunGuards<1> guards(s.scene.guards, sim.matters(), length);
+    guards.start(x0.data(), n);
+    // The last particle moves past the period's end and is wrapped to the front.
+    cloud.x()[n - 1] = x0[n - 1] + 0.5 * (length - x0[n - 1] + x0[0]) - length;
+    guards.afterStep(cloud, 0.1, 1, 1.0, 0.5, "");
+    EXPECT_EQ(guards.inversionSteps(), 0);
+    // Particle 1 passes particle 2 by 0.2 h: counted, not stopped.
+    cloud.x()[1] = x0[2] + 0.2 * h;
+    guards.afterStep(cloud, 0.2, 2, 1.0, 0.5, "");
+    EXPECT_EQ(guards.inversionSteps(), 1);
+    EXPECT_NEAR(guards.deepestInversion(), 0.2, 1e-9);
+    // By 0.6 h: stopped.
+    cloud.x()[1] = x0[2] + 0.6 * h;
+    EXPECT_THROW(guards.afterStep(cloud, 0.3, 3, 1.0, 0.5, ""), UnstableError);
+  }
+  {
+    RunGuards<1> guards(s.scene.guards, sim.matters(), 0.0);  // not periodic: the wrap is a pass
+    guards.start(x0.data(), n);
+    cloud.x()[1] = x0[1];
+    EXPECT_THROW(guards.afterStep(cloud, 0.1, 1, 1.0, 0.5, ""), UnstableError);
+  }
+}
+
+// A specific energy below the EOS's bound (an ideal gas's e < 0) is caught at the stage with the
+// particle, matter and bound named, before the EOS turns it into a NaN sound speed.
+TEST(Guards, EnergyBelowTheEosBoundIsNamed) {
+  test::SourceScene s("scenes/sod.toml", {"discretization.dx=0.1"});
+  Simulation<1> sim(s.scene, s.catalog);
+  const auto& cloud = sim.cloud();
+  std::vector<double> e(cloud.e(), cloud.e() + cloud.size());
+  StageContext<1> stage;
+  stage.n = cloud.size();
+  stage.x = cloud.x();
+  stage.v = cloud.v();
+  stage.rho = cloud.rho();
+  stage.e = e.data();
+  checkPhysicalState(stage, sim.matters());
+  e[2] = -1.0;
+  try {
+    checkPhysicalState(stage, sim.matters());
+    FAIL() << "expected a non-physical state";
+  } catch (const NonPhysicalStateError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("particle 2 of matter 'left'"), std::string::npos) << what;
+    EXPECT_NE(what.find("below the bound of its EOS (ideal-gas: e >= 0"), std::string::npos)
+        << what;
+  }
+}
+
+// SIGTERM and SIGINT finish the step, write a last snapshot marked interrupted and exit 143/130.
+TEST(Signals, TermAndIntStopWithAFinalSnapshot) {
+  for (const auto& [signal, code] : {std::pair<std::string, int>{"TERM", 143}, {"INT", 130}}) {
+    const fs::path out = freshDir("signal-" + signal);
+    const Result r = pecmCommand("run " + scene("scenes/paper/ex4.toml") +
+                                     " --set discretization.dx=1e-4 --out " + out.string(),
+                                 "timeout --preserve-status -s " + signal + " 2 ");
+    ASSERT_EQ(r.code, code) << r.output;
+    EXPECT_NE(r.output.find("interrupted: stopped by signal"), std::string::npos) << r.output;
+    io::Hdf5Reader file(out / "ex4.h5");
+    EXPECT_EQ(file.attribute("status"), "interrupted");
+    const auto& list = file.snapshots();
+    ASSERT_GE(list.size(), 2u);
+    EXPECT_EQ(list.back().status, "interrupted");
+    EXPECT_GT(list.back().step, 0);
+    const io::SnapshotData last = file.read(list.size() - 1);
+    EXPECT_TRUE(allFinite(last.x) && allFinite(last.rho) && allFinite(last.e));
+  }
+}
+
+// A run to T and a run to T/2 restarted to T give the same fields bit for bit, in place (the
+// restart file is the output) and into another folder (a copy). Walls: buffer boundaries size
+// their buffers by t_end, so a longer t_end is another set of particles.
+class Restart : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Restart, ContinuesBitwise) {
+  const std::string method = GetParam();
+  const std::string common = " --method " + method +
+                             " --set output.every=0.02 --set boundary.x=\\\"wall\\\" --set "
+                             "discretization.dx=5e-3";
+  const fs::path full = freshDir(method + "-full"), half = freshDir(method + "-half"),
+                 moved = freshDir(method + "-moved");
+  const std::string sod = scene("scenes/sod.toml");
+  ASSERT_EQ(pecmCommand("run " + sod + common + " --out " + full.string()).code, 0);
+  ASSERT_EQ(pecmCommand("run " + sod + common + " --set run.t_end=0.1 --out " + half.string()).code,
+            0);
+  const fs::path halfFile = half / "sod.h5";
+  const Result r = pecmCommand("run " + sod + common + " --out " + moved.string() + " --restart " +
+                               halfFile.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(pecmCommand("run " + sod + common + " --out " + half.string() + " --restart " +
+                        halfFile.string())
+                .code,
+            0);
+  io::Hdf5Reader a(full / "sod.h5");
+  for (const fs::path& other : {halfFile, moved / "sod.h5"}) {
+    io::Hdf5Reader b(other);
+    EXPECT_EQ(b.attribute("status"), "complete");
+    ASSERT_EQ(a.snapshots().size(), b.snapshots().size()) << other;
+    for (std::size_t k = 0; k < a.snapshots().size(); ++k) {
+      expectSameFields(a.read(k), b.read(k), other.string() + " snapshot " + std::to_string(k));
+    }
+    const auto ha = a.history(), hb = b.history();
+    ASSERT_EQ(ha.size(), hb.size());
+    for (std::size_t k = 0; k < ha.size(); ++k) EXPECT_EQ(ha[k].total, hb[k].total) << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("sph", "pecm", "crksph"));
+
+TEST(Restart, BadRestartFilesAreInputErrors) {
+  const fs::path out = freshDir("restart-bad");
+  const std::string sod = scene("scenes/sod.toml");
+  Result r = pecmCommand("run " + sod + " --out " + out.string() + " --restart /nonexistent.h5");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--restart /nonexistent.h5: "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(pecmCommand("run " + sod + " --set run.t_end=0.05 --out " + out.string()).code, 0);
+  r = pecmCommand("run " + sod + " --set discretization.dx=2e-2 --out " + out.string() +
+                  "-other --restart " + (out / "sod.h5").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("are not the scene's"), std::string::npos) << r.output;
+  r = pecmCommand("run " + sod + " --set run.t_end=0.05 --out " + out.string() + "-other " +
+                  "--restart " + (out / "sod.h5").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("raise run.t_end"), std::string::npos) << r.output;
+}
+
+// The same scene run twice writes the same numbers in every snapshot and the history.
+TEST(Determinism, SameSceneTwiceIsBitwiseIdentical) {
+  const fs::path one = freshDir("det-1"), two = freshDir("det-2");
+  const std::string args =
+      "run " + scene("scenes/paper/ex4.toml") + " --set discretization.dx=2e-3 --out ";
+  ASSERT_EQ(pecmCommand(args + one.string()).code, 0);
+  ASSERT_EQ(pecmCommand(args + two.string()).code, 0);
+  io::Hdf5Reader a(one / "ex4.h5"), b(two / "ex4.h5");
+  ASSERT_EQ(a.snapshots().size(), b.snapshots().size());
+  for (std::size_t k = 0; k < a.snapshots().size(); ++k) {
+    expectSameFields(a.read(k), b.read(k), "snapshot " + std::to_string(k));
+  }
+  const auto ha = a.history(), hb = b.history();
+  for (std::size_t k = 0; k < ha.size(); ++k) EXPECT_EQ(ha[k].total, hb[k].total) << k;
+}
+
+}  // namespace
