@@ -6,6 +6,7 @@ option(PECM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF
 option(PECM_BUILD_BENCH "Build benchmarks" OFF)
 option(PECM_WERROR "Treat warnings as errors" OFF)
 option(PECM_NATIVE "Compile with -march=native" OFF)
+option(PECM_FUZZ "Build the libFuzzer targets (clang; make fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,7 +31,8 @@ endif()
 
 add_library(pecm_warnings INTERFACE)
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
-target_compile_options(pecm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict)
+target_compile_options(pecm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(PECM_WERROR)
   target_compile_options(pecm_warnings INTERFACE -Werror)
 endif()
@@ -38,8 +40,20 @@ if(PECM_NATIVE)
   target_compile_options(pecm_warnings INTERFACE -march=native)
 endif()
 if(PECM_SANITIZE)
-  target_compile_options(pecm_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any undefined behaviour stops the process (a test then fails), not only a report.
+  target_compile_options(pecm_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(pecm_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(PECM_FUZZ)
+  # Coverage-guided: every pecm library is instrumented, and toml++ is compiled header-only into
+  # them (not Debian's shared library) so that the TOML parser is instrumented too.
+  target_compile_options(pecm_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(pecm_warnings INTERFACE -fsanitize=address,undefined)
+  set_property(TARGET tomlplusplus::tomlplusplus PROPERTY INTERFACE_COMPILE_OPTIONS
+               -DTOML_HEADER_ONLY=1)
 endif()
 
 add_compile_definitions(PECM_VERSION="${PROJECT_VERSION}"
@@ -53,6 +67,9 @@ add_subdirectory(plugins)
 add_subdirectory(apps)
 if(PECM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PECM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 enable_testing()

@@ -6,7 +6,8 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
   python3-numpy python3-h5py python3-matplotlib libbenchmark-dev
 
-.PHONY: deps configure build run test clean paper convergence bench bench-sod bench-ex4 bench-micro
+.PHONY: deps configure build run test clean paper convergence bench bench-sod bench-ex4 bench-micro \
+  test-asan fuzz deps-clang stress
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -31,6 +32,35 @@ run: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
+# fails its test), with clang at -O1 and assertions on; CI runs it after `make test`. (clang:
+# GCC takes 3x as long on the method files with the sanitizers, 2m54s against 57s for one.)
+ASAN_BUILD ?= $(BUILD)-asan
+test-asan: deps-clang
+	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+	  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DCMAKE_C_FLAGS_SANITIZE="-O1" \
+	  -DPECM_SANITIZE=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 900
+
+# Fuzzing the scene parser and validator with libFuzzer (clang) for FUZZ_SECONDS; seeds: the
+# shipped scenes, the bad-scene corpus and the fuzz regression cases. A crash leaves its input
+# in $(FUZZ_BUILD)/crash-*: turn it into a case of tests/data/fuzz_regressions/.
+FUZZ_BUILD ?= $(BUILD)-fuzz
+FUZZ_SECONDS ?= 300
+deps-clang: deps
+	@$(MAKE) --no-print-directory deps DEBIAN_PACKAGES="clang libclang-rt-14-dev"
+fuzz: deps-clang
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+	  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DCMAKE_C_FLAGS_SANITIZE="-O1" -DPECM_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target pecm_scene_fuzzer
+	@mkdir -p $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds
+	@find scenes tests/data/bad_scenes tests/data/fuzz_regressions -name '*.toml' -exec cp {} $(FUZZ_BUILD)/seeds/ \;
+	$(FUZZ_BUILD)/bin/pecm_scene_fuzzer -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/scene.dict \
+	  -max_len=4096 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds 2>&1 | tee $(FUZZ_BUILD)/fuzz.log
 
 clean:
 	rm -rf $(BUILD)
@@ -70,6 +100,25 @@ conv-sod-%:
 	@mkdir -p results/convergence/sod-$*
 	$(BUILD)/bin/pecm compare scenes/sod.toml --methods $(METHODS) --set discretization.dx=$* \
 	  --out results/convergence/sod-$* > results/convergence/sod-$*/compare.log 2>&1
+
+# The stability map (docs/stability.md): every method x the five paper scenes x particle layout
+# (lattice jitter 0, 5 %, 20 % of dx) x CFL (0.25, 0.5, 0.9) x dx (2, 1, 0.5 mm), each run
+# classified stable / stopped / failed (results/stress/stress.{csv,md}; fails if any failed);
+# then ex4 to 10 t_end between reflecting walls, every method, with its energy drift
+# (results/stress/long/ex4-compare.md).
+STRESS_METHODS ?= $(METHODS)
+STRESS_SCENES ?= scenes/paper/ex1.toml,scenes/paper/ex2.toml,scenes/paper/ex3.toml,scenes/paper/ex4.toml,scenes/paper/ex5.toml
+STRESS_JITTER ?= 0,0.05,0.2
+STRESS_CFL ?= 0.25,0.5,0.9
+STRESS_DX ?= 2e-3,1e-3,5e-4
+
+stress: build
+	$(BUILD)/bin/pecm stress --methods $(STRESS_METHODS) --scenes $(STRESS_SCENES) \
+	  --axis discretization.jitter=$(STRESS_JITTER) --axis integrator.cfl=$(STRESS_CFL) \
+	  --axis discretization.dx=$(STRESS_DX) --jobs $(JOBS) --out results/stress
+	$(BUILD)/bin/pecm compare scenes/paper/ex4.toml --methods $(STRESS_METHODS) --set run.t_end=5e-4 \
+	  --set 'boundary.x="wall"' --set discretization.dx=1e-3 --set output.every=5e-5 \
+	  --out results/stress/long
 
 # Work-precision benchmarks (docs/benchmarks.md), one thread per run, two runs at a time:
 #  - sod-1d (scenes/bench/sod-1d.toml): SSP-RK3 ladders of N_left, sph median of BENCH_REPEAT,

@@ -13,12 +13,6 @@
 // DIR/<scene>-bench.png (apps/plot_bench.py): error against wall time, log-log, one line per
 // method and integrator. Integrators are named presets (kIntegrators below) or "scene" (the
 // scene's own [integrator]). Every combination is checked (pecm check) before anything runs.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,10 +20,9 @@
 #include <map>
 #include <sstream>
 
+#include "apps/ChildRun.hpp"
 #include "apps/Commands.hpp"
 #include "framework/core/Errors.hpp"
-
-extern char** environ;
 
 namespace pecm {
 
@@ -56,58 +49,6 @@ const IntegratorPreset& preset(const std::string& name) {
     valid += (valid.empty() ? "" : ", ") + std::string(p.name);
   }
   throw InputError("--integrators: unknown integrator '" + name + "'. Valid integrators: " + valid);
-}
-
-struct Child {
-  int status = -1;                            // exit code, or -1 if it did not exit normally
-  double wall = 0.0;                          // s
-  long peakKb = 0;                            // ru_maxrss
-  std::map<std::string, std::string> result;  // the key=value pairs of its result: line
-  std::string lastError;
-};
-
-// Runs `pecm run` with `args` in a child process, its output in `log`.
-Child runChild(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  std::vector<std::string> argv = {"/proc/self/exe", "run"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargs;
-  for (auto& a : argv) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  Child c;
-  pid_t pid = 0;
-  const auto start = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, cargs.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("pecm bench: cannot start a child process");
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  c.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  c.peakKb = usage.ru_maxrss;
-  c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("result: ", 0) == 0) {
-      std::stringstream words(line.substr(8));
-      for (std::string w; words >> w;) {
-        const auto eq = w.find('=');
-        if (eq != std::string::npos) c.result[w.substr(0, eq)] = w.substr(eq + 1);
-      }
-    } else if (line.rfind("error: ", 0) == 0 || line.rfind("unstable: ", 0) == 0) {
-      c.lastError = line;
-    }
-  }
-  return c;
-}
-
-std::string field(const Child& c, const char* key) {
-  const auto it = c.result.find(key);
-  return it == c.result.end() ? "" : it->second;
 }
 
 }  // namespace
@@ -198,7 +139,7 @@ int commandBench(const CommandOptions& options) {
                                          "--quiet",     "--out",    (out / "bench-runs").string()};
         for (const auto& s : overridesFor(i, value)) args.insert(args.end(), {"--set", s});
         std::vector<double> walls;
-        Child last;
+        ChildRun last;
         for (long r = 0; r < options.repeat; ++r) {
           last = runChild(args, out / "bench-runs" / (stem + "-" + m + "-" + i + ".log"));
           if (last.status != 0) break;
@@ -210,21 +151,21 @@ int commandBench(const CommandOptions& options) {
         std::printf("  %-16s %-26s %s%s%-8s %s\n", m.c_str(), i.c_str(), ladderKey.c_str(),
                     ladderKey.empty() ? "" : "=", value.c_str(),
                     ok ? ("median " + std::to_string(median) + " s, L1_rho " +
-                          field(last, "L1_rho") + ", mean_rho " + field(last, "mean_rho"))
+                          last.field("L1_rho") + ", mean_rho " + last.field("mean_rho"))
                              .c_str()
                        : ("stopped: " + last.lastError).c_str());
         std::fflush(stdout);
         f << csvQuote(stem) << "," << m << (options.tag.empty() ? "" : "/" + options.tag) << ","
           << i << "," << ladderKey << "," << value << "," << (ok ? "completed" : "stopped") << ","
-          << field(last, "particles") << "," << field(last, "steps") << ","
-          << field(last, "rhs_evals") << ",";
+          << last.field("particles") << "," << last.field("steps") << "," << last.field("rhs_evals")
+          << ",";
         if (ok) {
           f << median << "," << walls.front() << "," << walls.size() << ","
             << static_cast<double>(last.peakKb) / 1024.0;
         } else {
           f << ",,,";
         }
-        f << "," << field(last, "L1_rho") << "," << field(last, "mean_rho") << ","
+        f << "," << last.field("L1_rho") << "," << last.field("mean_rho") << ","
           << csvQuote(ok ? "" : last.lastError) << "\n";
       }
     }

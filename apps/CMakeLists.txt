@@ -1,3 +1,4 @@
-add_executable(pecm main.cpp Commands.cpp CompareCommand.cpp BenchCommand.cpp)
+add_executable(pecm main.cpp Commands.cpp CompareCommand.cpp BenchCommand.cpp ChildRun.cpp
+               StressCommand.cpp)
 target_compile_definitions(pecm PRIVATE PECM_APPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pecm PRIVATE pecm_physics Boost::program_options pecm_warnings)

@@ -28,6 +28,10 @@ struct CommandOptions {
   long repeat = 3;                       // pecm bench --repeat
   bool append = false;                   // pecm bench --append
   std::string tag;                       // pecm bench --tag
+  std::string scenesList;                // pecm stress --scenes A.toml,B.toml
+  std::vector<std::string> axes;         // pecm stress --axis KEY=V1,V2,...
+  long jobs = 2;                         // pecm stress --jobs
+  double timeout = 1800.0;               // pecm stress --timeout (s per run)
   bool quiet = false;
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -62,6 +66,7 @@ void runPlotScript(const std::string& script, const std::string& argument);
 int commandRun(const CommandOptions& options);
 int commandCompare(const CommandOptions& options);
 int commandBench(const CommandOptions& options);
+int commandStress(const CommandOptions& options);
 int commandCheck(const CommandOptions& options);
 int commandList(const CommandOptions& options);
 int commandExact(const CommandOptions& options);

@@ -8,6 +8,7 @@
 //   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,... |
 //   --variant NAME:KEY=V;...]
 //              [--repeat N] [--set KEY=VALUE]... [--out DIR]
+//   pecm stress --methods LIST --scenes A.toml,... --axis KEY=V1,V2,... [--jobs N] [--out DIR]
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 130/143 stopped by
 // SIGINT/SIGTERM (after a final snapshot), 1 anything else.
 #include <unistd.h>
@@ -40,7 +41,9 @@ const char* kUsage =
     "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
     "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,heun-euler-adaptive,\n"
     "        bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant NAME:KEY=V;KEY=V]...\n"
-    "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]\n";
+    "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]\n"
+    "  stress --methods LIST --scenes A.toml,B.toml --axis KEY=V1,V2,... [--axis ...]\n"
+    "        [--jobs N] [--timeout S] [--set ...] [--out DIR]\n";
 
 }  // namespace
 
@@ -72,6 +75,13 @@ int main(int argc, char** argv) {
       "repeat", po::value<long>(&options.repeat)->default_value(3), "runs per rung (pecm bench)")(
       "append", po::bool_switch(&options.append), "add rows to the existing table (pecm bench)")(
       "tag", po::value<std::string>(&options.tag), "method column METHOD/TAG (pecm bench)")(
+      "scenes", po::value<std::string>(&options.scenesList),
+      "comma-separated scenes (pecm stress)")(
+      "axis", po::value<std::vector<std::string>>(&options.axes)->composing(),
+      "KEY=V1,V2,..., one axis of the stress matrix (pecm stress)")(
+      "jobs", po::value<long>(&options.jobs)->default_value(2), "runs at a time (pecm stress)")(
+      "timeout", po::value<double>(&options.timeout)->default_value(1800.0),
+      "seconds a run may take before it counts as a hang (pecm stress)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
       "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
@@ -104,8 +114,9 @@ int main(int argc, char** argv) {
     if (command == "exact") return pecm::commandExact(options);
     if (command == "compare") return pecm::commandCompare(options);
     if (command == "bench") return pecm::commandBench(options);
+    if (command == "stress") return pecm::commandStress(options);
     std::cerr << "pecm: unknown command '" << command
-              << "'. Valid commands: bench, check, compare, exact, list, run\n"
+              << "'. Valid commands: bench, check, compare, exact, list, run, stress\n"
               << kUsage;
     return 2;
   } catch (const pecm::InputError& e) {

@@ -35,7 +35,7 @@ void registerBuiltinPhysics(Catalog& catalog) {
   catalog.addMethod("cspm", "difference-form equations with CSPM's corrected first derivative",
                     sphFamily("cspm-hydro"));
   catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
-                    ModuleFactory::of<SphHydro>());
+                    ModuleFactory::of<PlainSphHydro>());
   catalog.addMethod(
       "msph",
       "difference-form SPH equations with MSPH's gradient (simultaneous f, grad f, Hessian)",

@@ -29,3 +29,8 @@ pecm_test(test_paper_scenes test_paper_scenes.cpp)
 pecm_test(test_bench test_bench.cpp)
 pecm_test(test_reliability test_reliability.cpp)
 add_dependencies(test_reliability pecm)
+# A plugin built for another plugin ABI (tests/data/bad_scenes/plugin_wrong_abi.toml).
+add_library(pecm_test_old_abi MODULE plugins/OldAbiPlugin.cpp)
+target_link_libraries(pecm_test_old_abi PRIVATE pecm_framework pecm_warnings)
+set_target_properties(pecm_test_old_abi PROPERTIES PREFIX "lib")
+add_dependencies(test_scenes pecm_test_old_abi)

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "framework/core/Errors.hpp"
@@ -245,6 +247,60 @@ TEST(Determinism, SameSceneTwiceIsBitwiseIdentical) {
   }
   const auto ha = a.history(), hb = b.history();
   for (std::size_t k = 0; k < ha.size(); ++k) EXPECT_EQ(ha[k].total, hb[k].total) << k;
+}
+
+}  // namespace
+
+namespace {
+
+// Lattice jitter (the stress map's layouts): each coordinate moves by at most `jitter` spacings,
+// uniformly, the same on every run, another layout for another seed.
+TEST(Layout, JitterMovesParticlesWithinTheirCellsReproducibly) {
+  auto positions = [](const std::string& jitter, const std::string& seed) {
+    test::SourceScene s("scenes/sod.toml",
+                        {"discretization.dx=0.005", "boundary.x=\"wall\"",
+                         "discretization.jitter=" + jitter, "discretization.jitter_seed=" + seed});
+    Simulation<1> sim(s.scene, s.catalog);
+    return std::vector<double>(sim.cloud().x(), sim.cloud().x() + sim.cloud().size());
+  };
+  const auto lattice = positions("0", "1"), a = positions("0.2", "1"), b = positions("0.2", "1"),
+             c = positions("0.2", "2");
+  ASSERT_EQ(lattice.size(), a.size());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  double largest = 0.0, mean = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double moved = std::abs(a[i] - lattice[i]) / 0.005;
+    largest = std::max(largest, moved);
+    mean += moved / static_cast<double>(a.size());
+  }
+  EXPECT_LE(largest, 0.2 + 1e-12);
+  EXPECT_GT(largest, 0.19);
+  EXPECT_NEAR(mean, 0.1, 0.01);  // uniform in [-0.2, 0.2]: mean |offset| 0.1 (200 particles)
+}
+
+// pecm stress classifies: sph runs the ideal reading of example 4 at 1 mm, cspm is stopped by
+// the order guard, and a run that outlives --timeout is a hang (failed, exit 1).
+TEST(Stress, ClassifiesStableStoppedAndFailedRuns) {
+  const fs::path out = freshDir("stress");
+  const std::string args = "stress --methods sph,cspm --scenes " +
+                           scene("scenes/paper/ex4-ideal.toml") +
+                           " --axis discretization.dx=1e-3 --axis integrator.cfl=0.5";
+  Result r = pecmCommand(args + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream md(out / "stress.md");
+  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find("Runs: 2; stable 1, stopped 1, failed 0."), std::string::npos) << table;
+  EXPECT_NE(table.find("| sph | ex4-ideal | s |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| cspm | ex4-ideal | T |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 1 | cspm: particles passed each other at t |"), std::string::npos)
+      << table;
+  r = pecmCommand(args + " --timeout 0.001 --out " + out.string() + "-hang");
+  EXPECT_EQ(r.code, 1) << r.output;
+  std::ifstream csv(out.string() + "-hang/stress.csv");
+  const std::string rows((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(rows.find(",failed,-1,"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("timed out (a hang)"), std::string::npos) << rows;
 }
 
 }  // namespace

@@ -173,7 +173,9 @@ void XdmfWriter::renderGrid(std::string& out, const Entry& entry) const {
   const std::pair<const char*, NumberFormat> scalars[] = {
       {"rho", kFloat64}, {"e", kFloat64}, {"p", kFloat64},    {"c", kFloat64},
       {"h", kFloat64},   {"m", kFloat64}, {"matter", kInt32}, {"id", kInt64}};
-  for (const auto& [name, format] : scalars) {
+  for (const auto& scalar : scalars) {
+    const char* name = scalar.first;
+    const NumberFormat format = scalar.second;
     attribute(name, "Scalar", [&] { xml.line(d + 1, hdfItem(n, format, prefix + name)); });
   }
   xml.line(d - 1, "</Grid>");

@@ -90,6 +90,20 @@ void RunGuards<D>::afterStep(const ParticleCloud<D>& cloud, double t, long step,
   }
 }
 
+template <int D>
+std::string RunGuards<D>::likelyCause(double cfl) {
+  std::ostringstream s;
+  if (cfl > 0.5) {
+    s << "integrator.cfl = " << cfl
+      << " is above 0.5, beyond which the stress map (docs/stability.md) finds runs that "
+         "lose stability; try 0.5 or less";
+  } else {
+    s << "the method does not hold this flow at this resolution (a shock, rarefaction or "
+         "contact it does not resolve); docs/stability.md maps where each method stops";
+  }
+  return s.str();
+}
+
 template class RunGuards<1>;
 template class RunGuards<2>;
 template class RunGuards<3>;

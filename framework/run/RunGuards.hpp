@@ -27,6 +27,8 @@ class RunGuards {
   void start(const double* x0, std::size_t n);
   // Checks the state after an accepted step; stableDt is the step's stable step at Courant
   // number 1, stepLimitText what set it. Throws UnstableError.
+  // What most likely drove a run at Courant number cfl into trouble (for the stop messages).
+  static std::string likelyCause(double cfl);
   long inversionSteps() const { return inversionSteps_; }
   double deepestInversion() const { return maxDepth_; }
   void afterStep(const ParticleCloud<D>& cloud, double t, long step, double stableDt, double cfl,

@@ -11,6 +11,16 @@ namespace pecm {
 
 namespace {
 
+// A number in [-1, 1) from (seed, particle, axis): splitmix64 of their combination.
+double uniformSigned(std::uint64_t seed, std::size_t particle, int axis) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + 3 * static_cast<std::uint64_t>(particle) +
+                    static_cast<std::uint64_t>(axis) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
+}
+
 const char* kAxes[3] = {"x", "y", "z"};
 
 }  // namespace
@@ -81,6 +91,49 @@ void Simulation<D>::buildMatters() {
       domain_.hi[a] = std::max(domain_.hi[a], m->region().hi[a]);
     }
   }
+  checkForGaps();
+}
+
+template <int D>
+void Simulation<D>::checkForGaps() const {
+  // Regions that do not overlap fill their bounding box exactly when their volumes sum to its.
+  const SceneNode disc = scene_.root.table("discretization");
+  if (disc.boolean("allow_gaps", false)) return;
+  double covered = 0.0, box = 1.0;
+  for (const auto* m : matterView_) {
+    double volume = 1.0;
+    for (int a = 0; a < D; ++a) volume *= m->region().length(a);
+    covered += volume;
+  }
+  for (int a = 0; a < D; ++a) box *= domain_.length(a);
+  if (covered >= box * (1.0 - 1e-9)) return;
+  std::ostringstream s;
+  s.precision(6);
+  std::size_t after = 0;
+  if (D == 1) {  // name the gap: the first matter whose region starts right of all before it
+    std::vector<std::size_t> order(matterView_.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return matterView_[a]->region().lo[0] < matterView_[b]->region().lo[0];
+    });
+    double reach = matterView_[order[0]]->region().hi[0];
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const Region& r = matterView_[order[k]]->region();
+      if (r.lo[0] > reach * (1.0 + 1e-12) + 1e-300) {
+        after = order[k];
+        s << "leaves a gap [" << reach << ", " << r.lo[0] << "] m before it";
+        break;
+      }
+      reach = std::max(reach, r.hi[0]);
+    }
+  } else {
+    s << "and the others cover " << covered / box
+      << " of their bounding box: the regions leave gaps";
+  }
+  scene_.matters[after].fail("region",
+                             s.str() +
+                                 "; make the regions touch, or set "
+                                 "discretization.allow_gaps = true for vacuum between matters");
 }
 
 template <int D>
@@ -125,6 +178,12 @@ void Simulation<D>::buildParticles() {
   support_ = kernelSupport(kernel_);
   range_ = support_ * scene_.hOverDx * dx;
   skinFactor_ = disc.positive("skin", 0.25);
+  // Layout stress (docs/stability.md): each coordinate moved by up to `jitter` of the lattice
+  // spacing, uniformly, from a hash of (seed, particle, axis), so that a layout is the same on
+  // every run and thread count. Below 0.5 no particle leaves its lattice cell.
+  const double jitter = disc.positive("jitter", 0.0, /*allowZero=*/true);
+  if (jitter >= 0.5) disc.fail("jitter", "must be in [0, 0.5): a fraction of the spacing");
+  const auto seed = static_cast<std::uint64_t>(disc.integer("jitter_seed", 1));
   for (const auto& b : boundaries_) b->extendRegions(matterView_, fill, dx, range_);
 
   struct Lattice {
@@ -133,6 +192,22 @@ void Simulation<D>::buildParticles() {
     long total = 1;
   };
   std::vector<Lattice> lattices(fill.size());
+  // The count first, in floating point: a spacing far too small is bad input, not an allocation
+  // that fails (or a count that overflows).
+  double estimate = 0.0;
+  for (std::size_t k = 0; k < fill.size(); ++k) {
+    double cells = 1.0;
+    for (int a = 0; a < D; ++a) cells *= std::max(1.0, std::round(fill[k].length(a) / spacing[k]));
+    estimate += cells;
+  }
+  if (!(estimate <= static_cast<double>(scene_.maxParticles))) {
+    std::ostringstream m;
+    m.precision(4);
+    m << "the scene would make " << estimate << " particles (dx = " << scene_.dx
+      << " m), more than discretization.max_particles = " << scene_.maxParticles
+      << "; give a larger dx (or a larger max_particles, if the machine holds them)";
+    disc.fail(disc.has("n_left") ? "n_left" : "dx", m.str());
+  }
   std::size_t n = 0;
   for (std::size_t k = 0; k < fill.size(); ++k) {
     for (int a = 0; a < D; ++a) {
@@ -162,7 +237,9 @@ void Simulation<D>::buildParticles() {
       for (int a = 0; a < D; ++a) {
         const long ia = rest % L.count[a];
         rest /= L.count[a];
-        cloud_.x()[D * i + a] = fill[k].lo[a] + (static_cast<double>(ia) + 0.5) * L.spacing[a];
+        const double offset = jitter > 0.0 ? jitter * uniformSigned(seed, i, a) : 0.0;
+        cloud_.x()[D * i + a] =
+            fill[k].lo[a] + (static_cast<double>(ia) + 0.5 + offset) * L.spacing[a];
         cloud_.v()[D * i + a] = m->initialVelocity()[a];
       }
       cloud_.rho()[i] = m->initialDensity();
@@ -194,11 +271,17 @@ void Simulation<D>::buildModules() {
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
-  // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons.
-  for (const auto* entry : catalog_.methods().entries()) {
-    if (entry->name != scene_.method) scene_.root.accept(entry->name);
-  }
   RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
+  // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons
+  // (pecm compare, --method): their keys and values are checked here by building those
+  // methods' modules, which are then dropped.
+  for (const auto* entry : catalog_.methods().entries()) {
+    if (entry->name == scene_.method || !scene_.root.has(entry->name)) continue;
+    for (const std::string& name : entry->create(req)) {
+      const auto& other = catalog_.modules().at(name, "method '" + entry->name + "'");
+      other.create.template get<D>()(setup);
+    }
+  }
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
   for (const std::string& name : method.create(req)) {
     const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");

@@ -97,6 +97,8 @@ class Simulation {
  private:
   void buildMatters();
   void buildBoundaries();
+  // Bad input unless discretization.allow_gaps: matter regions that leave gaps.
+  void checkForGaps() const;
   void buildParticles();
   void buildModules();
   void prepareStage(double t, const double* y);

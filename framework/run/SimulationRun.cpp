@@ -195,6 +195,12 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
         t = integrator.step(tOut);
       } catch (const StepCollapseError& e) {
         throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+      } catch (const NonPhysicalStateError& e) {
+        std::ostringstream s;
+        s << e.what() << "; at step " << integrator.steps() + 1 << " no step down to 2^-"
+          << ArkodeIntegrator::kMaxHalvings << " of the stable one keeps the state physical"
+          << "; likely cause: " << RunGuards<D>::likelyCause(scene_.integrator.cfl);
+        throw UnstableError(s.str());
       }
       guards.afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
                        describeStepLimit());

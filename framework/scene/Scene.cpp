@@ -50,6 +50,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     s.dx = disc.positive("dx");
   }
   s.hOverDx = disc.positive("h_over_dx", 1.5);
+  s.maxParticles = disc.integer("max_particles", s.maxParticles);
+  if (s.maxParticles < 1) disc.fail("max_particles", "must be >= 1");
   const auto kernels = kernelNames();
   s.kernel = disc.string("kernel", "cubic_spline");
   KernelVariant k;

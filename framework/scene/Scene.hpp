@@ -6,6 +6,7 @@
 //   [run]            t_end = 5.0e-5   method = "sph"   dimension = 1
 //   [discretization] dx = 5.0e-4  h_over_dx = 1.5  kernel = "cubic_spline"
 //                    (or n_left = 800: dx = the x length of the leftmost matter's region / 800)
+//                    max_particles = 100000000   # a scene that would make more is bad input
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
@@ -54,6 +55,7 @@ struct Scene {
   int dimension = 1;
   double dx = 0.0;
   double hOverDx = 1.5;
+  long maxParticles = 100'000'000;  // [discretization] max_particles: more is bad input
   std::string kernel = "cubic_spline";
   IntegratorSettings integrator;
   GuardSettings guards;

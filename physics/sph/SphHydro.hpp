@@ -93,6 +93,11 @@ class SphHydro final : public PhysicsModule<D> {
   StepLimit stableStep_;
 };
 
+// Standard SPH, the module without a gradient correction (as a one-parameter template for the
+// module factories).
+template <int D>
+using PlainSphHydro = SphHydro<D>;
+
 extern template class SphHydro<1>;
 extern template class SphHydro<2>;
 extern template class SphHydro<3>;
