@@ -141,6 +141,12 @@ int commandBench(const CommandOptions& options) {
         std::vector<double> walls;
         ChildRun last;
         for (long r = 0; r < options.repeat; ++r) {
+          if (options.interrupt && *options.interrupt) {
+            throw InterruptedError("pecm bench: stopped by signal " +
+                                       std::to_string(*options.interrupt) +
+                                       "; the table is partial",
+                                   *options.interrupt);
+          }
           last = runChild(args, out / "bench-runs" / (stem + "-" + m + "-" + i + ".log"));
           if (last.status != 0) break;
           walls.push_back(last.wall);

@@ -232,18 +232,30 @@ int commandStress(const CommandOptions& options) {
       }
     }
   }
-  // Every combination is checked before anything runs.
   auto overrides = [&](const Cell& c) {
     std::vector<std::string> set = options.overrides;
     for (std::size_t a = 0; a < axes.size(); ++a) set.push_back(axes[a].key + "=" + c.values[a]);
     return set;
   };
+  // Before anything runs: every method and scene with the axes' first values, and every value
+  // of every axis with the first method and scene (building a run is not free: the exact
+  // solution is solved; all combinations of a full map take minutes).
+  auto check = [&](const Cell& c) {
+    CommandOptions one = options;
+    one.scene = c.scene;
+    one.method = c.method;
+    one.overrides = overrides(c);
+    checkScene(one);
+  };
   for (const Cell& c : cells) {
-    CommandOptions check = options;
-    check.scene = c.scene;
-    check.method = c.method;
-    check.overrides = overrides(c);
-    checkScene(check);
+    if (c.values == combos.front()) check(c);
+  }
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    for (const auto& v : axes[a].values) {
+      Cell c = cells.front();
+      c.values[a] = v;
+      check(c);
+    }
   }
   const std::filesystem::path out = options.outDir;
   std::filesystem::create_directories(out / "runs");
@@ -251,6 +263,7 @@ int commandStress(const CommandOptions& options) {
   std::mutex print;
   auto worker = [&] {
     for (std::size_t k = next++; k < cells.size(); k = next++) {
+      if (options.interrupt && *options.interrupt) return;  // a signal: start no more runs
       Cell& c = cells[k];
       const std::string stem =
           std::filesystem::path(c.scene).stem().string() + "-" + c.method + "-" + std::to_string(k);
@@ -275,6 +288,11 @@ int commandStress(const CommandOptions& options) {
   std::vector<std::thread> pool;
   for (long j = 0; j < options.jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (options.interrupt && *options.interrupt) {
+    throw InterruptedError("pecm stress: stopped by signal " + std::to_string(*options.interrupt) +
+                               " after the runs under way; no tables written",
+                           *options.interrupt);
+  }
   writeTables(cells, axes, options.methods, scenes, out);
   long failed = 0;
   for (const Cell& c : cells) failed += c.verdict == "failed";

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -97,12 +98,48 @@ TEST(GoodScene, ChecksAndShippedScenesAreValid) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "good.toml") << kGood;
   EXPECT_EQ(runPecm("check " + (dir / "good.toml").string()).code, 0);
-  for (const char* s : {"sod", "paper/ex1", "paper/ex2", "paper/ex3", "paper/ex4", "paper/ex5",
-                        "paper/ex4-ideal", "paper/ex5-ideal"}) {
-    const Result r = runPecm(std::string("check ") + PECM_SOURCE_DIR + "/scenes/" + s + ".toml");
-    EXPECT_EQ(r.code, 0) << s << ": " << r.output;
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(PECM_SOURCE_DIR) / "scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    const Result r = runPecm("check " + entry.path().string());
+    EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.output;
+    ++shipped;
+  }
+  EXPECT_GE(shipped, 12);
+}
+
+// Inputs that fuzzing found or that are built to stress the parser (tests/data/fuzz_regressions/,
+// docs/stability.md): pecm check ends in 0 or in 2 with a message naming the file, never in a
+// crash, a sanitizer report or an exception that is not bad input.
+class FuzzRegression : public testing::TestWithParam<std::string> {};
+
+TEST_P(FuzzRegression, CheckEndsInZeroOrBadInput) {
+  const std::filesystem::path file = GetParam();
+  const Result r = runPecm("check " + file.string());
+  EXPECT_TRUE(r.code == 0 || r.code == 2) << r.code << ": " << r.output;
+  if (r.code == 2) {
+    EXPECT_NE(r.output.find(file.filename().string()), std::string::npos) << r.output;
   }
 }
+
+std::vector<std::string> fuzzRegressions() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(PECM_SOURCE_DIR) / "tests/data/fuzz_regressions")) {
+    files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, FuzzRegression, testing::ValuesIn(fuzzRegressions()),
+                         [](const auto& param) {
+                           std::string name = std::filesystem::path(param.param).stem().string();
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 

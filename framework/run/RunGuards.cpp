@@ -82,10 +82,7 @@ void RunGuards<D>::afterStep(const ParticleCloud<D>& cloud, double t, long step,
     s.precision(6);
     s << "the time step collapsed at t = " << t << " s, step " << step << ": the stable step "
       << stableDt << " s is below " << settings_.collapse << " of the first one (" << firstStableDt_
-      << " s); " << stepLimitText << "; likely cause: ";
-    s << (cfl > 0.5 ? "CFL " + std::to_string(cfl).substr(0, 4) +
-                          " is above what this table keeps stable for this problem"
-                    : "a particle's state runs away (a shock the method cannot hold)");
+      << " s); " << stepLimitText << "; likely cause: " << likelyCause(cfl);
     throw UnstableError(s.str());
   }
 }
@@ -95,8 +92,8 @@ std::string RunGuards<D>::likelyCause(double cfl) {
   std::ostringstream s;
   if (cfl > 0.5) {
     s << "integrator.cfl = " << cfl
-      << " is above 0.5, beyond which the stress map (docs/stability.md) finds runs that "
-         "lose stability; try 0.5 or less";
+      << " is above the paper's 0.5, and a smaller step may hold this run (docs/stability.md "
+         "maps which runs stop at which CFL)";
   } else {
     s << "the method does not hold this flow at this resolution (a shock, rarefaction or "
          "contact it does not resolve); docs/stability.md maps where each method stops";

@@ -21,10 +21,11 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   const SceneNode run = root.table("run");
   s.tEnd = run.positive("t_end");
   s.method = run.string("method", "sph");
-  s.dimension = static_cast<int>(run.integer("dimension", 1));
-  if (s.dimension < 1 || s.dimension > 3) {
-    run.fail("dimension", "must be 1, 2 or 3 (got " + std::to_string(s.dimension) + ")");
+  const long dimension = run.integer("dimension", 1);
+  if (dimension < 1 || dimension > 3) {
+    run.fail("dimension", "must be 1, 2 or 3 (got " + std::to_string(dimension) + ")");
   }
+  s.dimension = static_cast<int>(dimension);
 
   const SceneNode disc = root.table("discretization");
   s.matters = root.tableArray("matter");

@@ -20,10 +20,11 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
   std::string pairState = "mean";
   std::string heatGradient = "kernel";
   if (auto options = setup.scene.root.optionalTable(method)) {
-    order_ = static_cast<int>(options->integer("order", 2));
-    if (order_ < 1 || order_ > 2) {
-      options->fail("order", "must be 1 or 2 (got " + std::to_string(order_) + ")");
+    const long order = options->integer("order", 2);
+    if (order < 1 || order > 2) {
+      options->fail("order", "must be 1 or 2 (got " + std::to_string(order) + ")");
     }
+    order_ = static_cast<int>(order);
     pressure = options->choice("pressure", pressure, {"literal", "difference"});
     gradient = options->choice("gradient", gradient, {"full", "kernel"});
     pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});

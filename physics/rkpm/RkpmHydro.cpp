@@ -8,10 +8,11 @@ namespace pecm {
 template <int D>
 RkCorrection<D>::RkCorrection(const RunSetup<D>& setup) {
   if (auto options = setup.scene.root.optionalTable("rkpm")) {
-    order_ = static_cast<int>(options->integer("order", 1));
-    if (order_ < 0 || order_ > 2) {
-      options->fail("order", "must be 0, 1 or 2 (got " + std::to_string(order_) + ")");
+    const long order = options->integer("order", 1);
+    if (order < 0 || order > 2) {
+      options->fail("order", "must be 0, 1 or 2 (got " + std::to_string(order) + ")");
     }
+    order_ = static_cast<int>(order);
   }
   if (order_ == 0) kernels_.template emplace<0>();
   if (order_ == 1) kernels_.template emplace<1>();
