@@ -45,6 +45,23 @@ struct Cell {
   std::string steps;
 };
 
+// Every combination of the values of the first `count` axes, the first axis varying slowest.
+std::vector<std::vector<std::string>> combinations(const std::vector<Axis>& axes,
+                                                   std::size_t count) {
+  std::vector<std::vector<std::string>> out = {{}};
+  for (std::size_t a = 0; a < count; ++a) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& prefix : out) {
+      for (const auto& v : axes[a].values) {
+        next.push_back(prefix);
+        next.back().push_back(v);
+      }
+    }
+    out = next;
+  }
+  return out;
+}
+
 bool finite(const std::vector<double>& f) {
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
 }
@@ -131,17 +148,7 @@ void writeTables(const std::vector<Cell>& cells, const std::vector<Axis>& axes,
         << c.energyDrift << "," << csvQuote(c.detail) << "\n";
   }
   // The map: columns are the combinations of all axes but the last.
-  std::vector<std::vector<std::string>> columns = {{}};
-  for (std::size_t a = 0; a + 1 < axes.size(); ++a) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& prefix : columns) {
-      for (const auto& v : axes[a].values) {
-        next.push_back(prefix);
-        next.back().push_back(v);
-      }
-    }
-    columns = next;
-  }
+  const auto columns = combinations(axes, axes.size() - 1);
   std::ofstream md(out / "stress.md");
   std::map<std::string, int> counts;
   std::map<std::string, int> kinds;
@@ -210,17 +217,7 @@ int commandStress(const CommandOptions& options) {
   if (options.jobs < 1) throw InputError("pecm stress: --jobs must be at least 1");
 
   std::vector<Cell> cells;
-  std::vector<std::vector<std::string>> combos = {{}};
-  for (const Axis& a : axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& prefix : combos) {
-      for (const auto& v : a.values) {
-        next.push_back(prefix);
-        next.back().push_back(v);
-      }
-    }
-    combos = next;
-  }
+  const auto combos = combinations(axes, axes.size());
   for (const auto& method : options.methods) {
     for (const auto& scene : scenes) {
       for (const auto& values : combos) {

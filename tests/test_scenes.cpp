@@ -98,6 +98,11 @@ TEST(GoodScene, ChecksAndShippedScenesAreValid) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "good.toml") << kGood;
   EXPECT_EQ(runPecm("check " + (dir / "good.toml").string()).code, 0);
+  // Regions that touch left of the origin leave no gap (the gap check's tolerance is absolute).
+  std::ofstream(dir / "negative.toml")
+      << kRun + kDisc + matter("a", "[-1.0, -0.5]") + matter("b", "[-0.5, 0.0]");
+  const Result negative = runPecm("check " + (dir / "negative.toml").string());
+  EXPECT_EQ(negative.code, 0) << negative.output;
   int shipped = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
            std::filesystem::path(PECM_SOURCE_DIR) / "scenes")) {

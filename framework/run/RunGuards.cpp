@@ -12,7 +12,7 @@ namespace pecm {
 template <int D>
 RunGuards<D>::RunGuards(const GuardSettings& settings,
                         const std::vector<const SubstantialMatter*>& matters, double period)
-    : settings_(settings), matters_(matters), periodic_(period > 0.0), period_(period) {}
+    : settings_(settings), matters_(matters), period_(period) {}
 
 template <int D>
 void RunGuards<D>::start(const double* x0, std::size_t n) {
@@ -30,13 +30,14 @@ void RunGuards<D>::checkOrder(const ParticleCloud<D>& cloud, double t, long step
   if (n < 2) return;
   // Neighbours in the initial order; in a periodic domain (cyclic order, the last particle's
   // right neighbour is the first) separations are minimum images.
-  const std::size_t pairs = periodic_ ? n : n - 1;
+  const bool periodic = period_ > 0.0;
+  const std::size_t pairs = periodic ? n : n - 1;
   double deepest = 0.0;
   std::size_t where = n;
   for (std::size_t k = 0; k < pairs; ++k) {
     const Index a = order_[k], b = order_[(k + 1) % n];
     double gap = x[b] - x[a];
-    if (periodic_) gap -= period_ * std::round(gap / period_);  // minimum image
+    if (periodic) gap -= period_ * std::round(gap / period_);  // minimum image
     if (gap < 0.0) {
       const double depth = -gap / (0.5 * (cloud.h[a] + cloud.h[b]));
       if (depth > deepest) {

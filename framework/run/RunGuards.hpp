@@ -39,8 +39,7 @@ class RunGuards {
 
   GuardSettings settings_;
   const std::vector<const SubstantialMatter*>& matters_;
-  bool periodic_;
-  double period_;
+  double period_;            // 0: not periodic
   long inversionSteps_ = 0;  // steps that ended with some neighbours out of order
   double maxDepth_ = 0.0;    // deepest passing, in mean smoothing lengths of the pair
   std::vector<Index> order_;

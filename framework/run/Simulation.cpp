@@ -119,7 +119,7 @@ void Simulation<D>::checkForGaps() const {
     double reach = matterView_[order[0]]->region().hi[0];
     for (std::size_t k = 1; k < order.size(); ++k) {
       const Region& r = matterView_[order[k]]->region();
-      if (r.lo[0] > reach * (1.0 + 1e-12) + 1e-300) {
+      if (r.lo[0] > reach + 1e-12 * domain_.length(0)) {
         after = order[k];
         s << "leaves a gap [" << reach << ", " << r.lo[0] << "] m before it";
         break;
