@@ -48,12 +48,16 @@ endif()
 
 if(PECM_FUZZ)
   # Coverage-guided: every pecm library is instrumented, and toml++ is compiled header-only into
-  # them (not Debian's shared library) so that the TOML parser is instrumented too.
+  # them (not Debian's shared library) so that the TOML parser is instrumented too. Its
+  # assertions are off (TOML_ASSERT), as in the library pecm links: toml++ 3.3 asserts on some
+  # malformed input that its assertion-free build reports as a syntax error (a known bug, fixed
+  # upstream after 3.3: marzer/tomlplusplus#301; tests/data/fuzz_regressions/assert_*.toml).
+  # NDEBUG is not the switch: with clang it turns those assertions into __builtin_assume.
   target_compile_options(pecm_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(pecm_warnings INTERFACE -fsanitize=address,undefined)
   set_property(TARGET tomlplusplus::tomlplusplus PROPERTY INTERFACE_COMPILE_OPTIONS
-               -DTOML_HEADER_ONLY=1)
+               -DTOML_HEADER_ONLY=1 "-DTOML_ASSERT(expr)=static_assert(true)")
 endif()
 
 add_compile_definitions(PECM_VERSION="${PROJECT_VERSION}"

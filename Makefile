@@ -34,17 +34,20 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
-# fails its test), with clang at -O1; CI runs it after `make test`. (clang:
-# GCC takes 3x as long on the method files with the sanitizers, 2m54s against 57s for one.)
+# fails its test), with clang at -O1 (GCC takes 3x as long on the method files with the
+# sanitizers, 2m54s against 57s for one). CI runs it after `make test` without the 1 mm sweep
+# of the paper scenes (ASAN_CTEST_FLAGS="-LE sweep"), which alone takes 31 min under the
+# sanitizers (docs/stability.md).
 ASAN_BUILD ?= $(BUILD)-asan
 ASAN_CXXFLAGS ?= -O1 -DNDEBUG -gline-tables-only
+ASAN_CTEST_FLAGS ?=
 test-asan: deps-clang
 	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
 	  -DCMAKE_CXX_FLAGS_SANITIZE="$(ASAN_CXXFLAGS)" -DCMAKE_C_FLAGS_SANITIZE="-O1" \
-	  -DPECM_SANITIZE=ON
+	  -DPECM_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 900
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 900 $(ASAN_CTEST_FLAGS)
 
 # Fuzzing the scene parser and validator with libFuzzer (clang) for FUZZ_SECONDS; seeds: the
 # shipped scenes, the bad-scene corpus and the fuzz regression cases. A crash leaves its input

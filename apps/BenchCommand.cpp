@@ -115,6 +115,7 @@ int commandBench(const CommandOptions& options) {
   }
   const std::filesystem::path out = options.outDir;
   std::filesystem::create_directories(out / "bench-runs");
+  useProgramCopy(out / "bench-runs" / "program");
   const std::string stem = std::filesystem::path(options.scene).stem().string();
   const std::filesystem::path csv = out / (stem + "-bench.csv");
   const std::filesystem::path partial = csv.string() + ".partial";

@@ -1,6 +1,7 @@
 #include "apps/ChildRun.hpp"
 
 #include <fcntl.h>
+#include <link.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -8,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +19,51 @@ extern char** environ;
 
 namespace pecm {
 
+namespace {
+
+// What runChild starts: this program, or the copy made by useProgramCopy and its environment.
+struct ChildProgram {
+  std::string path = "/proc/self/exe";
+  std::vector<std::string> environment;  // empty: this process's environ
+};
+
+ChildProgram& childProgram() {
+  static ChildProgram program;
+  return program;
+}
+
+int collectPecmLibrary(dl_phdr_info* info, size_t, void* data) {
+  const std::filesystem::path path = info->dlpi_name ? info->dlpi_name : "";
+  if (path.filename().string().rfind("libpecm_", 0) == 0) {
+    static_cast<std::vector<std::filesystem::path>*>(data)->push_back(path);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::filesystem::path useProgramCopy(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> libraries;
+  dl_iterate_phdr(collectPecmLibrary, &libraries);
+  fs::create_directories(dir / "lib");
+  const auto overwrite = fs::copy_options::overwrite_existing;
+  const fs::path program = fs::absolute(dir / "pecm");
+  fs::copy_file("/proc/self/exe", program, overwrite);
+  fs::permissions(program, fs::perms::owner_all, fs::perm_options::add);
+  for (const auto& lib : libraries) fs::copy_file(lib, dir / "lib" / lib.filename(), overwrite);
+  ChildProgram& child = childProgram();
+  child.path = program.string();
+  child.environment.clear();
+  const char* old = std::getenv("LD_LIBRARY_PATH");
+  child.environment.push_back("LD_LIBRARY_PATH=" + fs::absolute(dir / "lib").string() +
+                              (old && *old ? ":" + std::string(old) : ""));
+  for (char** e = environ; *e; ++e) {
+    if (std::string(*e).rfind("LD_LIBRARY_PATH=", 0) != 0) child.environment.push_back(*e);
+  }
+  return program;
+}
+
 std::string ChildRun::field(const char* key) const {
   const auto it = result.find(key);
   return it == result.end() ? "" : it->second;
@@ -24,11 +71,15 @@ std::string ChildRun::field(const char* key) const {
 
 ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::path& log,
                   double timeoutSeconds) {
-  std::vector<std::string> argv = {"/proc/self/exe", "run"};
+  ChildProgram& program = childProgram();
+  std::vector<std::string> argv = {program.path, "run"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;
   for (auto& a : argv) cargs.push_back(a.data());
   cargs.push_back(nullptr);
+  std::vector<char*> cenv;
+  for (auto& e : program.environment) cenv.push_back(e.data());
+  cenv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
@@ -37,7 +88,8 @@ ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::p
   ChildRun c;
   pid_t pid = 0;
   const auto start = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, cargs.data(), environ);
+  const int rc = posix_spawn(&pid, program.path.c_str(), &actions, nullptr, cargs.data(),
+                             program.environment.empty() ? environ : cenv.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start a child process (pecm run)");
   auto elapsed = [&] {

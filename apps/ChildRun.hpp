@@ -1,8 +1,8 @@
 #pragma once
-// `pecm run` as a child process of this program (/proc/self/exe), its output in a log file:
-// the whole process's wall time and peak memory (wait4's ru_maxrss), its exit code, the
-// key=value pairs of its `result:` line and its last error line. Used by pecm bench and
-// pecm stress.
+// `pecm run` as a child process of this program (/proc/self/exe, or the private copy made by
+// useProgramCopy), its output in a log file: the whole process's wall time and peak memory
+// (wait4's ru_maxrss), its exit code, the key=value pairs of its `result:` line and its last
+// error line. Used by pecm bench and pecm stress.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -19,6 +19,13 @@ struct ChildRun {
   std::string lastError;                      // its last "error: " or "unstable: " line
   std::string field(const char* key) const;   // a result value, or "" if absent
 };
+
+// Copies this program and the pecm libraries it loaded into DIR (DIR/pecm, DIR/lib/) and makes
+// runChild start that copy, with DIR/lib first on LD_LIBRARY_PATH: a map or a ladder that runs
+// for hours keeps running the program it started with when the build tree is rebuilt under it
+// (a child started from /proc/self/exe would load the rebuilt libraries). Call before any child
+// starts; returns the copy's path.
+std::filesystem::path useProgramCopy(const std::filesystem::path& dir);
 
 // Runs `pecm run ARGS...`; a child still running after timeoutSeconds (> 0) is killed.
 ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::path& log,

@@ -11,7 +11,8 @@
 //             does not say where, an unbounded energy. Each is a bug.
 // Writes DIR/stress.csv (one row per run) and DIR/stress.md (the map: a row per method and
 // scene, a column per combination of all axes but the last, one letter per value of the last
-// axis: s stable, T stopped, F failed; then the counts and the reasons of the stops).
+// axis: s stable, T stopped, F failed; then the counts and the reasons of the stops). The runs
+// use a copy of this program in DIR/program (useProgramCopy), safe from rebuilds.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -256,6 +257,7 @@ int commandStress(const CommandOptions& options) {
   }
   const std::filesystem::path out = options.outDir;
   std::filesystem::create_directories(out / "runs");
+  useProgramCopy(out / "program");
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {

@@ -23,6 +23,7 @@ add_library(pecm_framework SHARED
   scene/Scene.cpp
   scene/SceneDocument.cpp
   scene/SceneNode.cpp
+  scene/TomlSafety.cpp
   time/ArkodeIntegrator.cpp
   time/ButcherTables.cpp
 )

@@ -2,7 +2,8 @@
 // (toml++), read (Scene::parse) and validated by building the run without running it, as
 // `pecm check` does. Bad input must end in InputError (exit 2); any other exception, a crash or
 // a sanitizer report is a bug. Plugins are not loaded (a fuzzed path could name any library),
-// and the run is capped at 20000 particles so that a small dx costs no time.
+// and the run is capped at 20000 particles so that a small dx costs no time. toml++'s own
+// assertions are off, as in the library pecm links (CMakeLists.txt: PECM_FUZZ).
 //   make fuzz [FUZZ_SECONDS=300]
 #include <cstddef>
 #include <cstdint>

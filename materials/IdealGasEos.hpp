@@ -25,6 +25,7 @@ class IdealGasEos final : public Eos {
     return p / ((gamma_ - 1.0) * rho);
   }
   double minimumEnergy(double) const override { return 0.0; }
+  double gammaLawIndex() const override { return gamma_; }
   void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,
                 std::span<double> c) const override;
   double gamma() const { return gamma_; }

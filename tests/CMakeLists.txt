@@ -1,16 +1,23 @@
 include(GoogleTest)
 
+# pecm_test(NAME SOURCES... [LABELS L...]): a GoogleTest program, each test a CTest test.
 function(pecm_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE pecm_physics GTest::gtest_main HDF5::HDF5 pecm_warnings)
   target_compile_definitions(${name} PRIVATE PECM_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 pecm_test(test_kernels test_kernels.cpp)
 pecm_test(test_neighbors test_neighbors.cpp)
 pecm_test(test_eos test_eos.cpp)
 pecm_test(test_scenes test_scenes.cpp)
+pecm_test(test_toml_safety test_toml_safety.cpp)
 pecm_test(test_integrator test_integrator.cpp)
 pecm_test(test_sph test_sph.cpp)
 pecm_test(test_hdf5_output test_hdf5_output.cpp)
@@ -25,7 +32,10 @@ pecm_test(test_methods test_methods.cpp)
 pecm_test(test_interfaces test_interfaces.cpp)
 pecm_test(test_paper_regression test_paper_regression.cpp)
 pecm_test(test_contact_riemann test_contact_riemann.cpp)
-pecm_test(test_paper_scenes test_paper_scenes.cpp)
+# The sweep of every method over every paper scene at 1 mm (49 runs): 137 test-seconds of the
+# suite, 3747 under the sanitizers (31 min on two cores, timed under load), so CI's sanitizer
+# run leaves it out (-LE sweep; docs/decisions.md).
+pecm_test(test_paper_scenes test_paper_scenes.cpp LABELS sweep)
 pecm_test(test_bench test_bench.cpp)
 pecm_test(test_reliability test_reliability.cpp)
 add_dependencies(test_reliability pecm)

@@ -4,10 +4,12 @@
 // sampled fan), the c0 -> 0 limit of the linear Mie-Grueneisen EOS, a stiffened gas, vacuum.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <vector>
 
 #include "framework/exact/ExactRiemannSolver.hpp"
+#include "framework/exact/Isentrope.hpp"
 #include "materials/IdealGasEos.hpp"
 #include "materials/LinearMieGruneisenEos.hpp"
 
@@ -31,6 +33,25 @@ class TestStiffenedGas final : public Eos {
 
  private:
   double g_, pInf_;
+};
+
+// The ideal gas as a general EOS (no gammaLawIndex): its isentropes are integrated.
+class IntegratedIdealGas final : public Eos {
+ public:
+  explicit IntegratedIdealGas(double g) : gas_(g) {}
+  std::string typeName() const override { return "integrated-ideal-gas"; }
+  std::string describe() const override { return "test"; }
+  double pressure(double rho, double e) const override { return gas_.pressure(rho, e); }
+  double soundSpeed(double rho, double e) const override { return gas_.soundSpeed(rho, e); }
+  Derivatives pressureDerivatives(double rho, double e) const override {
+    return gas_.pressureDerivatives(rho, e);
+  }
+  double energyFromPressure(double rho, double p) const override {
+    return gas_.energyFromPressure(rho, p);
+  }
+
+ private:
+  IdealGasEos gas_;
 };
 
 RiemannSide side(const Eos& eos, double rho, double u, double p) {
@@ -219,4 +240,54 @@ TEST(ExactRiemann, VacuumCriterionOfIdealGas) {
   EXPECT_NEAR(ex3.right().star.u, 3000.0, 1e-4);
   EXPECT_EQ(ex3.sample(0.0).rho, 0.0);
   EXPECT_GT(ex3.sample(-3100.0).rho, 0.0);
+}
+
+TEST(ExactRiemann, GammaLawIsentropesInClosedFormMatchTheIntegration) {
+  for (const double g : {1.4, 5.0 / 3.0, 3.0}) {
+    const IdealGasEos closed(g);
+    const IntegratedIdealGas integrated(g);
+    const double rho = 2400.0, e = closed.energyFromPressure(rho, 2.88e10);
+    const Isentrope a(closed, rho, e), b(integrated, rho, e);
+    for (const double ratio : {0.9, 0.5, 1e-2, 1e-6}) {
+      const auto x = a.expandToPressure(ratio * 2.88e10), y = b.expandToPressure(ratio * 2.88e10);
+      EXPECT_FALSE(x.ended || y.ended) << g << " " << ratio;
+      EXPECT_NEAR(x.point.rho / y.point.rho, 1.0, 1e-8) << g << " " << ratio;
+      EXPECT_NEAR(x.point.e / y.point.e, 1.0, 1e-8) << g << " " << ratio;
+      EXPECT_NEAR(x.point.w / y.point.w, 1.0, 1e-8) << g << " " << ratio;
+      EXPECT_NEAR(x.point.c / y.point.c, 1.0, 1e-8) << g << " " << ratio;
+      EXPECT_NEAR(x.point.p / (ratio * 2.88e10), 1.0, 1e-12) << g << " " << ratio;
+      // The closed form is the isentrope (to round-off); the integration's error grows to
+      // 2.2e-9 in rho at 1e-6 of the pressure (gamma = 3).
+      EXPECT_NEAR(x.point.rho / (rho * std::pow(ratio, 1.0 / g)), 1.0, 1e-13) << g << " " << ratio;
+    }
+    // Down to vacuum: both end where c = 1e-11 c_K, with w -> 2 c_K / (gamma - 1).
+    const auto x = a.expandToPressure(0.0), y = b.expandToPressure(0.0);
+    EXPECT_TRUE(x.ended && y.ended) << g;
+    EXPECT_NEAR(x.point.c / a.start().c, 1e-11, 1e-20) << g;
+    EXPECT_LE(y.point.c, 1e-11 * b.start().c) << g;
+    EXPECT_NEAR(x.point.w / y.point.w, 1.0, 1e-9) << g;
+    // The Riemann solutions built on each agree (a shock and a fan: Sod's states scaled).
+    const ExactRiemannSolver sa(side(closed, 1.0, 0.0, 1.0), side(closed, 0.125, 0.0, 0.1));
+    const ExactRiemannSolver sb(side(integrated, 1.0, 0.0, 1.0), side(integrated, 0.125, 0.0, 0.1));
+    EXPECT_NEAR(sa.pStar() / sb.pStar(), 1.0, 1e-9) << g;
+    EXPECT_NEAR(sa.uStar() / sb.uStar(), 1.0, 1e-9) << g;
+    for (const double xi : {-1.0, -0.5, -0.1}) {
+      EXPECT_NEAR(sa.sample(xi).rho / sb.sample(xi).rho, 1.0, 1e-9) << g << " " << xi;
+    }
+  }
+}
+
+TEST(ExactRiemann, ASteepGammaLawIsSolvedWithoutIntegration) {
+  // Example 3 with gamma = 370 on the right (a fuzzed scene, a typo for 3.70): integrating its
+  // isentropes took 11 s in `pecm check`; in closed form it is immediate.
+  const IdealGasEos g3(3.0), g370(370.0);
+  const auto start = std::chrono::steady_clock::now();
+  const ExactRiemannSolver s(side(g3, 2400.0, -9000.0, 2.88e10),
+                             side(g370, 2400.0, 9000.0, 2.88e10));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 1.0);
+  // The escape speeds 2 c_K / (gamma - 1), 6000 and 361 m/s, sum to less than the 18000 m/s at
+  // which the sides separate: a cavity.
+  EXPECT_TRUE(s.cavity());
 }

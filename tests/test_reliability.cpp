@@ -295,6 +295,22 @@ TEST(Stress, ClassifiesStableStoppedAndFailedRuns) {
   EXPECT_NE(table.find("| cspm | ex4-ideal | T |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 1 | cspm: particles passed each other at t |"), std::string::npos)
       << table;
+  // The runs were children of a private copy of the program and its libraries (safe from a
+  // rebuild of the build tree during the map): byte-identical to the build's, and it runs.
+  const fs::path build = PECM_TEST_BINARY_DIR;
+  auto bytes = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  for (const char* lib : {"libpecm_framework.so", "libpecm_physics.so", "libpecm_materials.so"}) {
+    ASSERT_TRUE(fs::exists(out / "program" / "lib" / lib)) << lib;
+    EXPECT_EQ(bytes(out / "program" / "lib" / lib), bytes(build / "lib" / lib)) << lib;
+  }
+  EXPECT_EQ(bytes(out / "program" / "pecm"), bytes(build / "bin" / "pecm"));
+  const Result copy = test::runShell("LD_LIBRARY_PATH=" + (out / "program" / "lib").string() + " " +
+                                     (out / "program" / "pecm").string() + " check " +
+                                     scene("scenes/paper/ex4-ideal.toml"));
+  EXPECT_EQ(copy.code, 0) << copy.output;
   r = pecmCommand(args + " --timeout 0.001 --out " + out.string() + "-hang");
   EXPECT_EQ(r.code, 1) << r.output;
   std::ifstream csv(out.string() + "-hang/stress.csv");

@@ -45,6 +45,11 @@ class Eos {
     return d.dRho + pressure(rho, e) / (rho * rho) * d.dE;
   }
 
+  // The adiabatic index of a gamma-law gas, p = (gamma - 1) rho e exactly, whose isentropes
+  // the exact solutions then take in closed form (framework/exact/Isentrope.hpp); 0 for any
+  // other EOS.
+  virtual double gammaLawIndex() const { return 0.0; }
+
   // Lowest specific energy at density rho at which the state is admissible for the numerics
   // (a real sound speed, by the formula soundSpeed() uses); -infinity if there is none. The
   // positivity step limit (Simulation::stableStep) keeps every step's energy decrease within a

@@ -6,7 +6,8 @@
 
 namespace pecm {
 
-Isentrope::Isentrope(const Eos& eos, double rho, double e) : eos_(eos) {
+Isentrope::Isentrope(const Eos& eos, double rho, double e)
+    : eos_(eos), gamma_(eos.gammaLawIndex() > 1.0 ? eos.gammaLawIndex() : 0.0) {
   start_ = at(std::log(rho), e, 0.0);
   if (!(start_.c > 0.0)) throw std::domain_error("isentrope: no sound speed at the start state");
   scaleE_ = std::max(std::abs(e), start_.c * start_.c);
@@ -44,19 +45,50 @@ void Isentrope::rk4(double t, const double y[2], double dt, double out[2]) const
     out[i] = y[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
+namespace {
+constexpr double kVacuum = 1e-11;  // c / c_K below which the gas is taken as vacuum
+constexpr double kLowest = 700.0;  // ln(rho_K / rho) at the end: rho / rho_K = 1e-304
+}  // namespace
+
+IsentropePoint Isentrope::gammaLawAt(double lnRho) const {
+  const double lnR = lnRho - std::log(start_.rho);
+  IsentropePoint q;
+  q.rho = std::exp(lnRho);
+  q.p = start_.p * std::exp(gamma_ * lnR);
+  q.e = start_.e * std::exp((gamma_ - 1.0) * lnR);
+  q.c = start_.c * std::exp(0.5 * (gamma_ - 1.0) * lnR);
+  q.w = 2.0 * (start_.c - q.c) / (gamma_ - 1.0);
+  return q;
+}
+
+Isentrope::Result Isentrope::expandGammaLaw(
+    const std::function<double(const IsentropePoint&)>& event) const {
+  const double t0 = std::log(start_.rho);
+  // The end: c = kVacuum c_K, or the lowest density if that comes first.
+  const double tEnd = std::max(t0 + 2.0 * std::log(kVacuum) / (gamma_ - 1.0), t0 - kLowest);
+  const IsentropePoint end = gammaLawAt(tEnd);
+  const double gEnd = event(end);
+  if (gEnd < 0.0) return {end, true};
+  auto g = [&](double t) { return event(gammaLawAt(t)); };
+  boost::uintmax_t iterations = 200;
+  const auto [a, b] = boost::math::tools::toms748_solve(
+      g, tEnd, t0, gEnd, event(start_), boost::math::tools::eps_tolerance<double>(52), iterations);
+  return {gammaLawAt(0.5 * (a + b)), false};
+}
+
 Isentrope::Result Isentrope::expandUntil(
     const std::function<double(const IsentropePoint&)>& event) const {
+  if (event(start_) >= 0.0) return {start_, false};
+  if (gamma_ > 0.0) return expandGammaLaw(event);
   constexpr double kTolerance = 1e-12;
-  constexpr double kVacuum = 1e-11;  // c / c_K below which the gas is taken as vacuum
   double t = std::log(start_.rho);
   double y[2] = {start_.e, 0.0};
-  const double tEnd = t - 700.0;  // rho / rho_K = 1e-304: nothing denser is left
+  const double tEnd = t - kLowest;
   // A material still in tension at 1e-8 of its density is taken as torn apart (with the linear
   // Mie-Grueneisen EOS, w grows without bound as rho -> 0 at p -> -c0^2 rho0).
   const double tTension = t - std::log(1e8);
   double dt = -1e-3;
   IsentropePoint last = start_;
-  if (event(last) >= 0.0) return {last, false};
   for (int guard = 0; guard < 1'000'000; ++guard) {
     double full[2], half[2], two[2];
     rk4(t, y, dt, full);

@@ -9,7 +9,11 @@
 // of a monotone event function, located by Brent's method within the last step, or at the end
 // of the isentrope: c^2 <= 0 (the spinodal, for EOS that go into tension), c below 1e-11 of
 // c_K (vacuum of a gamma-law gas), rho below 1e-8 rho_K in tension (p <= 0), or rho below
-// 1e-304 rho_K.
+// 1e-304 rho_K. For a gamma-law gas (Eos::gammaLawIndex) the isentrope is taken in closed form,
+//   p = p_K r^gamma, e = e_K r^(gamma - 1), c = c_K r^((gamma - 1)/2), w = 2 (c_K - c)/(gamma - 1)
+// with r = rho / rho_K, the event located by Brent's method in ln rho and the same ends; the
+// integration would need ~1e4 steps per expansion at gamma = 370 (a scene's typo for 3.70 made
+// `pecm check` take 11 s).
 #include <functional>
 
 #include "framework/core/Eos.hpp"
@@ -44,10 +48,13 @@ class Isentrope {
  private:
   void derivatives(double t, const double y[2], double dydt[2]) const;
   void rk4(double t, const double y[2], double dt, double out[2]) const;
+  IsentropePoint gammaLawAt(double lnRho) const;
+  Result expandGammaLaw(const std::function<double(const IsentropePoint&)>& event) const;
 
   const Eos& eos_;
   IsentropePoint start_;
   double scaleE_, scaleW_;
+  double gamma_;  // > 1 for a gamma-law gas, else 0
 };
 
 }  // namespace pecm

@@ -5,6 +5,7 @@
 
 #include "framework/core/Errors.hpp"
 #include "framework/scene/SceneNode.hpp"
+#include "framework/scene/TomlSafety.hpp"
 
 namespace pecm {
 
@@ -23,15 +24,18 @@ bool isIndex(const std::string& s) {
          std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
-// Parses an override value as TOML ("1e-4", "[0.0, 1.0]", "\"sph\""); a bare word is a string.
+// Parses an override value as TOML ("1e-4", "[0.0, 1.0]", "\"sph\""); a bare word, or text
+// toml++ cannot take safely (TomlSafety.hpp), is a string.
 toml::table parseValue(const std::string& value) {
-  try {
-    return toml::parse("value = " + value);
-  } catch (const toml::parse_error&) {
-    toml::table t;
-    t.insert("value", value);
-    return t;
+  if (!findUnsafeTomlText(value)) {
+    try {
+      return toml::parse("value = " + value);
+    } catch (const toml::parse_error&) {
+    }
   }
+  toml::table t;
+  t.insert("value", value);
+  return t;
 }
 
 }  // namespace
@@ -51,6 +55,10 @@ std::shared_ptr<SceneDocument> SceneDocument::fromString(
   auto doc = std::shared_ptr<SceneDocument>(new SceneDocument());
   doc->file_ = name;
   doc->text_ = text;
+  if (const auto problem = findUnsafeTomlText(text)) {
+    throw InputError(name.string() + ":" + std::to_string(problem->line) + ":" +
+                     std::to_string(problem->column) + ": TOML syntax error: " + problem->message);
+  }
   try {
     doc->table_ = toml::parse(text, name.string());
   } catch (const toml::parse_error& e) {
