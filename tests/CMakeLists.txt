@@ -37,6 +37,7 @@ pecm_test(test_contact_riemann test_contact_riemann.cpp)
 # run leaves it out (-LE sweep; docs/decisions.md).
 pecm_test(test_paper_scenes test_paper_scenes.cpp LABELS sweep)
 pecm_test(test_bench test_bench.cpp)
+pecm_test(test_multid test_multid.cpp)
 pecm_test(test_reliability test_reliability.cpp)
 add_dependencies(test_reliability pecm)
 # A plugin built for another plugin ABI (tests/data/bad_scenes/plugin_wrong_abi.toml).

@@ -1,6 +1,6 @@
 #pragma once
 // Test helper: a scene file of the source tree (path relative to it) with --set style overrides,
-// parsed, with the built-in catalog; and a 1D run of it that writes no output.
+// parsed, with the built-in catalog; and a run of it that writes no output.
 #include <string>
 #include <vector>
 
@@ -19,7 +19,8 @@ struct SourceScene {
   }
 };
 
-inline RunSummary runWithoutOutput(Simulation<1>& simulation) {
+template <int D>
+RunSummary runWithoutOutput(Simulation<D>& simulation) {
   RunOptions options;
   options.writeOutput = false;
   return simulation.run(options);

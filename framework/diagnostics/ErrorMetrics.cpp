@@ -64,7 +64,12 @@ double interfaceGap(const io::SnapshotView& s, int D, int leftId, int rightId) {
     if (s.matter[i] == rightId && (first == s.n || x < s.x[D * first])) first = i;
   }
   if (last == s.n || first == s.n) return kNaN;
-  const double spacing = 0.5 * (s.m[last] / s.rho[last] + s.m[first] / s.rho[first]);
+  // The local spacing: a particle's volume to the power 1/D (its width along x on a lattice).
+  auto width = [&](std::size_t i) {
+    const double V = s.m[i] / s.rho[i];
+    return D == 1 ? V : std::pow(V, 1.0 / D);
+  };
+  const double spacing = 0.5 * (width(last) + width(first));
   return (s.x[D * first] - s.x[D * last]) / spacing;
 }
 

@@ -5,8 +5,9 @@
 //   L1n_q = L1_q / (max - min of the exact q over the domain);
 //   mean_rho = sum_i |rho_i - rho_exact(x_i, t)| / N over the same particles (unweighted: the
 //           measure of the equal-mass Sod benchmarks, docs/benchmarks.md);
-//   gap   = (x_first_right - x_last_left) / ((V_last_left + V_first_right) / 2) at the material
-//           interface (1: a continuous interface; > 1 separation; < 1 interpenetration);
+//   gap   = (x_first_right - x_last_left) / ((V_last_left^(1/D) + V_first_right^(1/D)) / 2) at
+//           the material interface (1: a continuous interface; > 1 separation; < 1
+//           interpenetration; in 2D/3D the extreme particles along x of a planar problem);
 //   overheat = max_i (e_i - e_exact(x_i, t)) / e0 over the particles that started within 10
 //           initial spacings of the interface, e0 their matter's initial e (double
 //           rarefactions only).

@@ -7,13 +7,20 @@ namespace pecm {
 
 std::optional<RiemannProblem> RiemannProblem::of(
     const std::vector<const SubstantialMatter*>& matters, int dimension) {
-  if (dimension != 1 || matters.size() != 2) return std::nullopt;
+  if (matters.size() != 2) return std::nullopt;
   const SubstantialMatter* a = matters[0];
   const SubstantialMatter* b = matters[1];
   if (a->region().lo[0] > b->region().lo[0]) std::swap(a, b);
   const double x0 = a->region().hi[0];
   const double tol = 1e-9 * std::max({1.0, std::abs(x0), a->region().length(0)});
   if (std::abs(b->region().lo[0] - x0) > tol) return std::nullopt;
+  for (int k = 1; k < dimension; ++k) {  // planar: the same transverse extent
+    const Region &ra = a->region(), &rb = b->region();
+    const double tk = 1e-9 * std::max({1.0, std::abs(ra.lo[k]), std::abs(ra.hi[k])});
+    if (std::abs(ra.lo[k] - rb.lo[k]) > tk || std::abs(ra.hi[k] - rb.hi[k]) > tk) {
+      return std::nullopt;
+    }
+  }
   RiemannProblem r;
   r.x0_ = x0;
   r.lo_ = a->region().lo[0];

@@ -1,9 +1,11 @@
 #pragma once
-// A scene's two-state Riemann problem: a 1D scene with exactly two substantial matters whose
-// regions touch at x0. Each side is the matter's initial state with its EOS (consistent
-// thermodynamics) and its pressure floor; the exact solution is the similarity solution of
-// ExactRiemannSolver about x0. The scene's initial domain [lo, hi] is the union of the two
-// regions (buffers excluded); validUntil() is the time the first wave reaches lo or hi.
+// A scene's two-state Riemann problem: exactly two substantial matters whose regions touch at
+// x0, in 1D, or in 2D and 3D planar: the two regions span the same ranges in y (and z), so the
+// flow depends on x alone (a strip or slab; its transverse boundaries keep it planar). Each side is
+// the matter's initial state with its EOS (consistent thermodynamics) and its pressure floor; the
+// exact solution is the similarity solution of ExactRiemannSolver about x0. The scene's initial
+// domain [lo, hi] is the union of the two regions (buffers excluded); validUntil() is the time the
+// first wave reaches lo or hi.
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,8 +18,8 @@ namespace pecm {
 
 class RiemannProblem {
  public:
-  // The scene's Riemann problem, or nothing if the scene is not one (dimension != 1, not two
-  // matters, regions that do not touch).
+  // The scene's Riemann problem, or nothing if the scene is not one (not two matters, regions
+  // that do not touch in x, or in 2D/3D differ in y or z).
   static std::optional<RiemannProblem> of(const std::vector<const SubstantialMatter*>& matters,
                                           int dimension);
 
