@@ -60,6 +60,21 @@ TEST(PlanarSod, StripMatchesTheOneDimensionalRun) {
       << r.report.errors.l1[0] << " against " << l1Tube;
 }
 
+TEST(PlanarSod, StripStaysPlanarWhenItsKernelsOutgrowThePeriod) {
+  // Buffer ends instead of walls: at the buffers' free ends the density falls and h grows, and
+  // from t = 0.08 on 2h exceeds the strip's period (0.031 against 0.025). With one periodic
+  // image on each side the transverse velocity then jumped from 1e-14 to 2e-3 of v_x by
+  // t = 0.12; with the images at 2L that the range needs it stays below 1e-6.
+  SourceScene s("scenes/2d/sod-planar.toml",
+                {"discretization.dx=0.005", "boundary.x=\"buffer\"", "run.t_end=0.12"});
+  Simulation<2> strip(s.scene, s.catalog);
+  pecm::test::runWithoutOutput(strip);
+  double hMax = 0.0;
+  for (std::size_t i = 0; i < strip.cloud().size(); ++i) hMax = std::max(hMax, strip.cloud().h[i]);
+  EXPECT_GT(2.0 * hMax, 0.025);
+  EXPECT_LT(planarity(strip).first, 1e-6);
+}
+
 class PlanarSod : public ::testing::TestWithParam<std::string> {};
 
 // Every method on the strip (dx = 1/200, to t = 0.05) and on a 4 x 4 slab (dx = 1/50, to

@@ -41,8 +41,11 @@ void PeriodicBoundary<D>::makeGhosts(const double* x, std::size_t n, double rang
   const std::size_t count = n + ghosts.size();
   for (std::size_t i = 0; i < count; ++i) {
     const double xa = coordinate(x, n, ghosts, i, axis_);
-    if (xa - lo_ < range) ghosts.add({static_cast<Index>(i), axis_, 1.0, L});
-    if (hi_ - xa < range) ghosts.add({static_cast<Index>(i), axis_, 1.0, -L});
+    // The image shifted by k L lies (xa - lo) + (k - 1) L beyond the face hi (and likewise).
+    for (int k = 1; (k - 1) * L < range; ++k) {
+      if (xa - lo_ + (k - 1) * L < range) ghosts.add({static_cast<Index>(i), axis_, 1.0, k * L});
+      if (hi_ - xa + (k - 1) * L < range) ghosts.add({static_cast<Index>(i), axis_, 1.0, -k * L});
+    }
   }
 }
 

@@ -4,7 +4,9 @@
 //               mirror image (position reflected, normal velocity reversed, same rho, e, p), so
 //               the wall pushes back with the particle's own pressure and nothing crosses it.
 //   "periodic": the axis is periodic with the domain's length L: particles near one face have
-//               images shifted by L beyond the other, and particles leaving the box re-enter.
+//               images shifted by L beyond the other (and by 2L, 3L, ... when the interaction
+//               range exceeds L: a narrow strip whose kernels outgrow it, docs/multid.md), and
+//               particles leaving the box re-enter.
 //   "free":     nothing beyond the face (a free surface, vacuum outside).
 #include "framework/run/Boundary.hpp"
 
