@@ -1,6 +1,7 @@
 #include "framework/scene/TomlSafety.hpp"
 
 #include <cstdio>
+#include <utility>
 
 namespace pecm {
 
