@@ -7,7 +7,8 @@ Each run's `result:` line (key=value pairs, docs/metrics.md) is kept in RESULTS/
 usage: multid_doc.py PECM RESULTS_DIR DOC.md FIGURES_DIR
 environment: MULTID_TIMEOUT (s per run, default 240), MULTID_THREADS (per run, default 2),
 MULTID_REUSE=1 (no runs: the tables and figures from RESULTS/runs.csv and the runs' files),
-MULTID_ONLY=speedup,noh-2d,... (with MULTID_REUSE: run these problems again, reuse the rest)
+MULTID_ONLY=speedup,noh-2d,... (with MULTID_REUSE: run these problems again, reuse the rest),
+MULTID_SPEEDUP_REPEATS (alternate 1- and 2-thread runs of the speed-up scene, default 5)
 """
 import csv
 import os
@@ -114,22 +115,33 @@ def main(pecm, results, doc, figures):
             rows.append((m, r))
             everything.append({**r, "problem": name, "method": m})
         blocks[name] = table(rows, kind)
-    # Speed-up: the same run on 1 and on 2 threads.
-    sp = []
-    for t in (1, 2):
-        r = measure("speedup", f"sph/{t} threads", pecm, SPEEDUP[0], SPEEDUP[1],
-                    os.path.join(results, f"speedup-{t}"), t, 3 * timeout)
-        sp.append((t, r))
-        everything.append({**r, "problem": "speedup", "method": f"sph/{t} threads"})
-    lines = ["| threads | particles | steps | rhs evals | time [s] | speed-up | particle-rhs per s per core |",
-             "|---|---|---|---|---|---|---|"]
-    base = float(sp[0][1].get("wall_s", "nan"))
-    for t, r in sp:
-        if r.get("status") != "completed":
-            lines.append(f"| {t} | {r.get('status')} | | | | | |")
+    # Speed-up: the same run on 1 and on 2 threads, alternately, SPEEDUP_REPEATS times each. One
+    # run's time on this kind of machine varies by up to 50 % (other load on the host), so the
+    # table gives the fastest and the median of each; the speed-up is taken from the fastest.
+    repeats = int(os.environ.get("MULTID_SPEEDUP_REPEATS", "5"))
+    runs = {1: [], 2: []}
+    for k in range(repeats):
+        for t in (1, 2):
+            label = f"sph/{t} threads/{k}"
+            r = measure("speedup", label, pecm, SPEEDUP[0], SPEEDUP[1],
+                        os.path.join(results, f"speedup-{t}"), t, 3 * timeout)
+            runs[t].append(r)
+            everything.append({**r, "problem": "speedup", "method": label})
+    lines = ["| threads | particles | steps | rhs evals | fastest [s] | median [s] | speed-up (fastest) "
+             "| speed-up (median) | particle-rhs per s per core |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    times = {t: sorted(float(r["wall_s"]) for r in rs if r.get("status") == "completed")
+             for t, rs in runs.items()}
+    median = lambda v: v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+    for t, rs in runs.items():
+        done = [r for r in rs if r.get("status") == "completed"]
+        if not done or not times[1]:
+            lines.append(f"| {t} | {rs[0].get('status')} |" + " |" * 7)
             continue
-        w, n, e = float(r["wall_s"]), int(r["particles"]), int(r["rhs_evals"])
-        lines.append(f"| {t} | {n} | {r['steps']} | {e} | {w:.2f} | {base / w:.2f} | {n * e / w / t:.3g} |")
+        r, fast, med = done[0], times[t][0], median(times[t])
+        n, e = int(r["particles"]), int(r["rhs_evals"])
+        lines.append(f"| {t} | {n} | {r['steps']} | {e} | {fast:.2f} | {med:.2f} | "
+                     f"{times[1][0] / fast:.2f} | {median(times[1]) / med:.2f} | {n * e / fast / t:.3g} |")
     blocks["speedup"] = "\n".join(lines)
     keys = sorted({k for row in everything for k in row})
     with open(os.path.join(results, "runs.csv"), "w", newline="") as f:

@@ -33,6 +33,7 @@ add_library(pecm_framework SHARED
   scene/TomlSafety.cpp
   time/ArkodeIntegrator.cpp
   time/ButcherTables.cpp
+  time/ParallelVectorOps.cpp
 )
 target_include_directories(pecm_framework PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pecm_framework PUBLIC BOOST_DLL_USE_STD_FS)

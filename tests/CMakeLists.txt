@@ -44,6 +44,7 @@ pecm_test(test_bench test_bench.cpp)
 pecm_test(test_multid test_multid.cpp)
 pecm_test(test_shapes test_shapes.cpp)
 pecm_test(test_threads test_threads.cpp)
+pecm_test(test_vector_ops test_vector_ops.cpp)
 pecm_test(test_radial test_radial.cpp)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)

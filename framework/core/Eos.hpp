@@ -58,7 +58,8 @@ class Eos {
     return -std::numeric_limits<double>::infinity();
   }
 
-  // Batched evaluation over a range of particles: one virtual call per matter and stage.
+  // Batched evaluation over a range of particles: one virtual call per block of a matter's
+  // particles and stage, from several threads at once on disjoint blocks (no shared writes).
   virtual void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,
                         std::span<double> c) const {
     for (std::size_t i = 0; i < rho.size(); ++i) {

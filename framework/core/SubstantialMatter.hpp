@@ -79,7 +79,9 @@ class SubstantialMatter : public Matter {
   // default: the EOS as it is, tension included.
   virtual double pressureFloor() const { return -kInfinity; }
 
-  // Pressure and sound speed of this matter's particles; the EOS by default.
+  // Pressure and sound speed of this matter's particles; the EOS by default. Called on
+  // disjoint blocks of the particles from several threads at once: it must not write shared
+  // state (Eos::evaluate likewise).
   virtual void updateState(std::span<const double> rho, std::span<const double> e,
                            std::span<double> p, std::span<double> c) const;
 

@@ -22,21 +22,16 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   ++builds_;
   stale_ = false;
   extended_.resize(nAll);
-  double cut = 0.0;
-  for (std::size_t k = 0; k < nAll; ++k) {
-    extended_[k] = (1.0 + skin) * radius[k];
-    cut = std::max(cut, extended_[k]);
-  }
+  parallelBlocks(nAll, [&](std::size_t b, std::size_t end) {
+    for (std::size_t k = b; k < end; ++k) extended_[k] = (1.0 + skin) * radius[k];
+  });
+  const double cut = parallelMax(nAll, 0.0, [&](std::size_t k) { return extended_[k]; });
   listRange_ = cut;
 
   std::array<double, D> lo, hi;
-  lo.fill(kInfinity);
-  hi.fill(-kInfinity);
-  for (std::size_t i = 0; i < nAll; ++i) {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = std::min(lo[d], x[D * i + d]);
-      hi[d] = std::max(hi[d], x[D * i + d]);
-    }
+  for (int d = 0; d < D; ++d) {
+    lo[d] = parallelMin(nAll, kInfinity, [&](std::size_t i) { return x[D * i + d]; });
+    hi[d] = parallelMax(nAll, -kInfinity, [&](std::size_t i) { return x[D * i + d]; });
   }
   // Cells at least `cut` wide; widen them if the box would need far more cells than points
   // (particles that fly far apart must not allocate a huge grid).
@@ -78,7 +73,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   offsets_.assign(nOwners + 1, 0);
   const std::size_t chunks = (nOwners + kChunk - 1) / kChunk;
   if (chunkLists_.size() < chunks) chunkLists_.resize(chunks);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(guided, 1)
   for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
     std::vector<Index>& list = chunkLists_[chunk];
     list.clear();
@@ -122,19 +117,25 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   }
   for (std::size_t i = 0; i < nOwners; ++i) offsets_[i + 1] += offsets_[i];
   neighbors_.resize(static_cast<std::size_t>(offsets_[nOwners]));
-  auto out = neighbors_.begin();
+#pragma omp parallel for schedule(static)
   for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-    out = std::copy(chunkLists_[chunk].begin(), chunkLists_[chunk].end(), out);
+    std::copy(chunkLists_[chunk].begin(), chunkLists_[chunk].end(),
+              neighbors_.begin() + offsets_[chunk * kChunk]);
   }
-  builtPositions_.assign(x.begin(), x.begin() + D * nOwners);
+  builtPositions_.resize(D * nOwners);
+  parallelBlocks(D * nOwners, [&](std::size_t b, std::size_t end) {
+    std::copy(x.begin() + static_cast<std::ptrdiff_t>(b),
+              x.begin() + static_cast<std::ptrdiff_t>(end),
+              builtPositions_.begin() + static_cast<std::ptrdiff_t>(b));
+  });
 }
 
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    double range) const {
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
-  double slack = kInfinity;
-  for (std::size_t i = 0; i < nOwners; ++i) slack = std::min(slack, extended_[i] - range);
+  const double slack =
+      parallelMin(nOwners, kInfinity, [&](std::size_t i) { return extended_[i] - range; });
   return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
 }
 
@@ -144,8 +145,8 @@ bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwner
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
   // A pair that interacts now (r < max(R_i, R_j), say R_k) was closer than R_k + 2 d_max at the
   // build, d_max the largest displacement since; it is listed if that is <= E_k.
-  double slack = kInfinity;
-  for (std::size_t i = 0; i < nOwners; ++i) slack = std::min(slack, extended_[i] - radius[i]);
+  const double slack =
+      parallelMin(nOwners, kInfinity, [&](std::size_t i) { return extended_[i] - radius[i]; });
   return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
 }
 
@@ -153,15 +154,14 @@ template <int D>
 bool NeighborList<D>::movedFartherThan(std::span<const double> x, std::size_t nOwners,
                                        double limit) const {
   const double limit2 = limit * limit;
-  for (std::size_t i = 0; i < nOwners; ++i) {
-    double r2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      const double dx = x[D * i + d] - builtPositions_[D * i + d];
-      r2 += dx * dx;
-    }
-    if (r2 > limit2) return true;
-  }
-  return false;
+  return firstWhere(nOwners, [&](std::size_t i) {
+           double r2 = 0.0;
+           for (int d = 0; d < D; ++d) {
+             const double dx = x[D * i + d] - builtPositions_[D * i + d];
+             r2 += dx * dx;
+           }
+           return r2 > limit2;
+         }) < nOwners;
 }
 
 template class NeighborList<1>;

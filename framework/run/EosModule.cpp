@@ -5,6 +5,7 @@
 
 #include "framework/core/Errors.hpp"
 #include "framework/core/SubstantialMatter.hpp"
+#include "framework/run/Parallel.hpp"
 
 namespace pecm {
 
@@ -19,33 +20,44 @@ namespace {
   throw NonPhysicalStateError(s.str());
 }
 
+// Throws for particle i if its state is not physical; true if it is.
+template <int D>
+bool checkParticle(const StageContext<D>& s, const SubstantialMatter& m, std::size_t i,
+                   bool report) {
+  const double rho = s.rho[i];
+  const double e = s.e[i];
+  const bool densityOk = rho > 0.0 && std::isfinite(rho);
+  const double eMin = densityOk ? m.eos().minimumEnergy(rho) : 0.0;
+  bool ok = densityOk && std::isfinite(e) && e >= eMin;
+  for (int d = 0; d < D; ++d) {
+    ok = ok && std::isfinite(s.x[D * i + d]) && std::isfinite(s.v[D * i + d]);
+  }
+  if (ok || !report) return ok;
+  if (!densityOk) unphysical(s.t, i, m, "a non-positive or non-finite density", rho, e);
+  if (!std::isfinite(e)) unphysical(s.t, i, m, "a non-finite specific energy", rho, e);
+  if (e < eMin) {
+    std::ostringstream what;
+    what.precision(6);
+    what << "a specific energy below the bound of its EOS (" << m.eos().typeName()
+         << ": e >= " << eMin << " J/kg at this density)";
+    unphysical(s.t, i, m, what.str(), rho, e);
+  }
+  unphysical(s.t, i, m, "a non-finite position or velocity", rho, e);
+}
+
 }  // namespace
 
+// The particles are checked in parallel; the first failing one (in particle order: the one a
+// serial scan names) is reported.
 template <int D>
 void checkPhysicalState(const StageContext<D>& s,
                         const std::vector<const SubstantialMatter*>& matters) {
   for (const SubstantialMatter* m : matters) {
-    const Eos& eos = m->eos();
-    for (Index i = m->begin(); i < m->end(); ++i) {
-      const double rho = s.rho[i];
-      const double e = s.e[i];
-      if (!(rho > 0.0) || !std::isfinite(rho)) {
-        unphysical(s.t, i, *m, "a non-positive or non-finite density", rho, e);
-      }
-      if (!std::isfinite(e)) unphysical(s.t, i, *m, "a non-finite specific energy", rho, e);
-      if (const double eMin = eos.minimumEnergy(rho); e < eMin) {
-        std::ostringstream what;
-        what.precision(6);
-        what << "a specific energy below the bound of its EOS (" << eos.typeName()
-             << ": e >= " << eMin << " J/kg at this density)";
-        unphysical(s.t, i, *m, what.str(), rho, e);
-      }
-      for (int d = 0; d < D; ++d) {
-        if (!std::isfinite(s.x[D * i + d]) || !std::isfinite(s.v[D * i + d])) {
-          unphysical(s.t, i, *m, "a non-finite position or velocity", rho, e);
-        }
-      }
-    }
+    const std::size_t b = static_cast<std::size_t>(m->begin());
+    const std::size_t len = static_cast<std::size_t>(m->end() - m->begin());
+    const std::size_t bad =
+        firstWhere(len, [&](std::size_t k) { return !checkParticle(s, *m, b + k, false); });
+    if (bad < len) checkParticle(s, *m, b + bad, true);
   }
 }
 
@@ -55,14 +67,20 @@ void EosModule<D>::evaluate(StageContext<D>& s) {
   for (const SubstantialMatter* m : matters_) {
     const std::size_t b = static_cast<std::size_t>(m->begin());
     const std::size_t len = static_cast<std::size_t>(m->end() - m->begin());
-    m->updateState({s.rho + b, len}, {s.e + b, len}, {s.p + b, len}, {s.c + b, len});
-    for (std::size_t i = b; i < b + len; ++i) {
+    // One call per block: a matter's updateState is safe on disjoint spans (its contract).
+    parallelBlocks(len, [&](std::size_t k0, std::size_t k1) {
+      const std::size_t i = b + k0, count = k1 - k0;
+      m->updateState({s.rho + i, count}, {s.e + i, count}, {s.p + i, count}, {s.c + i, count});
+    });
+    const std::size_t bad = firstWhere(len, [&](std::size_t k) {
+      return !std::isfinite(s.p[b + k]) || !std::isfinite(s.c[b + k]);
+    });
+    if (bad < len) {
+      const std::size_t i = b + bad;
       if (!std::isfinite(s.p[i])) unphysical(s.t, i, *m, "a non-finite pressure", s.rho[i], s.e[i]);
-      if (!std::isfinite(s.c[i])) {
-        unphysical(s.t, i, *m,
-                   "no real sound speed (c^2 < 0: the EOS is not hyperbolic in this state)",
-                   s.rho[i], s.e[i]);
-      }
+      unphysical(s.t, i, *m,
+                 "no real sound speed (c^2 < 0: the EOS is not hyperbolic in this state)", s.rho[i],
+                 s.e[i]);
     }
   }
   s.ghosts->copyToGhosts(s.p, s.n);

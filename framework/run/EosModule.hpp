@@ -3,6 +3,7 @@
 // call per matter and stage; ghosts copy their sources. It is also the guard of the run: a
 // non-finite or non-positive density, a non-finite energy or pressure, or an EOS without a
 // real sound speed stops the run, naming the particle, its matter, the time and the quantity.
+#include "framework/run/Parallel.hpp"
 #include "framework/run/PhysicsModule.hpp"
 #include "framework/run/RunSetup.hpp"
 
@@ -30,7 +31,9 @@ class KinematicsModule final : public PhysicsModule<D> {
   FieldSet reads() const override { return {Field::Velocity}; }
   FieldSet writes() const override { return {Field::PositionRate}; }
   void evaluate(StageContext<D>& s) override {
-    for (std::size_t k = 0; k < D * s.n; ++k) s.dx[k] += s.v[k];
+    parallelBlocks(D * s.n, [&](std::size_t b, std::size_t end) {
+      for (std::size_t k = b; k < end; ++k) s.dx[k] += s.v[k];
+    });
   }
 };
 

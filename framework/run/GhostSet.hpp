@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "framework/core/Types.hpp"
+#include "framework/run/Parallel.hpp"
 
 namespace pecm {
 
@@ -35,10 +36,12 @@ class GhostSet {
     v_.resize(D * (n + g));
     rho_.resize(n + g);
     e_.resize(n + g);
-    std::copy(x, x + D * n, x_.begin());
-    std::copy(v, v + D * n, v_.begin());
-    std::copy(rho, rho + n, rho_.begin());
-    std::copy(e, e + n, e_.begin());
+    parallelBlocks(n, [&](std::size_t b, std::size_t end) {
+      std::copy(x + D * b, x + D * end, x_.begin() + static_cast<std::ptrdiff_t>(D * b));
+      std::copy(v + D * b, v + D * end, v_.begin() + static_cast<std::ptrdiff_t>(D * b));
+      std::copy(rho + b, rho + end, rho_.begin() + static_cast<std::ptrdiff_t>(b));
+      std::copy(e + b, e + end, e_.begin() + static_cast<std::ptrdiff_t>(b));
+    });
     for (std::size_t k = 0; k < g; ++k) {
       const GhostImage& im = images_[k];
       const std::size_t s = static_cast<std::size_t>(im.source);  // real, or an earlier ghost
@@ -58,12 +61,16 @@ class GhostSet {
   // densities of the last update: computed once per stage so that no pair loop divides.
   void updateVolumes(const double* m) {
     volume_.resize(rho_.size());
-    for (std::size_t k = 0; k < rho_.size(); ++k) volume_[k] = m[k] / rho_[k];
+    parallelBlocks(rho_.size(), [&](std::size_t b, std::size_t end) {
+      for (std::size_t k = b; k < end; ++k) volume_[k] = m[k] / rho_[k];
+    });
   }
 
   // Refreshes the densities and volumes from the real particles' rho (density summation).
   void setDensity(const double* rho, std::size_t n, const double* m) {
-    std::copy(rho, rho + n, rho_.begin());
+    parallelBlocks(n, [&](std::size_t b, std::size_t end) {
+      std::copy(rho + b, rho + end, rho_.begin() + static_cast<std::ptrdiff_t>(b));
+    });
     for (std::size_t k = 0; k < images_.size(); ++k) rho_[n + k] = rho_[images_[k].source];
     updateVolumes(m);
   }

@@ -266,9 +266,7 @@ void Simulation<D>::updateSmoothingLengths(const double* rho) {
       cloud_.h[i] = std::min(hCap_, scene_.hOverDx * width);
     }
   });
-  double hMax = 0.0;
-  for (std::size_t i = 0; i < n; ++i) hMax = std::max(hMax, cloud_.h[i]);
-  range_ = support_ * hMax;
+  range_ = support_ * parallelMax(n, 0.0, [&](std::size_t i) { return cloud_.h[i]; });
 }
 
 template <int D>
@@ -278,7 +276,9 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   // Under summation h is set once per step (beginStep), from the density summed at its start.
   if (variableH_ && !densitySummation_) updateSmoothingLengths(L.rho(y));
   if (variableH_) {
-    for (std::size_t i = 0; i < n; ++i) radius_[i] = support_ * cloud_.h[i];
+    parallelBlocks(n, [&](std::size_t b, std::size_t end) {
+      for (std::size_t i = b; i < end; ++i) radius_[i] = support_ * cloud_.h[i];
+    });
   }
   if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n})) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
@@ -312,7 +312,8 @@ template <int D>
 void Simulation<D>::rhs(double t, const double* y, double* ydot) {
   prepareStage(t, y);
   const auto& L = cloud_.layout;
-  std::fill(ydot, ydot + L.size(), 0.0);
+  parallelBlocks(L.size(),
+                 [&](std::size_t b, std::size_t end) { std::fill(ydot + b, ydot + end, 0.0); });
   stage_.dx = L.x(ydot);
   stage_.dv = L.v(ydot);
   stage_.drho = L.rho(ydot);
@@ -337,13 +338,16 @@ StepLimit Simulation<D>::energyLimitedStep(const double* y) const {
   StepLimit limit;
   for (const auto* m : matterView_) {
     const Eos& eos = m->eos();
-    for (Index i = m->begin(); i < m->end(); ++i) {
-      const double de = stage_.de[i];
-      if (de < 0.0) {
-        const double margin = std::max(0.0, e[i] - eos.minimumEnergy(rho[i]));
-        limit.offer(0.5 * margin / -de, i, "energy positivity");
-      }
-    }
+    const Index b = m->begin();
+    limit.offer(parallelForLimit(
+        static_cast<std::size_t>(m->end() - b), [&](std::size_t k, StepLimit& local) {
+          const Index i = b + static_cast<Index>(k);
+          const double de = stage_.de[i];
+          if (de < 0.0) {
+            const double margin = std::max(0.0, e[i] - eos.minimumEnergy(rho[i]));
+            local.offer(0.5 * margin / -de, i, "energy positivity");
+          }
+        }));
   }
   return limit;
 }

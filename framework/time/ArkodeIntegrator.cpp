@@ -8,6 +8,7 @@
 
 #include "framework/core/Errors.hpp"
 #include "framework/time/ButcherTables.hpp"
+#include "framework/time/ParallelVectorOps.hpp"
 
 namespace pecm {
 
@@ -36,6 +37,7 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
   check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
   y_ = N_VMake_Serial(static_cast<sunindextype>(size), state, context_);
   if (!y_) throw std::runtime_error("N_VMake_Serial failed");
+  installParallelVectorOps(y_);  // before any clone: clones copy the operations
   start_ = N_VClone(y_);
   if (!start_) throw std::runtime_error("N_VClone failed");
   memory_ = ERKStepCreate(&ArkodeIntegrator::rhsTrampoline, t0, y_, context_);
