@@ -72,8 +72,10 @@ def table(rows, kind):
         head = "| method | steps | time [s] | L1 rho | shock radius (error) | plateau / peak rho | center rho | dE_rel |"
 
         def cells(r):
-            err = (float(r["shock_radius"]) / float(r["shock_radius_exact"]) - 1) * 100
-            return [num(r, "L1_rho", ".3e"), f"{float(r['shock_radius']):.4f} ({err:+.1f} %)",
+            rs = float(r.get("shock_radius", "nan"))
+            err = (rs / float(r["shock_radius_exact"]) - 1) * 100
+            shock = f"{rs:.4f} ({err:+.1f} %)" if rs == rs else "none in the ball"
+            return [num(r, "L1_rho", ".3e"), shock,
                     num(r, "plateau_rho", ".2f"), num(r, "center_rho", ".2f"), num(r, "dE_rel", ".1e")]
     else:
         head = "| method | steps | time [s] | interface gap max | interface gap mean (end) | dE_rel |"

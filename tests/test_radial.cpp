@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/exact/RadialProblem.hpp"
 #include "tests/SourceScene.hpp"
 
@@ -87,4 +88,45 @@ TEST(RadialRuns, SedovTwoDimensionalCoarse) {
   // Measured -5.3e-2: density summation with density-scaled h and no grad-h terms does not
   // conserve energy exactly (docs/multid.md); the continuity form keeps 1e-4 where it runs.
   EXPECT_LT(std::abs(r.report.dERel), 0.06);
+}
+
+namespace {
+
+// Particles on the x axis of Noh's quadrant at t = 0.6, every 0.005 out to the measured radius,
+// with density rho(r) and the exact state otherwise.
+RadialReport nohProfile(const RadialProblem& p, double (*rho)(double)) {
+  std::vector<double> x, v, d, e, pr, m;
+  for (double r = 0.0025; r < p.measureRadius(0.6); r += 0.005) {
+    x.insert(x.end(), {r, 0.0});
+    v.insert(v.end(), {0.0, 0.0});
+    d.push_back(rho(r));
+    e.push_back(0.5);
+    pr.push_back(0.0);
+    m.push_back(1e-4);
+  }
+  io::SnapshotView s;
+  s.time = 0.6;
+  s.n = d.size();
+  s.x = x.data();
+  s.v = v.data();
+  s.rho = d.data();
+  s.e = e.data();
+  s.p = pr.data();
+  s.m = m.data();
+  return radialErrors(p, s, 2, 0.01);
+}
+
+}  // namespace
+
+TEST(RadialMetrics, ShockRadiusAtTheHalfHeightOrNoneWithoutACrossing) {
+  SourceScene s("scenes/2d/noh.toml");
+  Simulation<2> sim(s.scene, s.catalog);
+  const RadialProblem& p = *sim.radialProblem();
+  // A jump from 16 to 4 at r = 0.23, then 1 + t/r: the crossing of (4 + 16)/2 is at the jump.
+  const RadialReport jump = nohProfile(p, [](double r) { return r < 0.23 ? 16.0 : 1.0 + 0.6 / r; });
+  EXPECT_NEAR(jump.shockRadius, 0.23, 0.01);
+  EXPECT_NEAR(jump.plateauRho, 16.0, 1e-12);
+  // A profile that stays above half height out to the edge of the ball has no shock in it.
+  const RadialReport none = nohProfile(p, [](double) { return 16.0; });
+  EXPECT_TRUE(std::isnan(none.shockRadius)) << none.shockRadius;
 }

@@ -97,11 +97,11 @@ RadialReport radialErrors(const RadialProblem& problem, const io::SnapshotView& 
                        : (rho.empty() ? kNaN : peak);
   out.shockRadius = kNaN;
   const double half = 0.5 * (problem.preShockDensity(t) + peak);
+  // No crossing inside the measured ball (the outermost shell is above half height: the shock is
+  // smeared beyond the ball, or has left it) leaves NaN: no shock radius is measured.
   for (std::size_t k = rho.size(); k-- > 0;) {
     if (rho[k] < half) continue;
-    if (k + 1 == rho.size()) {
-      out.shockRadius = mid[k];
-    } else {
+    if (k + 1 < rho.size()) {
       const double w = (rho[k] - half) / (rho[k] - rho[k + 1]);
       out.shockRadius = mid[k] + w * (mid[k + 1] - mid[k]);
     }

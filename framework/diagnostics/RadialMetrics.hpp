@@ -7,6 +7,7 @@
 //           in each), and the outermost radius where that profile crosses halfway between the
 //           exact pre-shock density and the profile's peak, interpolated linearly between the
 //           shells' mid radii (a shock smeared symmetrically has its half-height at the shock);
+//           NaN without a crossing inside R_m;
 //   plateau: Noh: the mean density of the particles at 0.3 R_s < r < 0.7 R_s (R_s exact), whose
 //           exact value is the post-shock density; Sedov: the profile's peak, exact the strong
 //           shock jump rho0 (gamma + 1) / (gamma - 1);
