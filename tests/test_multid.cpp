@@ -174,6 +174,22 @@ TEST(InterfaceGap, FreeSidesAreNoPlanarRiemannProblem) {
   EXPECT_FALSE(r.report.haveExact);
 }
 
+TEST(InterfaceGap, PlateRunsWithSphOnlyWhenTheProductsCavitate) {
+  // dx = 0.01 (1600 particles). The products' EOS goes into tension 20 % below rho0; allowed,
+  // their energy falls to its bound next to the accelerating plate and sph stops at t = 6.6e-6.
+  SourceScene cavitating("scenes/2d/detonation-plate.toml",
+                         {"discretization.dx=0.01", "run.method=\"sph\""});
+  Simulation<2> sim(cavitating.scene, cavitating.catalog);
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  EXPECT_NEAR(r.endTime, 5e-5, 1e-15);
+  EXPECT_GT(r.report.gapMax, 2.0);  // measured 6.9: sph opens the interface
+  SourceScene tension("scenes/2d/detonation-plate.toml",
+                      {"discretization.dx=0.01", "run.method=\"sph\"",
+                       "matter.products.negative_pressure=\"allow\""});
+  Simulation<2> literal(tension.scene, tension.catalog);
+  EXPECT_THROW(pecm::test::runWithoutOutput(literal), UnstableError);
+}
+
 namespace {
 
 // A periodic box in D dimensions at a uniform state moving at a uniform velocity.
