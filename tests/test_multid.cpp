@@ -158,6 +158,17 @@ TEST(InterfaceGap, LatticeIsOneAndASeparationIsMeasured) {
   const auto one = tracker.measure(s);
   EXPECT_NEAR(one.max, 2.5, 1e-12);
   EXPECT_EQ(one.worst, 72);
+  // The right block 6 spacings away: wider than the list's search (4 spacings), found by the
+  // scan; the gaps are 6.5, the pulled particle's 7.5, and that of its right partner, whose
+  // nearest left particle is now the pulled one's upper neighbour, hypot(6.5, 1).
+  for (std::size_t i = 0; i < n; ++i) {
+    if (matter[i] == 1) x[2 * i] += 5.0 * dx;
+  }
+  const auto far = tracker.measure(s);
+  EXPECT_GT(6.5, InterfaceGapTracker::kSearchSpacings);
+  EXPECT_NEAR(far.max, 7.5, 1e-12);
+  EXPECT_NEAR(far.mean, (14 * 6.5 + 7.5 + std::hypot(6.5, 1.0)) / 16.0, 1e-12);
+  EXPECT_EQ(far.worst, 72);
 }
 
 TEST(InterfaceGap, FreeSidesAreNoPlanarRiemannProblem) {

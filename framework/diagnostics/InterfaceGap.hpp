@@ -8,6 +8,8 @@
 // V = m / rho: 1 on the initial lattice, > 1 where the materials separate (the paper's Fig. 2:
 // SPH splits the interface), < 1 where they interpenetrate. The tracker reports the largest and
 // the mean g over the interface particles, the set fixed at t = 0 (Lagrangian, like overheat).
+// The nearest particle comes from a neighbour list of the interface particles within
+// kSearchSpacings initial spacings (a scan of every particle for the wider gaps).
 #include <cstdint>
 #include <vector>
 
@@ -31,9 +33,11 @@ class InterfaceGapTracker {
     Index worst = -1;  // the particle of the largest gap
   };
   Gap measure(const io::SnapshotView& s) const;
+  static constexpr double kSearchSpacings = 4.0;
 
  private:
   int dimension_ = 1;
+  double spacing_ = 0.0;
   std::vector<Index> set_;
 };
 

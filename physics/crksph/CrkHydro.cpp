@@ -17,6 +17,7 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
     cl_ = options->positive("cl", 2.0, /*allowZero=*/true);
     cq_ = options->positive("cq", 1.0, /*allowZero=*/true);
     splitWidth_ = options->positive("split_width", splitWidth_, /*allowZero=*/true);
+    splitOfSmaller_ = options->choice("split_scale", "sum", {"sum", "smaller"}) == "smaller";
     energyWeighted_ = options->choice("work_split", "energy-weighted",
                                       {"equal", "energy-weighted"}) == "energy-weighted";
     const std::string pairState =
@@ -26,6 +27,7 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
                                                     : PairState::Mean;
     reconstruct_ = options->choice("reconstruction", "none", {"none", "limited"}) == "limited";
   }
+  summation_ = setup.requirements.densitySummation;
   etaCrit_ = 1.0 / setup.scene.hOverDx;
   etaFold_ = 0.2 * etaCrit_;
 }
@@ -64,7 +66,11 @@ template <int D>
 double CrkHydro<D>::workShare(double mi, double mj, double ei, double ej, double pairWork) const {
   const double bi = mi / (mi + mj);
   const double eji = ej - ei;
-  const double width = splitWidth_ * (std::abs(ei) + std::abs(ej)) + 1e-300;
+  // w (|e_i| + |e_j|), or w min(|e_i|, |e_j|): then the colder particle's share of a cooling
+  // pair's work, b_i (1 + chi), falls with its own energy and cannot take it below zero.
+  const double scale =
+      splitOfSmaller_ ? std::min(std::abs(ei), std::abs(ej)) : std::abs(ei) + std::abs(ej);
+  const double width = splitWidth_ * scale + 1e-300;
   const double sign = pairWork > 0.0 ? 1.0 : (pairWork < 0.0 ? -1.0 : 0.0);
   const double chi = sign * eji / (std::abs(eji) + width);
   return chi > 0.0 ? bi + chi * (1.0 - bi) : bi * (1.0 + chi);
@@ -170,14 +176,14 @@ void CrkHydro<D>::sweep(StageContext<D>& s) {
       drho += volumes_[jj] * vij.dot(gi);
     });
     const double mi = s.m[i];
-    s.drho[i] += rhoi * drho;
+    if (!summation_) s.drho[i] += rhoi * drho;
     s.de[i] += work / mi;
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += force[d] / mi;
     const double signal = ci + 1.2 * (cl_ * ci + cq_ * muMax);
     if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
     const double a = force.norm() / mi;
     if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
-    limit.offer(changeLimitedStep(rhoi, rhoi * drho), ii, "density change");
+    limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : rhoi * drho), ii, "density change");
   });
 }
 

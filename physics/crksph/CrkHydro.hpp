@@ -11,8 +11,10 @@
 //   f_ij = b_i + chi (1 - b_i)  (chi > 0),   f_ij = b_i (1 + chi)  (chi <= 0),
 // so heating goes to the colder and cooling to the hotter particle (Spheral's compatible
 // split, made dimensionless by the width w = [crksph] split_width, 0.1), in proportion to mass
-// when the energies are equal.
-//   mass         drho_i/dt = rho_i sum_j V_j v_ij . grad_i W^R_ij
+// when the energies are equal. [crksph] split_scale = "smaller" puts w min(|e_i|, |e_j|) in
+// place of w (|e_i| + |e_j|): the colder particle's share of a cooling pair's work then falls
+// with its own energy (Sedov's cold gas beside the hot spot; docs/methods.md).
+//   mass         drho_i/dt = rho_i sum_j V_j v_ij . grad_i W^R_ij (none under density summation)
 // with the viscous pressures of each side (PySPH's crksph.py):
 //   Q_i = rho_i (-C_l c_i mu_i + C_q mu_i^2),  mu_i = min(0, v_ij . eta_i / (eta_i^2 + eps^2)),
 //   eta_i = x_ij / h_i,  C_l = 2, C_q = 1, eps^2 = 0.01  ([crksph] cl, cq).
@@ -72,7 +74,9 @@ class CrkHydro final : public PhysicsModule<D> {
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;
   double splitWidth_ = 0.1;
-  bool reconstruct_ = false;  // reconstruction = "limited"
+  bool splitOfSmaller_ = false;  // split_scale = "smaller"
+  bool reconstruct_ = false;     // reconstruction = "limited"
+  bool summation_ = false;       // density by summation: no continuity rate
   double etaCrit_ = 1.0 / 1.5, etaFold_ = 0.2 / 1.5;
   std::vector<Eigen::Matrix<double, D, D>> gradV_;  // dv_a / dx_b, real then ghost
   PairState pairState_ = PairState::Mean;

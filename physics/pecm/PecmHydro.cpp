@@ -20,6 +20,7 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
   std::string gradient = "kernel";
   std::string pairState = "mean";
   std::string heatGradient = "kernel";
+  std::string viscousWork = "rkpm";
   if (auto options = setup.scene.root.optionalTable(method)) {
     const long order = options->integer("order", 2);
     if (order < 1 || order > 2) {
@@ -30,12 +31,15 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : matterCount_(setup.matters.s
     gradient = options->choice("gradient", gradient, {"full", "kernel"});
     pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});
     heatGradient = options->choice("heat_gradient", heatGradient, {"kernel", "rkpm"});
+    viscousWork = options->choice("viscous_work", viscousWork, {"rkpm", "kernel"});
   }
   rkHeatGradient_ = heatGradient == "rkpm";
+  kernelViscousWork_ = viscousWork == "kernel";
   pairState_ = pairState == "riemann"             ? PairState::Riemann
                : pairState == "riemann-interface" ? PairState::RiemannInterface
                                                   : PairState::Mean;
   differencePressure_ = pressure == "difference";
+  summation_ = setup.requirements.densitySummation;
   fullGradient_ = gradient == "full";
   for (const auto* m : setup.matters) {
     own_.push_back(m->factors());
@@ -115,6 +119,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
   // grad W + kHeatRk (grad W^RKPM - grad W).
   const double kPressure = differencePressure_ ? 1.0 : 0.0;
   const double kHeatRk = rkHeatGradient_ ? 1.0 : 0.0;
+  // The viscous pressure's work Pi/2 on u . grad W^RKPM (literal) or u . grad W (kernel).
+  const double kViscousRk = kernelViscousWork_ ? 0.0 : 1.0;
   stableStep_ = parallelForLimit(s.n, [&](std::size_t i, StepLimit& limit) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -153,7 +159,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const double bj = volumes_[jj];
       Vec<D> u = vij;                         // v_ij + Phi_ij
       double pressure = pj - kPressure * pi;  // p_j (- p_i) + Pi_ij
-      double workPressure = pi;               // p_i + Pi_ij / 2
+      double viscousWork = 0.0;               // Pi_ij / 2
       auto riemannPair = [&] {
         // The pair's acoustic Riemann state replaces Pi and Phi: v_j -> 2 v* - v_i and
         // p_j -> 2 P* - p_i (physics/common/AcousticRiemann.hpp).
@@ -169,7 +175,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
           const double Pi = (-f.alpha * cij * mu + f.beta * mu * mu) * rhoij;
           muMax = std::max(muMax, std::abs(mu));
           pressure += Pi;
-          workPressure += 0.5 * Pi;
+          viscousWork = 0.5 * Pi;
         }
         // Phi_ij vanishes with the sound speed: p_i - p_j = O(c^2) as c -> 0 (a gamma-law gas
         // has p = rho c^2 / gamma), so Phi = O(c); a cold gas (Noh's, c = 0) takes Phi = 0
@@ -192,7 +198,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       }
       drho += bj * u.dot(gradRk);
       acc -= (bj * pressure) * gradPecm;
-      double work = workPressure * u.dot(gradRk);
+      double work = pi * u.dot(gradRk) + viscousWork * u.dot(gradW + kViscousRk * (gradRk - gradW));
       if constexpr (Heat) {
         const double zij = 0.5 * (zeta_[i] + zeta_[jj]);
         work += 2.0 * zij * rhoij * (ei - s.energy(j)) / (r2 + f.eta * hij * hij) *
@@ -200,9 +206,9 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       }
       de += bj * work;
     });
-    s.drho[i] += rhoi * drho;
+    if (!summation_) s.drho[i] += rhoi * drho;
     s.de[i] += de / rhoi;
-    limit.offer(changeLimitedStep(rhoi, rhoi * drho), ii, "density change");
+    limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : rhoi * drho), ii, "density change");
     for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
     const ModularizingFactors& own = own_[mi];
     const double signal = ci + 1.2 * (own.alpha * ci + own.beta * muMax);

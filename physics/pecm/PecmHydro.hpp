@@ -19,6 +19,9 @@
 //              to cold only) | "rkpm" (H_ij . grad W^RKPM as printed; the order-2 corrected
 //              gradient changes sign inside the support and is anti-diffusive for some pairs:
 //              example 5 stops within nanoseconds)
+//   viscous_work = "rkpm" (default, as printed: (Pi_ij / 2) u . grad W^RKPM) | "kernel"
+//              ((Pi_ij / 2) u . grad W_ij >= 0: viscosity only heats; the corrected gradient
+//              can point against x_ij and cool a cold particle next to a hot one: Sedov stops)
 //   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
 //              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
 //              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
@@ -60,13 +63,15 @@ class PecmHydro final : public PhysicsModule<D> {
   int order_ = 2;
   bool differencePressure_ = false;
   bool fullGradient_ = true;
-  bool rkHeatGradient_ = false;  // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
+  bool rkHeatGradient_ = false;     // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
+  bool kernelViscousWork_ = false;  // viscous_work = "kernel" (Pi/2 u . grad W)
   PairState pairState_ = PairState::Mean;
   std::size_t matterCount_ = 0;
   std::vector<ModularizingFactors> own_;
   std::vector<ModularizingFactors> pair_;
   bool heat_ = false;
   bool adjust_ = false;
+  bool summation_ = false;  // density by summation: no continuity rate
   std::vector<double> zeta_;
   std::vector<double> volumes_;
   ReproducingKernel<D, 1> volume1_, mass1_;
