@@ -125,11 +125,18 @@ int commandRun(const CommandOptions& options) {
                   r.validUntil);
     }
   } else if (r.interfaceParticles > 0) {
+    std::string at;
+    for (double c : r.interfaceGapFinalAt) {
+      if (!std::isfinite(c)) continue;
+      char coordinate[32];
+      std::snprintf(coordinate, sizeof coordinate, "%s%.4g", at.empty() ? "" : ", ", c);
+      at += coordinate;
+    }
     std::printf(
         "  interface gap (nearest particle of the other matter / local spacing, %zu "
-        "interface particles): max %.3f over the outputs, at the end max %.3f, mean "
-        "%.3f\n",
-        r.interfaceParticles, r.gapMax, r.interfaceGapFinal, r.interfaceGapMean);
+        "interface particles): max %.3f over the outputs, at the end max %.3f at x = (%s) m, "
+        "mean %.3f\n",
+        r.interfaceParticles, r.gapMax, r.interfaceGapFinal, at.c_str(), r.interfaceGapMean);
     char buf[128];
     std::snprintf(buf, sizeof buf, " gap_max=%.4f interface_gap_mean=%.4f", r.gapMax,
                   r.interfaceGapMean);

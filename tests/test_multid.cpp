@@ -194,6 +194,9 @@ TEST(InterfaceGap, PlateRunsWithSphOnlyWhenTheProductsCavitate) {
   const RunSummary r = pecm::test::runWithoutOutput(sim);
   EXPECT_NEAR(r.endTime, 5e-5, 1e-15);
   EXPECT_GT(r.report.gapMax, 2.0);  // measured 6.9: sph opens the interface
+  // ... widest at the end at the free edge, which the products have passed (y = 0.51 > 0.4).
+  EXPECT_GT(r.report.interfaceGapFinalAt[1], 0.4);
+  EXPECT_TRUE(std::isnan(r.report.interfaceGapFinalAt[2]));
   SourceScene tension("scenes/2d/detonation-plate.toml",
                       {"discretization.dx=0.01", "run.method=\"sph\"",
                        "matter.products.negative_pressure=\"allow\""});

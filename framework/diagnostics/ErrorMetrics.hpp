@@ -13,6 +13,7 @@
 //           rarefactions only).
 // Positions are the first coordinate, so planar problems in 2D/3D are measured the same way.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ struct ErrorReport {
   // largest interface gap at each output, gapMax their maximum; at the end:
   std::size_t interfaceParticles = 0;
   double interfaceGapMean = 0.0, interfaceGapFinal = 0.0;
+  // Where the final largest gap is (the first D components; NaN without one).
+  std::array<double, 3> interfaceGapFinalAt{std::numeric_limits<double>::quiet_NaN(),
+                                            std::numeric_limits<double>::quiet_NaN(),
+                                            std::numeric_limits<double>::quiet_NaN()};
   double overheat = 0.0;
   double dERel = 0.0;  // (E_end - E_0) / |E_0|
   double dPRel = 0.0;  // |P_end - P_0| / sum_i m_i |v_i|

@@ -290,10 +290,14 @@ void Simulation<D>::finishReport(RunSummary& summary) const {
     return;
   }
   if (!interfaceGaps_.empty()) {
-    const auto gap = interfaceGaps_.measure(snapshot(summary.endTime, summary.steps));
+    const io::SnapshotView end = snapshot(summary.endTime, summary.steps);
+    const auto gap = interfaceGaps_.measure(end);
     r.interfaceParticles = interfaceGaps_.size();
     r.interfaceGapMean = gap.mean;
     r.interfaceGapFinal = gap.max;
+    if (gap.worst >= 0) {
+      for (int d = 0; d < D; ++d) r.interfaceGapFinalAt[d] = end.x[D * gap.worst + d];
+    }
     r.gapMax = -kInfinity;
     for (double g : r.gaps) r.gapMax = std::max(r.gapMax, g);
   }
@@ -331,6 +335,9 @@ io::ErrorRecord errorRecord(const ErrorReport& r) {
                           {{"gap_max", r.gapMax},
                            {"interface_gap_final", r.interfaceGapFinal},
                            {"interface_gap_mean", r.interfaceGapMean},
+                           {"interface_gap_final_x", r.interfaceGapFinalAt[0]},
+                           {"interface_gap_final_y", r.interfaceGapFinalAt[1]},
+                           {"interface_gap_final_z", r.interfaceGapFinalAt[2]},
                            {"interface_particles", static_cast<double>(r.interfaceParticles)}});
     out.gapTimes = r.gapTimes;
     out.gaps = r.gaps;
