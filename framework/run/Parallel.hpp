@@ -3,11 +3,11 @@
 // Every loop of the framework and the methods owns its particle: iteration i writes only i's
 // outputs and reads the others', so no two threads write the same place and each particle's
 // sums run in its neighbour order whatever the thread count. Results are therefore the same,
-// bit for bit, on any number of threads. Particles go out in chunks of kChunk as threads ask
-// for them (the cost per particle varies: compressed gas, ghosts near walls), each thread's
-// chunks in increasing order. Step limits are reduced per thread and merged by the smallest
-// limit, ties to the lowest particle index: the particle the serial loop names.
-// Loops of uniform cost (copies, fills, the integrator's vector operations) go out in fixed
+// bit for bit, on any number of threads. Particles go out by OpenMP's guided schedule: large
+// contiguous ranges first, then chunks down to kChunk as threads ask for them (the cost per
+// particle varies: compressed gas, ghosts near walls). Step limits are reduced per thread and
+// merged by the smallest limit, ties to the lowest particle index: the particle the serial loop
+// names. Loops of uniform cost (copies, fills, the integrator's vector operations) go out in fixed
 // blocks of kBlock; sums over them add one partial per block, in block order, so that they too
 // are the same on any thread count. Minima, maxima and first indices are exact in any order.
 #include <algorithm>
