@@ -94,14 +94,10 @@ TEST_F(VectorOps, FusedLinearCombinationEqualsTheSerialFallbackSequence) {
       if (aliased >= nvec) continue;
       SCOPED_TRACE(testing::Message() << nvec << " vectors, z = X_" << aliased);
       const int out = aliased < 0 ? 3 : aliased;
-      auto X = [&](std::vector<N_Vector>& v) {
-        return std::vector<N_Vector>{v[0], v[1], v[2], v[3]};
-      };
-      std::vector<N_Vector> xs = X(serial_), xp = X(parallel_);
-      N_VScale_Serial(c[0], xs[0], serial_[out]);
+      N_VScale_Serial(c[0], serial_[0], serial_[out]);
       for (int k = 1; k < nvec; ++k)
-        N_VLinearSum_Serial(c[k], xs[k], 1.0, serial_[out], serial_[out]);
-      ASSERT_EQ(N_VLinearCombination(nvec, c, xp.data(), parallel_[out]), 0);
+        N_VLinearSum_Serial(c[k], serial_[k], 1.0, serial_[out], serial_[out]);
+      ASSERT_EQ(N_VLinearCombination(nvec, c, parallel_.data(), parallel_[out]), 0);
       for (std::size_t k = 0; k < serial_.size(); ++k) EXPECT_TRUE(same(serial_[k], parallel_[k]));
     }
   }

@@ -20,7 +20,7 @@ namespace {
   throw NonPhysicalStateError(s.str());
 }
 
-// Throws for particle i if its state is not physical; true if it is.
+// Whether particle i's state is physical; with `report`, throws the reason if it is not.
 template <int D>
 bool checkParticle(const StageContext<D>& s, const SubstantialMatter& m, std::size_t i,
                    bool report) {
