@@ -48,7 +48,7 @@ pecm_test(test_vector_ops test_vector_ops.cpp)
 pecm_test(test_radial test_radial.cpp)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)
-pecm_test(test_sedov_runs test_sedov_runs.cpp LABELS sweep)
+pecm_test(test_scene_readings test_scene_readings.cpp LABELS sweep)
 pecm_test(test_reliability test_reliability.cpp)
 add_dependencies(test_reliability pecm)
 # A plugin built for another plugin ABI (tests/data/bad_scenes/plugin_wrong_abi.toml).

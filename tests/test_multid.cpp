@@ -43,22 +43,52 @@ std::pair<double, double> planarity(const Simulation<D>& sim) {
 
 }  // namespace
 
+namespace {
+
+// The tube's L1 rho (scenes/sod.toml with `tube`) and the strip's run (scenes/2d/sod-planar.toml
+// with `strip`), which must reach t = 0.2 and stay planar to round-off.
+std::pair<double, RunSummary> tubeAndStrip(const std::vector<std::string>& tube,
+                                           const std::vector<std::string>& strip) {
+  SourceScene one("scenes/sod.toml", tube);
+  Simulation<1> line(one.scene, one.catalog);
+  const double l1Tube = pecm::test::runWithoutOutput(line).report.errors.l1[0];
+  SourceScene two("scenes/2d/sod-planar.toml", strip);
+  Simulation<2> sim(two.scene, two.catalog);
+  RunSummary r = pecm::test::runWithoutOutput(sim);
+  EXPECT_NEAR(r.endTime, 0.2, 1e-12);
+  const auto [transverse, spread] = planarity(sim);
+  EXPECT_LT(transverse, 1e-9);
+  EXPECT_LT(spread, 1e-9);
+  return {l1Tube, r};
+}
+
+}  // namespace
+
 TEST(PlanarSod, StripMatchesTheOneDimensionalRun) {
   // sph at dx = 1/200: the strip (200 x 5 particles) against the tube, both between walls.
   const std::vector<std::string> set = {"discretization.dx=0.005", "boundary.x=\"wall\""};
-  SourceScene one("scenes/sod.toml", set);
-  Simulation<1> tube(one.scene, one.catalog);
-  const double l1Tube = pecm::test::runWithoutOutput(tube).report.errors.l1[0];
-  SourceScene two("scenes/2d/sod-planar.toml", set);
-  Simulation<2> strip(two.scene, two.catalog);
-  const RunSummary r = pecm::test::runWithoutOutput(strip);
-  EXPECT_NEAR(r.endTime, 0.2, 1e-12);
-  const auto [transverse, spread] = planarity(strip);
-  EXPECT_LT(transverse, 1e-9);
-  EXPECT_LT(spread, 1e-9);
+  const auto [l1Tube, r] = tubeAndStrip(set, set);
   // Measured: 9.32e-3 against 8.69e-3 (the 2D kernel's wider reach smooths the contact more).
   EXPECT_NEAR(r.report.errors.l1[0] / l1Tube, 1.0, 0.1)
       << r.report.errors.l1[0] << " against " << l1Tube;
+}
+
+TEST(PlanarSod, CspmHoldsTheContactWithTheAcousticStateInTheTubeAndTheStrip) {
+  // The 2D scene gives cspm the acoustic Riemann state between the two matters. With the mean
+  // state the tube's matters interpenetrate (t = 0.13; the strip ends with dE_rel +0.42).
+  const std::vector<std::string> set = {"discretization.dx=0.005", "boundary.x=\"wall\"",
+                                        "run.method=\"cspm\""};
+  std::vector<std::string> mean = set, contact = set;
+  mean.push_back("cspm.pair_state=\"mean\"");
+  contact.push_back("cspm.pair_state=\"riemann-interface\"");
+  SourceScene literal("scenes/sod.toml", mean);
+  Simulation<1> crossing(literal.scene, literal.catalog);
+  EXPECT_THROW(pecm::test::runWithoutOutput(crossing), UnstableError);
+  const auto [l1Tube, r] = tubeAndStrip(contact, set);
+  // Measured: 8.44e-3 against the tube's 9.85e-3, dE_rel -3.1e-4.
+  EXPECT_LT(r.report.errors.l1[0], 1.1 * l1Tube) << r.report.errors.l1[0] << " vs " << l1Tube;
+  EXPECT_LT(r.report.errors.l1[0], 1.0e-2);
+  EXPECT_LT(std::abs(r.report.dERel), 1e-3);
 }
 
 TEST(PlanarSod, StripStaysPlanarWhenItsKernelsOutgrowThePeriod) {

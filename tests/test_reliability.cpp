@@ -70,8 +70,9 @@ TEST(Guards, ParticlesPassingEachOtherStopTheRunWithAnAbortedSnapshot) {
   ASSERT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("unstable: particles passed each other at t = "), std::string::npos)
       << r.output;
-  for (const char* part : {", step ", "of matter 'metal'", "of matter 'products'",
-                           "smoothing lengths right of", "order_tolerance = 0.5", "likely cause"}) {
+  for (const char* part :
+       {", step ", "of matter 'metal'", "of matter 'products'", "smoothing lengths right of",
+        "order_tolerance = 0.5", "likely cause", "pair_state = \"riemann-interface\""}) {
     EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
   }
   io::Hdf5Reader file(out / "ex4-ideal.h5");

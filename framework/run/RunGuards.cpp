@@ -62,9 +62,8 @@ void RunGuards<D>::checkOrder(const ParticleCloud<D>& cloud, double t, long step
     << " m/s), more than [guards] order_tolerance = " << settings_.orderTolerance;
   if (matter(a) != matter(b)) {
     s << "; likely cause: the two matters interpenetrate, the method's pressure at the contact "
-         "does not keep "
-         "them apart (a pair state such as pair_state = \"acoustic\" or a higher-order "
-         "correction may)";
+         "does not keep them apart (the acoustic contact state, pair_state = "
+         "\"riemann-interface\" in the method's table, or a higher-order correction may)";
   } else {
     s << "; likely cause: the method lets particles of one matter cross (too little viscosity "
          "for this shock, or a step above the method's stable CFL)";

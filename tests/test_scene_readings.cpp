@@ -1,7 +1,8 @@
-// Sedov 2D with PECM and CRKSPH: each runs to t_end only with its scene's reading (PECM's
-// viscous work on the kernel gradient, CRKSPH's split scaled by the colder energy), and stops
-// with the default one; under density summation neither integrates a continuity rate
-// (docs/multid.md, docs/methods.md). Runs of 5-6 s: labelled with the sweep (not under the
+// 2D runs that reach t_end only with their scene's reading of a method, and stop with the
+// method's default one (docs/multid.md, docs/methods.md): Sedov with PECM (viscous work on the
+// kernel gradient) and CRKSPH (the work split scaled by the colder energy), where under density
+// summation neither integrates a continuity rate; the detonation-driven plate with CSPM (the
+// acoustic Riemann state on every pair). Runs of 5-9 s: labelled with the sweep (not under the
 // sanitizers).
 #include <gtest/gtest.h>
 
@@ -52,4 +53,21 @@ TEST(RadialRuns, CrksphSedovRunsWithTheSplitScaledByTheColderEnergy) {
   const RadialReport& q = r.report.radial;
   EXPECT_NEAR(q.shockRadius / q.shockRadiusExact, 1.0, 0.06) << q.shockRadius;  // +4.8 %
   EXPECT_LT(std::abs(r.report.dERel), 1e-3);                                    // measured -1.3e-4
+}
+
+TEST(PlateRuns, CspmRunsThePlateWithTheRiemannStateOnEveryPair) {
+  // dx = 5 mm (6400 particles). With the Riemann state at the contact only (ex4's reading) a
+  // metal particle at the plate's free corner expands to rho = 3000 (of 15750), its energy falls
+  // below the EOS's bound c^2 >= 0 and the step collapses at t = 4.5e-5.
+  SourceScene contactOnly("scenes/2d/detonation-plate.toml",
+                          {"run.method=\"cspm\"", "cspm.pair_state=\"riemann-interface\""});
+  Simulation<2> stops(contactOnly.scene, contactOnly.catalog);
+  EXPECT_THROW(pecm::test::runWithoutOutput(stops), UnstableError);
+  SourceScene s("scenes/2d/detonation-plate.toml", {"run.method=\"cspm\""});
+  Simulation<2> sim(s.scene, s.catalog);
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  EXPECT_NEAR(r.endTime, 5e-5, 1e-15);
+  // Measured: gap 10.3 spacings at its widest (the corner), mean 0.88 at the end, dE -5.0e-2.
+  EXPECT_GT(r.report.gapMax, 2.0);
+  EXPECT_LT(std::abs(r.report.dERel), 0.1);
 }
