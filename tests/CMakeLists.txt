@@ -56,3 +56,12 @@ add_library(pecm_test_old_abi MODULE plugins/OldAbiPlugin.cpp)
 target_link_libraries(pecm_test_old_abi PRIVATE pecm_framework pecm_warnings)
 set_target_properties(pecm_test_old_abi PROPERTIES PREFIX "lib")
 add_dependencies(test_scenes pecm_test_old_abi)
+# Where ParaView is installed (Debian's paraview and python3-paraview; not in CI, which does not
+# install them): the runs' XDMF files open in it with every field (docs/output-format.md).
+find_program(PECM_PVPYTHON pvpython)
+if(PECM_PVPYTHON)
+  add_test(NAME ParaView.OpensTheRunsXdmfWithEveryField
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.sh $<TARGET_FILE:pecm>
+                   ${PECM_PVPYTHON} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(ParaView.OpensTheRunsXdmfWithEveryField PROPERTIES LABELS paraview)
+endif()

@@ -312,7 +312,9 @@ TEST(Hdf5Output, WritesContractLayoutIn2D) {
   EXPECT_EQ(countOccurrences(text, "CollectionType=\"Temporal\""), 1u);
   EXPECT_NE(text.find("run.h5:/snapshots/000002/x"), std::string::npos);
   EXPECT_NE(text.find("GeometryType=\"XY\""), std::string::npos);
-  EXPECT_NE(text.find("Name=\"v_y\""), std::string::npos);
+  EXPECT_NE(text.find("Name=\"v\" AttributeType=\"Vector\""), std::string::npos);
+  EXPECT_EQ(text.find("HyperSlab"), std::string::npos);
+  EXPECT_EQ(countOccurrences(text, "TopologyType=\"Polyvertex\""), 3u);
   EXPECT_EQ(countOccurrences(text, "<Time Value="), 3u);
   // Every HDF reference in the index points at an existing dataset.
   const std::regex ref("run\\.h5:(/[^<\\s]+)<");
@@ -322,7 +324,7 @@ TEST(Hdf5Output, WritesContractLayoutIn2D) {
     const std::string path = (*it)[1];
     EXPECT_GT(H5Oexists_by_name(file.get(), path.c_str(), H5P_DEFAULT), 0) << path;
   }
-  EXPECT_EQ(refs, 3u * 11u);  // x, v twice (v_x, v_y), 8 scalars per grid
+  EXPECT_EQ(refs, 3u * 11u);  // id (connectivity), x, v, 8 scalars per grid
 }
 
 TEST(Hdf5Output, OneDimensionalRunWritesZerosForXdmf) {

@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kAxisNames[] = {"x", "y", "z"};
-
 std::string escapeXml(const std::string& text) {
   std::string out;
   out.reserve(text.size());
@@ -82,8 +80,8 @@ std::string hdfItem(const std::string& dims, NumberFormat format, const std::str
 void columnSlab(XmlText& xml, int depth, std::size_t n, std::size_t rows, std::size_t cols,
                 std::size_t col, const std::string& ref) {
   const std::string nText = std::to_string(n);
-  xml.line(depth,
-           "<DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"" + nText + " 1\">");
+  xml.line(depth, "<DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"" + nText +
+                      " 1\" NumberType=\"Float\" Precision=\"8\">");
   xml.line(depth + 1, "<DataItem Dimensions=\"3 2\" NumberType=\"Int\" Format=\"XML\">0 " +
                           std::to_string(col) + " 1 1 " + nText + " 1</DataItem>");
   xml.line(depth + 1, hdfItem(std::to_string(rows) + " " + std::to_string(cols), kFloat64, ref));
@@ -131,8 +129,12 @@ void XdmfWriter::renderGrid(std::string& out, const Entry& entry) const {
 
   xml.line(d - 1, "<Grid Name=\"" + group + "\" GridType=\"Uniform\">");
   xml.line(d, "<Time Value=\"" + formatDouble(entry.time) + "\"/>");
+  // One vertex cell per particle. ParaView's XDMF 3 reader makes no cells from a Polyvertex
+  // topology without connectivity; the particle ids (a permutation of 0 .. N-1) are one.
   xml.line(d, "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-                  "\" NodesPerElement=\"1\"/>");
+                  "\" NodesPerElement=\"1\">");
+  xml.line(d + 1, hdfItem(n, kInt64, prefix + "id"));
+  xml.line(d, "</Topology>");
   if (dimension_ == 1) {
     const std::string zerosRef = escapeXml(h5FileName_) + ":/xdmf/zeros";
     xml.line(d, "<Geometry GeometryType=\"X_Y_Z\">");
@@ -156,19 +158,12 @@ void XdmfWriter::renderGrid(std::string& out, const Entry& entry) const {
     body();
     xml.line(d, "</Attribute>");
   };
-  if (dimension_ == 3) {
-    attribute("v", "Vector", [&] { xml.line(d + 1, hdfItem(vectorDims, kFloat64, prefix + "v")); });
+  // The velocity: a vector of D components in 2D and 3D (ParaView's XDMF 3 reader skips
+  // column slabs of the N x D dataset as attributes), the scalar v_x in 1D.
+  if (dimension_ == 1) {
+    attribute("v_x", "Scalar", [&] { xml.line(d + 1, hdfItem(n + " 1", kFloat64, prefix + "v")); });
   } else {
-    for (int axis = 0; axis < dimension_; ++axis) {
-      attribute(std::string("v_") + kAxisNames[axis], "Scalar", [&] {
-        if (dimension_ == 1) {
-          xml.line(d + 1, hdfItem(n + " 1", kFloat64, prefix + "v"));
-        } else {
-          columnSlab(xml, d + 1, entry.n, entry.n, static_cast<std::size_t>(dimension_),
-                     static_cast<std::size_t>(axis), prefix + "v");
-        }
-      });
-    }
+    attribute("v", "Vector", [&] { xml.line(d + 1, hdfItem(vectorDims, kFloat64, prefix + "v")); });
   }
   const std::pair<const char*, NumberFormat> scalars[] = {
       {"rho", kFloat64}, {"e", kFloat64}, {"p", kFloat64},    {"c", kFloat64},
