@@ -3,5 +3,6 @@ add_library(pecm_materials SHARED
   IdealGasEos.cpp
   LinearMieGruneisenEos.cpp
   MaterialsBuiltins.cpp
+  RayBeam.cpp
 )
 target_link_libraries(pecm_materials PUBLIC pecm_framework PRIVATE pecm_warnings)

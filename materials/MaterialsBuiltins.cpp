@@ -3,6 +3,7 @@
 #include "materials/Fluid.hpp"
 #include "materials/IdealGasEos.hpp"
 #include "materials/LinearMieGruneisenEos.hpp"
+#include "materials/RayBeam.hpp"
 
 namespace pecm {
 
@@ -11,6 +12,13 @@ void registerBuiltinMaterials(Catalog& catalog) {
       "fluid", "substantial matter without strength: EOS, modularizing factors, cavitation",
       [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
         return std::make_unique<Fluid>(node, context);
+      });
+  catalog.addMatterClass(
+      "ray-beam",
+      "virtual matter: a collimated beam attenuated by dI/ds = -kappa_m rho I, heating the "
+      "matter it crosses",
+      [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
+        return std::make_unique<RayBeam>(node, context);
       });
   catalog.addEos("ideal-gas", "p = (gamma - 1) rho e", &IdealGasEos::fromScene);
   catalog.addEos("linear-mie-gruneisen", "p = c0^2 (rho - rho0) + (gamma - 1) rho e",

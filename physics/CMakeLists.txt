@@ -1,5 +1,6 @@
 add_library(pecm_physics SHARED
   PhysicsBuiltins.cpp
+  beam/BeamDeposition.cpp
   boundaries/BufferBoundary.cpp
   boundaries/MirrorBoundaries.cpp
   common/DensitySummation.cpp

@@ -1,5 +1,6 @@
 #include "physics/PhysicsBuiltins.hpp"
 
+#include "physics/beam/BeamDeposition.hpp"
 #include "physics/boundaries/BufferBoundary.hpp"
 #include "physics/boundaries/MirrorBoundaries.hpp"
 #include "physics/common/DensitySummation.hpp"
@@ -67,6 +68,9 @@ void registerBuiltinPhysics(Catalog& catalog) {
                     ModuleFactory::of<RkpmHydro>());
   catalog.addModule("cspm-hydro", "difference-form equations with CSPM gradients",
                     ModuleFactory::of<CspmHydro>());
+  catalog.addModule("beam-deposition",
+                    "energy a ray-beam deposits, Beer-Lambert dI/ds = -kappa_m rho I along rays",
+                    ModuleFactory::of<BeamDeposition>());
   catalog.addModule("density-summation", "SPH density by summation, rho_i = sum_j m_j W_ij",
                     ModuleFactory::of<DensitySummation>());
   catalog.addModule("velocity-divergence", "SPH estimate of div v (for the heat flux)",

@@ -46,6 +46,7 @@ pecm_test(test_shapes test_shapes.cpp)
 pecm_test(test_threads test_threads.cpp)
 pecm_test(test_vector_ops test_vector_ops.cpp)
 pecm_test(test_radial test_radial.cpp)
+pecm_test(test_beam test_beam.cpp)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)
 pecm_test(test_scene_readings test_scene_readings.cpp LABELS sweep)

@@ -145,6 +145,10 @@ std::vector<HistoryRow> Hdf5Reader::history() const {
   };
   const auto time = column("time"), mass = column("mass"), momentum = column("momentum"),
              kinetic = column("kinetic"), internal = column("internal"), total = column("total");
+  // Files written before the external-energy account have no such column: no sources.
+  const auto external = H5Lexists(g.get(), "external", H5P_DEFAULT) > 0
+                            ? column("external")
+                            : std::vector<double>(time.size(), 0.0);
   std::vector<HistoryRow> rows(time.size());
   const std::size_t d = static_cast<std::size_t>(dimension_);
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -154,6 +158,7 @@ std::vector<HistoryRow> Hdf5Reader::history() const {
     rows[k].kinetic = kinetic[k];
     rows[k].internal = internal[k];
     rows[k].total = total[k];
+    rows[k].external = external[k];
   }
   return rows;
 }

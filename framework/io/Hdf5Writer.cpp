@@ -28,8 +28,8 @@ using detail::ErrorPrintSilencer;
 namespace {
 
 constexpr const char* kPartialName = ".partial";
-constexpr const char* kHistoryNames[] = {"time",    "mass",     "momentum",
-                                         "kinetic", "internal", "total"};
+constexpr const char* kHistoryNames[] = {"time",     "mass",  "momentum", "kinetic",
+                                         "internal", "total", "external"};
 constexpr std::size_t kMomentum = 2;  // index of the momentum dataset in kHistoryNames
 constexpr hsize_t kHistoryChunkRows = 256;
 constexpr hsize_t kZerosMaxChunkRows = 65536;
@@ -327,8 +327,8 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
 void Hdf5Writer::appendHistory(const HistoryRow& row) {
   requireOpen("appendHistory");
   ErrorPrintSilencer silencer;
-  const double* values[] = {&row.time,    &row.mass,     row.momentum.data(),
-                            &row.kinetic, &row.internal, &row.total};
+  const double* values[] = {&row.time,     &row.mass,  row.momentum.data(), &row.kinetic,
+                            &row.internal, &row.total, &row.external};
   static_assert(std::size(values) == std::tuple_size_v<decltype(history_)>);
   const hsize_t rows = historyRows_;
   for (std::size_t k = 0; k < history_.size(); ++k) {

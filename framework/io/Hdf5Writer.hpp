@@ -77,7 +77,7 @@ class Hdf5Writer {
   std::size_t zerosRows_ = 0;
   H5Handle file_;
   H5Handle snapshots_;
-  std::array<H5Handle, 6> history_;  // time, mass, momentum, kinetic, internal, total
+  std::array<H5Handle, 7> history_;  // time, mass, momentum, kinetic, internal, total, external
   H5Handle zeros_;
 };
 

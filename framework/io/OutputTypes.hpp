@@ -55,7 +55,8 @@ struct HistoryRow {
   std::array<double, 3> momentum{};
   double kinetic = 0;
   double internal = 0;
-  double total = 0;
+  double total = 0;     // kinetic + internal
+  double external = 0;  // energy added by sources outside the particles (a beam) since t = 0
 };
 
 // The /errors group: accuracy against the exact solution and conservation drifts, as float64

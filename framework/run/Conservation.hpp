@@ -24,6 +24,7 @@ io::HistoryRow conservationTotals(const ParticleCloud<D>& cloud, double t) {
     r.internal += m * cloud.e()[i];
   }
   r.total = r.kinetic + r.internal;
+  if (const double* external = cloud.layout.external(cloud.state.data())) r.external = *external;
   return r;
 }
 

@@ -26,6 +26,8 @@ const char* fieldName(Field f) {
       return "density-rate";
     case Field::EnergyRate:
       return "energy-rate";
+    case Field::ExternalEnergy:
+      return "external-energy";
     default:
       return "?";
   }

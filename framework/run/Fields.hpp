@@ -19,6 +19,9 @@ enum class Field : int {
   Acceleration,
   DensityRate,
   EnergyRate,
+  // Energy that sources outside the particles add (a beam): one integrated scalar, so that
+  // the energy budget E - E_external is checked by the conservation totals.
+  ExternalEnergy,
   Count
 };
 

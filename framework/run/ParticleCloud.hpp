@@ -1,8 +1,10 @@
 #pragma once
 // The one particle cloud that all substantial matters share, as named structure-of-arrays
 // fields. The integrated state (x, v, rho, e) is one contiguous buffer laid out
-// [x (D n) | v (D n) | rho (n) | e (n)], vectors particle-major, which ARKODE's N_Vector wraps in
-// place. Constant and derived per-particle arrays hold the real particles, then the ghosts.
+// [x (D n) | v (D n) | rho (n) | e (n) | external (0 or 1)], vectors particle-major, which
+// ARKODE's N_Vector wraps in place. `external` is the energy that sources outside the particles
+// have added (present only when a module writes Field::ExternalEnergy). Constant and derived
+// per-particle arrays hold the real particles, then the ghosts.
 #include <cstdint>
 #include <vector>
 
@@ -13,7 +15,10 @@ namespace pecm {
 template <int D>
 struct StateLayout {
   std::size_t n = 0;
-  std::size_t size() const { return (2 * D + 2) * n; }
+  std::size_t extra = 0;  // 1 with an external-energy account
+  std::size_t size() const { return (2 * D + 2) * n + extra; }
+  double* external(double* y) const { return extra ? y + (2 * D + 2) * n : nullptr; }
+  const double* external(const double* y) const { return extra ? y + (2 * D + 2) * n : nullptr; }
   double* x(double* y) const { return y; }
   double* v(double* y) const { return y + D * n; }
   double* rho(double* y) const { return y + 2 * D * n; }

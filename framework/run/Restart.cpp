@@ -58,6 +58,7 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
     throw InputError(where + "the history has fewer rows than snapshots; the file is damaged");
   }
   r.initial = history.front();
+  r.external = history[index].external;
   const io::SnapshotData first = index == 0 ? s : reader->read(0);
   for (std::size_t i = 0; i < n; ++i) {
     double v2 = 0.0;

@@ -17,6 +17,7 @@ struct RestartPoint {
   io::SnapshotData state;             // the snapshot the run continues from
   std::size_t index = 0;              // its index in the file (the file keeps snapshots 0 .. index)
   io::HistoryRow initial;             // totals at t = 0
+  double external = 0.0;              // the external-energy account at the snapshot
   double initialMomentumScale = 0.0;  // sum m |v| at t = 0
   std::vector<double> gapTimes, gaps;  // interface gap at snapshots 0 .. index
   std::vector<io::SnapshotInfo> kept;  // snapshots 0 .. index

@@ -18,6 +18,7 @@ struct MethodRequirements {
 };
 
 class Catalog;
+class Matter;
 class SceneNode;
 class SubstantialMatter;
 struct Scene;
@@ -29,6 +30,10 @@ struct RunSetup {
   const std::vector<const SubstantialMatter*>& matters;
   KernelVariant kernel;
   MethodRequirements requirements;
+  // The virtual matter a source module acts for (a beam's deposition), else null.
+  const Matter* source = nullptr;
+  // The grid spacing of the scene's lattice (m).
+  double dx = 0.0;
 };
 
 }  // namespace pecm

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/core/Errors.hpp"
+#include "framework/core/VirtualMatter.hpp"
 #include "framework/run/Parallel.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
 
@@ -71,8 +72,11 @@ void Simulation<D>::buildMatters() {
     matter->setId(static_cast<int>(matters_.size()));
     matters_.push_back(std::move(matter));
   }
-  for (const auto& m : matters_) {
-    if (auto* s = dynamic_cast<const SubstantialMatter*>(m.get())) matterView_.push_back(s);
+  for (std::size_t k = 0; k < matters_.size(); ++k) {
+    if (auto* s = dynamic_cast<const SubstantialMatter*>(matters_[k].get())) {
+      matterView_.push_back(s);
+      substantialNodes_.push_back(scene_.matters[k]);
+    }
   }
   if (matterView_.empty()) {
     throw InputError(scene_.root.location() + ": the scene has no substantial matter");
@@ -81,7 +85,7 @@ void Simulation<D>::buildMatters() {
     for (std::size_t b = a + 1; b < matterView_.size(); ++b) {
       if (matterView_[a]->isBox() && matterView_[b]->isBox() &&
           matterView_[a]->region().overlaps(matterView_[b]->region())) {
-        const SceneNode& node = scene_.matters[b];
+        const SceneNode& node = substantialNodes_[b];
         node.fail("region", "overlaps the region of matter '" + matterView_[a]->name() +
                                 "'; regions may touch but not intersect");
       }
@@ -138,10 +142,10 @@ void Simulation<D>::checkForGaps() const {
     s << "and the others cover " << covered / box
       << " of their bounding box: the regions leave gaps";
   }
-  scene_.matters[after].fail("region",
-                             s.str() +
-                                 "; make the regions touch, or set "
-                                 "discretization.allow_gaps = true for vacuum between matters");
+  substantialNodes_[after].fail("region",
+                                s.str() +
+                                    "; make the regions touch, or set "
+                                    "discretization.allow_gaps = true for vacuum between matters");
 }
 
 template <int D>
@@ -203,6 +207,7 @@ void Simulation<D>::buildModules() {
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
   RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
+  setup.dx = scene_.dx;
   // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons
   // (pecm compare, --method): their keys and values are checked here by building those
   // methods' modules, which are then dropped.
@@ -218,7 +223,31 @@ void Simulation<D>::buildModules() {
     const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");
     modules.push_back(entry.create.template get<D>()(setup));
   }
+  // Virtual matters act through their source modules (a beam through its deposition).
+  for (const auto& matter : matters_) {
+    const auto* virtualMatter = dynamic_cast<const VirtualMatter*>(matter.get());
+    if (!virtualMatter) continue;
+    RunSetup<D> sourceSetup = setup;
+    sourceSetup.source = virtualMatter;
+    // The exact Riemann, Noh and Sedov solutions know no sources.
+    if (riemann_ || radial_) {
+      exactFailure_ = "the " + virtualMatter->className() + " '" + virtualMatter->name() +
+                      "' adds to the flow, which no exact solution of the program includes";
+    }
+    riemann_.reset();
+    radial_.reset();
+    for (const std::string& name : virtualMatter->sourceModules()) {
+      const auto& entry = catalog_.modules().at(name, "matter '" + matter->name() + "'");
+      modules.push_back(entry.create.template get<D>()(sourceSetup));
+    }
+  }
   scheduler_ = std::make_unique<Scheduler<D>>(std::move(modules));
+  if (scheduler_->written().contains(Field::ExternalEnergy)) {
+    // The external-energy account: one more integrated scalar, zero at t = 0.
+    cloud_.layout.extra = 1;
+    cloud_.state.resize(cloud_.layout.size(), 0.0);
+    scratchRates_.resize(cloud_.layout.size(), 0.0);
+  }
   derived_.assign(static_cast<int>(Field::Count), {});
   const FieldSet written = scheduler_->written();
   for (Field f : {Field::VelocityDivergence}) {
@@ -318,6 +347,7 @@ void Simulation<D>::rhs(double t, const double* y, double* ydot) {
   stage_.dv = L.v(ydot);
   stage_.drho = L.rho(ydot);
   stage_.de = L.e(ydot);
+  stage_.dExternal = L.external(ydot);
   scheduler_->evaluate(stage_);
   haveRates_ = true;
 }

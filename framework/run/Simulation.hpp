@@ -132,6 +132,7 @@ class Simulation {
   const Catalog& catalog_;
   std::vector<std::unique_ptr<Matter>> matters_;
   std::vector<const SubstantialMatter*> matterView_;
+  std::vector<SceneNode> substantialNodes_;  // the [[matter]] tables of matterView_, in order
   std::vector<std::unique_ptr<Boundary<D>>> boundaries_;
   std::optional<RiemannProblem> riemann_;
   std::optional<RadialProblem> radial_;

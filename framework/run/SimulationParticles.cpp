@@ -104,9 +104,9 @@ void Simulation<D>::buildParticles() {
       ++n;
     }
     if (positions[k].empty()) {
-      scene_.matters[k].fail("region",
-                             "holds no lattice point at dx = " + std::to_string(spacing[k]) +
-                                 " m: make it larger or dx smaller");
+      substantialNodes_[k].fail("region",
+                                "holds no lattice point at dx = " + std::to_string(spacing[k]) +
+                                    " m: make it larger or dx smaller");
     }
   }
   cloud_.layout.n = n;
@@ -160,7 +160,7 @@ void Simulation<D>::checkShapeOverlaps() const {
         s << "overlaps the region of matter '" << ma->name() << "' (its particle at x = [";
         for (int d = 0; d < D; ++d) s << (d ? ", " : "") << x[d];
         s << "] lies in both); regions may touch but not intersect";
-        scene_.matters[std::max(a, b)].fail("region", s.str());
+        substantialNodes_[std::max(a, b)].fail("region", s.str());
       }
     }
   }
@@ -181,7 +181,7 @@ void Simulation<D>::depositHotSpots() {
       mass += cloud_.m[i];
     }
     if (inside.empty()) {
-      scene_.matters[k]
+      substantialNodes_[k]
           .table("hot_spot")
           .fail("radius",
                 "holds no particle of the matter: give a radius of at least the spacing (" +

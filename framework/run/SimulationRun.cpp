@@ -146,6 +146,9 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   double scale0 = 0.0;
   if (restart) {
     restoreState(restart->state);
+    if (double* external = cloud_.layout.external(cloud_.state.data())) {
+      *external = restart->external;
+    }
     t = restart->state.time;
     updateSummedDensity(t);
     summary.initial = restart->initial;
@@ -275,7 +278,8 @@ void Simulation<D>::finishReport(RunSummary& summary) const {
   ErrorReport& r = summary.report;
   const io::HistoryRow& a = summary.initial;
   const io::HistoryRow& b = summary.final;
-  r.dERel = (b.total - a.total) / std::abs(a.total);
+  // Energy added from outside (a beam) is not a conservation error.
+  r.dERel = ((b.total - b.external) - (a.total - a.external)) / std::abs(a.total);
   double dp = 0.0;
   for (int d = 0; d < 3; ++d) dp += std::pow(b.momentum[d] - a.momentum[d], 2);
   r.dPRel = summary.momentumScale > 0.0 ? std::sqrt(dp) / summary.momentumScale : 0.0;

@@ -49,6 +49,10 @@ struct StageContext {
   double* dv = nullptr;
   double* drho = nullptr;
   double* de = nullptr;
+  // Rate of the external energy account (W; per unit length in 2D, per unit area in 1D): a
+  // module that adds energy from outside the particles adds its power here. Null unless some
+  // module writes Field::ExternalEnergy.
+  double* dExternal = nullptr;
 
   // Any particle j, real or ghost (the ghost set's contiguous copy of this stage's state).
   Eigen::Map<const Vec<D>> position(Index j) const {

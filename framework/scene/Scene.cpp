@@ -39,6 +39,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     // The leftmost matter: the region with the lowest x.
     double lo = kInfinity, hi = 0.0;
     for (const SceneNode& m : s.matters) {
+      if (!m.isTable("region")) continue;  // a virtual matter (a beam) has no region
       const auto x = m.table("region").numbers("x");
       if (x.size() == 2 && x[0] < lo) {
         lo = x[0];

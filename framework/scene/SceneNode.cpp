@@ -196,6 +196,12 @@ std::vector<double> SceneNode::numbers(std::string_view key) const {
   return out;
 }
 
+std::vector<std::string> SceneNode::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : *table_) out.emplace_back(key.str());
+  return out;
+}
+
 std::vector<std::string> SceneNode::strings(std::string_view key) const {
   const toml::node* n = find(key);
   if (!n) return {};

@@ -47,6 +47,8 @@ class SceneNode {
   // A string or an array of strings; a single string is returned as one element.
   std::vector<std::string> stringOrStrings(std::string_view key) const;
 
+  // The keys of this table, in file order (not marked as valid: reading a key does that).
+  std::vector<std::string> keys() const;
   SceneNode table(std::string_view key) const;
   std::optional<SceneNode> optionalTable(std::string_view key) const;
   std::vector<SceneNode> tableArray(std::string_view key) const;
