@@ -54,6 +54,12 @@ int commandRun(const CommandOptions& options) {
   run.outDir = options.outDir;
   run.interrupt = options.interrupt;
   run.restartFile = options.restart;
+  if (options.explain) {
+    run.explain = [](const std::string& graph) {
+      std::printf("%s", graph.c_str());
+      std::fflush(stdout);
+    };
+  }
   auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   if (options.progress) {
     run.progress = [&](const Progress& p) {
@@ -79,6 +85,12 @@ int commandRun(const CommandOptions& options) {
               "rejected", "wall [s]", "mass drift", "momentum drift", "energy drift");
   std::printf("  %-8s %10ld %10ld %9ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
               s.rhsEvaluations, s.rejectedSteps, s.wallSeconds, massDrift, r.dPRel, r.dERel);
+  std::printf("  time integration: %s", s.integrator.c_str());
+  if (s.implicitEvaluations > 0) {
+    std::printf("; %ld implicit-part evaluations, %ld GMRES iterations", s.implicitEvaluations,
+                s.linearIterations);
+  }
+  std::printf("\n");
   std::string errors;
   const bool radial = r.haveExact && r.exact != "riemann";
   if (radial) {
@@ -151,11 +163,15 @@ int commandRun(const CommandOptions& options) {
   std::printf(
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
       "particles=%zu rhs_evals=%ld neighbor_builds=%ld integrator_bytes_per_particle=%.0f "
-      "inversion_steps=%ld inversion_depth=%.3e threads=%d\n",
+      "inversion_steps=%ld inversion_depth=%.3e threads=%d%s\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
       s.particles, s.rhsEvaluations, s.neighborBuilds,
       8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles),
-      s.orderInversionSteps, s.deepestInversion, threadCount());
+      s.orderInversionSteps, s.deepestInversion, threadCount(),
+      s.implicitEvaluations > 0 ? (" implicit_evals=" + std::to_string(s.implicitEvaluations) +
+                                   " linear_iters=" + std::to_string(s.linearIterations))
+                                      .c_str()
+                                : "");
   return 0;
 }
 

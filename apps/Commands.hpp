@@ -34,6 +34,7 @@ struct CommandOptions {
   double timeout = 1800.0;               // pecm stress --timeout (s per run)
   long threads = 0;  // --threads: 0 = OMP_NUM_THREADS or all cores (bench, stress: 1 per run)
   bool quiet = false;
+  bool explain = false;  // pecm run --explain: print the module graph first
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
 };

@@ -1,6 +1,6 @@
 // The pecm command line program (contract: ARCHITECTURE.md section 3).
 //   pecm run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]
-//            [--restart FILE.h5]
+//            [--restart FILE.h5] [--explain]
 //   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
 //   pecm list [SCENE.toml] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
@@ -35,7 +35,7 @@ const char* kUsage =
     "usage: pecm <command> [options]\n"
     "commands:\n"
     "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet] [--threads N]\n"
-    "      [--restart FILE.h5]\n"
+    "      [--restart FILE.h5] [--explain]\n"
     "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
     "  list [SCENE.toml] [--plugin FILE]...\n"
     "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       "override a scene key: --set discretization.dx=2.5e-4")(
       "out", po::value<std::string>(&options.outDir)->default_value("results"), "output directory")(
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "explain", po::bool_switch(&options.explain),
+      "print the module graph (fields read and written, ARKODE part) before running (pecm run)")(
       "restart", po::value<std::string>(&options.restart),
       "continue the run of this output file from its last snapshot (pecm run)")(
       "t", po::value<double>(&options.time), "time of the exact solution (pecm exact)")(

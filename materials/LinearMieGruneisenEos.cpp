@@ -12,10 +12,16 @@ namespace pecm {
 std::unique_ptr<Eos> LinearMieGruneisenEos::fromScene(const SceneNode& node,
                                                       const BuildContext& context) {
   const double c0 = node.positive("c0", 0.0, /*allowZero=*/true);
-  const double gamma = readGamma(node);
+  // gamma = 1 (Grueneisen Gamma = 0) is a solid without thermal pressure: p = c0^2 (rho - rho0)
+  // whatever its energy (the conduction references use it: heat without motion).
+  const double gamma = node.number("gamma");
+  if (!(gamma >= 1.0)) node.fail("gamma", "must be >= 1 (got " + std::to_string(gamma) + ")");
   const double rho0 = node.positive("rho0", context.referenceDensity);
   if (!(rho0 > 0.0)) node.fail("rho0", "needs a reference density > 0");
   const std::string option = node.choice("sound_speed", "consistent", {"consistent", "gamma-law"});
+  if (gamma == 1.0 && option == "gamma-law") {
+    node.fail("gamma", "must be > 1 with sound_speed = \"gamma-law\" (c^2 = gamma (gamma - 1) e)");
+  }
   return std::make_unique<LinearMieGruneisenEos>(
       c0, gamma, rho0, option == "consistent" ? SoundSpeed::Consistent : SoundSpeed::GammaLaw);
 }

@@ -11,6 +11,8 @@
 // Usage:  eos = { type = "linear-mie-gruneisen", c0 = 1290.0, gamma = 5.0,
 //                 rho0 = 15750.0,               # optional: the zone's rho by default
 //                 sound_speed = "consistent" }  # or "gamma-law"
+#include <limits>
+
 #include "framework/core/Catalog.hpp"
 
 namespace pecm {
@@ -38,6 +40,7 @@ class LinearMieGruneisenEos final : public Eos {
   // gamma-law c^2 = gamma (gamma - 1) e.
   double minimumEnergy(double rho) const override {
     if (option_ == SoundSpeed::GammaLaw) return 0.0;
+    if (gamma_ == 1.0) return -std::numeric_limits<double>::infinity();  // c^2 = c0^2 always
     return -c0_ * c0_ * (1.0 + (gamma_ - 1.0) * (1.0 - rho0_ / rho)) / (gamma_ * (gamma_ - 1.0));
   }
 

@@ -45,14 +45,6 @@ RayBeam::RayBeam(const SceneNode& node, const BuildContext& context)
     times_ = {0.0};
     values_ = {node.positive("intensity", 0.0, /*allowZero=*/true)};
   }
-  if (node.isTable("absorption")) {
-    const SceneNode table = node.table("absorption");
-    for (const std::string& matter : table.keys()) {
-      absorption_[matter] = table.positive(matter, 0.0, /*allowZero=*/true);
-    }
-  } else if (node.has("absorption")) {
-    node.fail("absorption", "must be a table of matter names, e.g. { metal = 0.02 } (m^2/kg)");
-  }
 }
 
 double RayBeam::intensity(double t) const {
@@ -72,8 +64,7 @@ std::string RayBeam::describe() const {
   for (std::size_t k = 0; k < times_.size(); ++k) {
     s << (k ? ", " : "") << "(" << times_[k] << " s, " << values_[k] << " W/m^2)";
   }
-  s << " absorption=";
-  for (const auto& [matter, kappa] : absorption_) s << matter << ":" << kappa << " ";
+  if (node_.has("absorption")) s << " absorption=" << node_.table("absorption").text();
   return s.str();
 }
 

@@ -15,7 +15,6 @@
 //   intensity = { t = [0.0, 1e-6, 2e-6], value = [0.0, 1e12, 0.0] }  # held beyond its ends
 //   absorption = { metal = 0.02 }   # kappa_m per substantial matter (m^2/kg); 0 where omitted
 #include <array>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -36,16 +35,14 @@ class RayBeam final : public VirtualMatter {
   const std::array<double, 3>& direction() const { return direction_; }
   // The intensity entering the matter at time t (W/m^2).
   double intensity(double t) const;
-  // kappa_m of each matter the scene names, by matter name (m^2/kg).
-  const std::map<std::string, double>& absorption() const { return absorption_; }
-  // The [[matter]] table, for errors about matter names found when the run is built.
+  // The [[matter]] table: its `absorption`, kappa_m by matter name (m^2/kg), is read by the
+  // deposition module, which knows the scene's matters.
   const SceneNode& node() const { return node_; }
 
  private:
   SceneNode node_;
   std::array<double, 3> direction_{1.0, 0.0, 0.0};
   std::vector<double> times_, values_;  // one point for a constant intensity
-  std::map<std::string, double> absorption_;
 };
 
 }  // namespace pecm

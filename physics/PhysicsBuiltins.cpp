@@ -5,6 +5,7 @@
 #include "physics/boundaries/MirrorBoundaries.hpp"
 #include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
+#include "physics/conduction/HeatConduction.hpp"
 #include "physics/crksph/CrkHydro.hpp"
 #include "physics/cspm/CspmHydro.hpp"
 #include "physics/msph/MsphHydro.hpp"
@@ -71,6 +72,10 @@ void registerBuiltinPhysics(Catalog& catalog) {
   catalog.addModule("beam-deposition",
                     "energy a ray-beam deposits, Beer-Lambert dI/ds = -kappa_m rho I along rays",
                     ModuleFactory::of<BeamDeposition>());
+  catalog.addModule("heat-conduction",
+                    "Fourier conduction, Cleary & Monaghan's SPH form; implicit (IMEX) or explicit "
+                    "([[module]] type = \"heat-conduction\")",
+                    ModuleFactory::of<HeatConduction>());
   catalog.addModule("density-summation", "SPH density by summation, rho_i = sum_j m_j W_ij",
                     ModuleFactory::of<DensitySummation>());
   catalog.addModule("velocity-divergence", "SPH estimate of div v (for the heat flux)",

@@ -25,7 +25,7 @@ pecm_test(test_integrator test_integrator.cpp)
 pecm_test(test_sph test_sph.cpp)
 pecm_test(test_hdf5_output test_hdf5_output.cpp)
 pecm_test(test_plugins test_plugins.cpp)
-add_dependencies(test_plugins pecm_stiffened_gas pecm)
+add_dependencies(test_plugins pecm_stiffened_gas pecm_body_force pecm)
 add_dependencies(test_scenes pecm)
 pecm_test(test_exact_riemann test_exact_riemann.cpp)
 pecm_test(test_sedov_solution test_sedov_solution.cpp)
@@ -47,6 +47,8 @@ pecm_test(test_threads test_threads.cpp)
 pecm_test(test_vector_ops test_vector_ops.cpp)
 pecm_test(test_radial test_radial.cpp)
 pecm_test(test_beam test_beam.cpp)
+pecm_test(test_conduction test_conduction.cpp)
+add_dependencies(test_conduction pecm)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)
 pecm_test(test_scene_readings test_scene_readings.cpp LABELS sweep)
@@ -66,3 +68,9 @@ if(PECM_PVPYTHON)
                    ${PECM_PVPYTHON} ${CMAKE_SOURCE_DIR})
   set_tests_properties(ParaView.OpensTheRunsXdmfWithEveryField PROPERTIES LABELS paraview)
 endif()
+# The two example plugins built outside the source tree (plugins/out-of-tree) and loaded by a
+# scene (docs/plugins.md): a CMake configure and build of its own, with the sweep.
+add_test(NAME Plugins.BuildOutOfTheTreeAndLoad
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugins_out_of_tree.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} $<TARGET_FILE:pecm>)
+set_tests_properties(Plugins.BuildOutOfTheTreeAndLoad PROPERTIES LABELS sweep)

@@ -78,3 +78,63 @@ TEST(Plugins, MissingOrWrongPluginIsBadInput) {
   EXPECT_EQ(catalog.plugins().size(), 1u);
   EXPECT_THROW(catalog.addEos("ideal-gas", "again", nullptr), std::logic_error);
 }
+
+namespace {
+
+// A uniform gas column, periodic, falling under the body-force plugin: the pressure forces
+// cancel, so every particle's velocity is g t, and the work the force does is the kinetic
+// energy gained (the external-energy account).
+const char* kFall = R"(
+plugins = ["pecm_body_force"]
+[run]
+t_end = 0.01
+[discretization]
+dx = 0.01
+[boundary]
+x = "periodic"
+[[matter]]
+name = "air"
+class = "fluid"
+region = { x = [0.0, 1.0] }
+rho = 1.2
+p = 1.0e5
+eos = { type = "ideal-gas", gamma = 1.4 }
+[[module]]
+type = "body-force"
+acceleration = [-9.81]
+)";
+
+}  // namespace
+
+TEST(Plugins, BodyForceModuleLoadsAndDoesItsWork) {
+  Catalog catalog;
+  registerBuiltins(catalog);
+  Scene scene = Scene::parse(SceneDocument::fromString(kFall, "fall.toml"));
+  EXPECT_FALSE(catalog.modules().contains("body-force"));
+  for (const auto& p : scene.plugins) catalog.loadPlugin(p, ".", "plugins");
+  ASSERT_TRUE(catalog.modules().contains("body-force"));
+  Simulation<1> sim(scene, catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  const RunSummary r = sim.run(options);
+  ASSERT_NEAR(r.endTime, 0.01, 1e-15);
+  const auto& c = sim.cloud();
+  // The pressure forces cancel to round-off (p = 1e5 Pa against rho = 1.2): 6e-13 m/s.
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_NEAR(c.v()[i], -9.81 * 0.01, 1e-11) << i;
+  const double mass = r.final.mass;
+  // The kinetic energy gained, m (g t)^2 / 2, is the account's work; E - E_external is kept.
+  EXPECT_NEAR(r.final.external / (0.5 * mass * std::pow(9.81 * 0.01, 2)), 1.0, 1e-10);
+  EXPECT_LT(std::abs(r.report.dERel), 1e-13);
+  // Its key is checked like every scene key.
+  Scene bad = Scene::parse(SceneDocument::fromString(
+      std::string(kFall).replace(std::string(kFall).find("[-9.81]"), 7, "[-9.81, 0.0]"),
+      "fall.toml"));
+  try {
+    Simulation<1> wrong(bad, catalog);
+    ADD_FAILURE() << "two components in 1D were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("module[0].acceleration: expected 1 component"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -7,7 +7,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 2;
+inline constexpr int kPluginAbiVersion = 3;
 
 struct PluginApi {
   int abiVersion;

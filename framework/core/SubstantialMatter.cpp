@@ -78,7 +78,8 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
 
   if (auto spot = node.optionalTable("hot_spot")) {
     hotSpot_ = HotSpot{optionalPoint(*spot, "center", dim), spot->positive("radius"),
-                       spot->positive("energy")};
+                       spot->positive("energy"),
+                       spot->choice("profile", "uniform", {"uniform", "gaussian"}) == "gaussian"};
   }
 
   if (auto f = node.optionalTable("factors")) {

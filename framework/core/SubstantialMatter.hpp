@@ -15,7 +15,8 @@
 //   v = { radial = -1.0, center = [0.0, 0.0] }   # (center: the origin by default)
 //   hot_spot = { energy = 0.25, radius = 0.02, center = [0.0, 0.0] }   # optional: J (J/m in
 //                                           # 2D, J/m^2 in 1D) added to e, uniformly per unit mass,
-//                                           # over the matter's particles within radius of center
+//                                           # over the matter's particles within radius of center;
+//                                           # profile = "gaussian": as exp(-r^2 / (2 radius^2))
 //   eos = { type = "linear-mie-gruneisen", c0 = 1290.0, gamma = 5.0 }
 //   factors = { alpha = 1.0, beta = 2.0, eps = 0.01, g1 = 0.1, g2 = 0.2, eta = 0.01,
 //               delta = 0.5, theta = 0.01 }  # optional: the paper's Table 3 by default
@@ -64,6 +65,9 @@ class SubstantialMatter : public Matter {
     Point3 center{0.0, 0.0, 0.0};
     double radius = 0.0;
     double energy = 0.0;
+    // profile = "gaussian": e += A exp(-|x - c|^2 / (2 radius^2)) over all the matter's
+    // particles, A such that the particles get `energy` in all (a smooth pulse).
+    bool gaussian = false;
   };
   const std::optional<HotSpot>& hotSpot() const { return hotSpot_; }
 

@@ -81,7 +81,7 @@ std::optional<RadialProblem> RadialProblem::of(const std::vector<const Substanti
   if (m.radialVelocity() && !m.hotSpot() && m.radialVelocity()->speed < 0.0) {
     p.kind_ = Kind::Noh;
     p.center_ = m.radialVelocity()->center;
-  } else if (m.hotSpot() && !m.radialVelocity() &&
+  } else if (m.hotSpot() && !m.hotSpot()->gaussian && !m.radialVelocity() &&
              std::all_of(m.initialVelocity().begin(), m.initialVelocity().end(),
                          [](double v) { return v == 0.0; })) {
     p.kind_ = Kind::Sedov;

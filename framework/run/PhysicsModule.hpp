@@ -10,6 +10,11 @@
 
 namespace pecm {
 
+// Which part of ARKODE's additive Runge-Kutta method a module's rates belong to: explicit
+// (ERKStep alone when no module is implicit) or implicit (ARKStep's IMEX splitting; stiff
+// terms such as heat conduction, solved by Newton with a matrix-free Krylov solver).
+enum class TimePart { Explicit, Implicit };
+
 template <int D>
 class PhysicsModule {
  public:
@@ -20,6 +25,7 @@ class PhysicsModule {
   virtual void evaluate(StageContext<D>& stage) = 0;
   // Largest stable step at Courant number 1 from the latest evaluation (+inf: no limit).
   virtual StepLimit stableTimeStep() const { return {}; }
+  virtual TimePart timePart() const { return TimePart::Explicit; }
 };
 
 }  // namespace pecm

@@ -32,6 +32,8 @@ struct RunSetup {
   MethodRequirements requirements;
   // The virtual matter a source module acts for (a beam's deposition), else null.
   const Matter* source = nullptr;
+  // The [[module]] table that names the module (its options), else null.
+  const SceneNode* options = nullptr;
   // The grid spacing of the scene's lattice (m).
   double dx = 0.0;
 };

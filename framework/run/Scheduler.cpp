@@ -1,6 +1,8 @@
 #include "framework/run/Scheduler.hpp"
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace pecm {
@@ -52,6 +54,37 @@ FieldSet Scheduler<D>::written() const {
   FieldSet s;
   for (const auto& m : modules_) s = s | m->writes();
   return s;
+}
+
+template <int D>
+bool Scheduler<D>::hasImplicit() const {
+  for (const auto& m : modules_) {
+    if (m->timePart() == TimePart::Implicit) return true;
+  }
+  return false;
+}
+
+template <int D>
+std::string Scheduler<D>::explain() const {
+  std::ostringstream s;
+  s << "  " << std::left << std::setw(4) << "#" << std::setw(22) << "module" << std::setw(10)
+    << "part"
+    << "reads -> writes\n";
+  for (std::size_t k = 0; k < modules_.size(); ++k) {
+    const auto& m = *modules_[k];
+    std::string after;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (modules_[j]->writes().intersects(m.reads())) {
+        after += (after.empty() ? "" : ", ") + modules_[j]->name();
+      }
+    }
+    s << "  " << std::setw(4) << k + 1 << std::setw(22) << m.name() << std::setw(10)
+      << (m.timePart() == TimePart::Implicit ? "implicit" : "explicit") << m.reads().describe()
+      << " -> " << m.writes().describe();
+    if (!after.empty()) s << "  (after " << after << ")";
+    s << "\n";
+  }
+  return s.str();
 }
 
 template <int D>

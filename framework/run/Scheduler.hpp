@@ -15,10 +15,14 @@ class Scheduler {
  public:
   explicit Scheduler(std::vector<std::unique_ptr<PhysicsModule<D>>> modules);
 
-  // Runs every module once; the rates in `stage` must have been zeroed.
-  void evaluate(StageContext<D>& stage) const {
-    for (const auto& m : modules_) m->evaluate(stage);
+  // Runs every module of `part` once; the rates in `stage` must have been zeroed.
+  void evaluate(StageContext<D>& stage, TimePart part = TimePart::Explicit) const {
+    for (const auto& m : modules_) {
+      if (m->timePart() == part) m->evaluate(stage);
+    }
   }
+  // True if some module is in the implicit part (the run then uses ARKStep's IMEX form).
+  bool hasImplicit() const;
   // Evaluates only the modules that write some of `fields` (in order).
   void evaluateWriters(const FieldSet& fields, StageContext<D>& stage) const {
     for (const auto& m : modules_) {
@@ -29,6 +33,9 @@ class Scheduler {
   // Union of the fields written by the modules.
   FieldSet written() const;
   std::vector<std::string> moduleNames() const;
+  // The module graph, one line per module in evaluation order: what it reads and writes and
+  // which ARKODE part it is in (pecm run --explain).
+  std::string explain() const;
 
  private:
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules_;

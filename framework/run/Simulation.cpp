@@ -69,8 +69,16 @@ void Simulation<D>::buildMatters() {
         node.fail("name", "two matters are called '" + matter->name() + "'");
       }
     }
-    matter->setId(static_cast<int>(matters_.size()));
     matters_.push_back(std::move(matter));
+  }
+  // Ids: the substantial matters 0 .. S-1 in scene order (they index per-matter tables and
+  // the particles' matter field), then the virtual ones.
+  int id = 0;
+  for (const auto& m : matters_) {
+    if (m->isSubstantial()) m->setId(id++);
+  }
+  for (const auto& m : matters_) {
+    if (!m->isSubstantial()) m->setId(id++);
   }
   for (std::size_t k = 0; k < matters_.size(); ++k) {
     if (auto* s = dynamic_cast<const SubstantialMatter*>(matters_[k].get())) {
@@ -241,6 +249,27 @@ void Simulation<D>::buildModules() {
       modules.push_back(entry.create.template get<D>()(sourceSetup));
     }
   }
+  // Modules the scene names in [[module]] tables, after those of the method and the matters.
+  for (const SceneNode& node : scene_.modules) {
+    const std::string type = node.string("type");
+    const auto& entry =
+        catalog_.modules().at(type, node.location("type") + ": " + node.keyPath("type"));
+    for (const auto& m : modules) {
+      if (m->name() == type) {
+        node.fail("type", "module '" + type + "' is already part of the run (method '" +
+                              scene_.method + "' or a matter names it)");
+      }
+    }
+    RunSetup<D> moduleSetup = setup;
+    moduleSetup.options = &node;
+    if (riemann_ || radial_) {
+      exactFailure_ =
+          "module '" + type + "' adds to the flow, which no exact solution of the program includes";
+    }
+    riemann_.reset();
+    radial_.reset();
+    modules.push_back(entry.create.template get<D>()(moduleSetup));
+  }
   scheduler_ = std::make_unique<Scheduler<D>>(std::move(modules));
   if (scheduler_->written().contains(Field::ExternalEnergy)) {
     // The external-energy account: one more integrated scalar, zero at t = 0.
@@ -338,8 +367,7 @@ void Simulation<D>::prepareStage(double t, const double* y) {
 }
 
 template <int D>
-void Simulation<D>::rhs(double t, const double* y, double* ydot) {
-  prepareStage(t, y);
+void Simulation<D>::bindRates(double* ydot) {
   const auto& L = cloud_.layout;
   parallelBlocks(L.size(),
                  [&](std::size_t b, std::size_t end) { std::fill(ydot + b, ydot + end, 0.0); });
@@ -348,8 +376,46 @@ void Simulation<D>::rhs(double t, const double* y, double* ydot) {
   stage_.drho = L.rho(ydot);
   stage_.de = L.e(ydot);
   stage_.dExternal = L.external(ydot);
-  scheduler_->evaluate(stage_);
+}
+
+template <int D>
+void Simulation<D>::rhs(double t, const double* y, double* ydot) {
+  prepareStage(t, y);
+  bindRates(ydot);
+  scheduler_->evaluate(stage_, TimePart::Explicit);
   haveRates_ = true;
+}
+
+template <int D>
+void Simulation<D>::rhsImplicit(double t, const double* y, double* ydot) {
+  // The explicit rates stay what the step limits and messages read (stage_'s rate pointers).
+  const StageContext<D> kept = stage_;
+  prepareStage(t, y);
+  if (densitySummation_) scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
+  bindRates(ydot);
+  scheduler_->evaluate(stage_, TimePart::Implicit);
+  stage_.dx = kept.dx;
+  stage_.dv = kept.dv;
+  stage_.drho = kept.drho;
+  stage_.de = kept.de;
+  stage_.dExternal = kept.dExternal;
+}
+
+template <int D>
+std::string Simulation<D>::explain() const {
+  std::string s = "module graph of " + scene_.document->file().string() + " (method " +
+                  scene_.method + ", D = " + std::to_string(D) + "), in evaluation order:\n" +
+                  scheduler_->explain();
+  s += "  integrated state per particle: position, velocity, density, energy";
+  if (cloud_.layout.extra) s += "; and the external-energy account";
+  s += "\n  time integration: ";
+  if (scheduler_->hasImplicit()) {
+    s += "ARKStep IMEX, ARK3(2)4L[2]SA: the explicit modules in the explicit part, the implicit "
+         "ones solved by Newton with matrix-free GMRES\n";
+  } else {
+    s += "ERKStep, table " + scene_.integrator.table + " (no implicit module)\n";
+  }
+  return s;
 }
 
 template <int D>

@@ -37,6 +37,7 @@ struct RunOptions {
   std::function<void(const Progress&)> progress;          // called after every step
   const volatile std::sig_atomic_t* interrupt = nullptr;  // a signal's number: stop cleanly
   std::filesystem::path restartFile;  // continue the run of this output file (--restart)
+  std::function<void(const std::string&)> explain;  // given the module graph before the run
 };
 
 struct RunSummary {
@@ -55,6 +56,9 @@ struct RunSummary {
   double momentumScale = 0.0;  // sum m |v| at the end (or start, if larger)
   std::filesystem::path h5File, xdmfFile;
   std::vector<std::string> modules;
+  std::string integrator;        // ArkodeIntegrator::describe()
+  long implicitEvaluations = 0;  // of the implicit part (IMEX runs)
+  long linearIterations = 0;     // GMRES iterations (IMEX runs)
   ErrorReport report;  // drifts; errors against the exact solution where the scene has one
   std::string exactFailure;
 };
@@ -72,8 +76,13 @@ class Simulation {
 
   RunSummary run(const RunOptions& options);
 
-  // Evaluates the right-hand side for state y (same layout as the cloud's state).
+  // Evaluates the right-hand side for state y (same layout as the cloud's state): the
+  // explicit part (every module when none is implicit).
   void rhs(double t, const double* y, double* ydot);
+  // The implicit part: the modules in TimePart::Implicit (heat conduction when implicit).
+  void rhsImplicit(double t, const double* y, double* ydot);
+  // The module graph and the integrator that will run it (pecm run --explain).
+  std::string explain() const;
   // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.
   double stableStep(double t, const double* y);
   // Positivity limit: no step lowers a particle's e by more than half (at Courant number 1) of
@@ -112,6 +121,8 @@ class Simulation {
   void depositHotSpots();
   void buildModules();
   void prepareStage(double t, const double* y);
+  // Zeroes ydot and points the stage's rates into it.
+  void bindRates(double* ydot);
   void updateSmoothingLengths(const double* rho);
   // With density summation: the summed density at the current positions (summedRho_), which
   // outputs show and the next step's smoothing lengths use. ARKODE's copy of the state is never

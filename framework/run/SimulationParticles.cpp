@@ -172,13 +172,16 @@ void Simulation<D>::depositHotSpots() {
     const auto& spot = matterView_[k]->hotSpot();
     if (!spot) continue;
     std::vector<Index> inside;
+    std::vector<double> weight;
     double mass = 0.0;
     for (Index i = matterView_[k]->begin(); i < matterView_[k]->end(); ++i) {
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) r2 += std::pow(cloud_.x()[D * i + d] - spot->center[d], 2);
-      if (r2 > spot->radius * spot->radius) continue;
+      const double w = spot->gaussian ? std::exp(-0.5 * r2 / (spot->radius * spot->radius)) : 1.0;
+      if (!spot->gaussian && r2 > spot->radius * spot->radius) continue;
       inside.push_back(i);
-      mass += cloud_.m[i];
+      weight.push_back(w);
+      mass += cloud_.m[i] * w;
     }
     if (inside.empty()) {
       substantialNodes_[k]
@@ -187,7 +190,9 @@ void Simulation<D>::depositHotSpots() {
                 "holds no particle of the matter: give a radius of at least the spacing (" +
                     std::to_string(scene_.dx) + " m) or a center inside the region");
     }
-    for (Index i : inside) cloud_.e()[i] += spot->energy / mass;
+    for (std::size_t q = 0; q < inside.size(); ++q) {
+      cloud_.e()[inside[q]] += weight[q] * spot->energy / mass;
+    }
   }
 }
 

@@ -66,6 +66,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.particles = cloud_.size();
   summary.modules = scheduler_->moduleNames();
   summary.exactFailure = exactFailure_;
+  if (options.explain) options.explain(explain());
 
   std::optional<RestartPoint> restart;
   if (!options.restartFile.empty()) {
@@ -167,7 +168,12 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
       [this](double tt, const double* y) {
         prepareStage(tt, y);
         checkPhysicalState(stage_, matterView_);
-      });
+      },
+      scheduler_->hasImplicit()
+          ? ArkodeIntegrator::Rhs(
+                [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })
+          : ArkodeIntegrator::Rhs());
+  summary.integrator = integrator.describe();
   RunGuards<D> guards(scene_.guards, matterView_,
                       scene_.boundary[0][0] == "periodic" ? domain_.length(0) : 0.0);
   guards.start(initialX_.data(), cloud_.size());
@@ -257,6 +263,8 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.momentumScale = std::max(scale0, momentumScale(cloud_));
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations();
+  summary.implicitEvaluations = integrator.implicitEvaluations();
+  summary.linearIterations = integrator.linearIterations();
   summary.integratorReals = integrator.workspaceReals();
   summary.rejectedSteps = integrator.rejectedSteps();
   summary.neighborBuilds = neighbors_.buildCount();

@@ -29,6 +29,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
 
   const SceneNode disc = root.table("discretization");
   s.matters = root.tableArray("matter");
+  s.modules = root.tableArray("module");
   if (s.matters.empty()) {
     throw InputError(root.location() + ": the scene has no [[matter]] table; add at least one");
   }

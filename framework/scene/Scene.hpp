@@ -1,6 +1,8 @@
 #pragma once
 // The framework-level settings of a scene ([run], [discretization], [integrator], [output],
-// [boundary], plugins) and the [[matter]] tables, which the matter classes read themselves.
+// [boundary], plugins), the [[matter]] tables, which the matter classes read themselves, and
+// the [[module]] tables (a physics module by its registered `type`, e.g. "heat-conduction",
+// with its own keys), which the modules read themselves.
 //
 //   plugins = ["libpecm_stiffened_gas.so"]     # optional
 //   [run]            t_end = 5.0e-5   method = "sph"   dimension = 1
@@ -69,6 +71,7 @@ struct Scene {
   double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels
   std::vector<std::string> plugins;
   std::vector<SceneNode> matters;
+  std::vector<SceneNode> modules;  // [[module]] tables: modules the scene adds by `type`
   std::optional<std::array<double, 2>> metricsWindow;
   double metricsRadius = 0.0;  // 0: the radial problem's default
 

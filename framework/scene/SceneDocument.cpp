@@ -90,14 +90,16 @@ void SceneDocument::applyOverride(const std::string& assignment) {
         pick = a->get(std::stoul(part));
       } else {
         for (auto& el : *a) {
-          if (auto* et = el.as_table();
-              et && et->get("name") && et->get("name")->value<std::string>() == part)
-            pick = &el;
+          // An element by its name ([[matter]]) or its type ([[module]]).
+          auto* et = el.as_table();
+          for (const char* label : {"name", "type"}) {
+            if (et && et->get(label) && et->get(label)->value<std::string>() == part) pick = &el;
+          }
         }
       }
       if (!pick) {
         throw InputError("--set " + key + ": '" + part +
-                         "' is neither an index nor the name of an element of the array");
+                         "' is neither an index nor the name or type of an element of the array");
       }
       node = pick;
     } else {

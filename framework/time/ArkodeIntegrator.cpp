@@ -1,7 +1,9 @@
 #include "framework/time/ArkodeIntegrator.hpp"
 
+#include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 
 #include <cmath>
 #include <sstream>
@@ -14,9 +16,10 @@ namespace pecm {
 
 ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
                                    const IntegratorSettings& settings, Rhs rhs,
-                                   StableStep stableStep, Validate validate)
+                                   StableStep stableStep, Validate validate, Rhs implicitRhs)
     : settings_(settings),
       rhs_(std::move(rhs)),
+      implicitRhs_(std::move(implicitRhs)),
       stableStep_(std::move(stableStep)),
       validate_(std::move(validate)),
       t_(t0) {
@@ -40,6 +43,29 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
   installParallelVectorOps(y_);  // before any clone: clones copy the operations
   start_ = N_VClone(y_);
   if (!start_) throw std::runtime_error("N_VClone failed");
+  if (imex()) {
+    memory_ = ARKStepCreate(&ArkodeIntegrator::rhsTrampoline, &ArkodeIntegrator::implicitTrampoline,
+                            t0, y_, context_);
+    if (!memory_) throw std::runtime_error("ARKStepCreate failed");
+    order_ = 3;
+    check(ARKStepSetUserData(memory_, this), "ARKStepSetUserData");
+    check(ARKStepSetTableNum(memory_, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ARK324L2SA_ERK_4_2_3),
+          "ARKStepSetTableNum");
+    check(ARKStepSetMaxNumSteps(memory_, settings_.maxSteps), "ARKStepSetMaxNumSteps");
+    check(ARKStepSetErrFile(memory_, nullptr), "ARKStepSetErrFile");
+    // The Newton iteration's tolerances (and the step's, when adaptive).
+    check(ARKStepSStolerances(memory_, settings_.rtol, settings_.atol), "ARKStepSStolerances");
+    linearSolver_ = SUNLinSol_SPGMR(y_, SUN_PREC_NONE, kKrylovDimension, context_);
+    if (!linearSolver_) throw std::runtime_error("SUNLinSol_SPGMR failed");
+    check(ARKStepSetLinearSolver(memory_, linearSolver_, nullptr), "ARKStepSetLinearSolver");
+    check(ARKStepSetLinear(memory_, 1), "ARKStepSetLinear");
+    if (settings_.step == "adaptive") {
+      check(ARKStepSetStabilityFn(memory_, &ArkodeIntegrator::stabilityTrampoline, this),
+            "ARKStepSetStabilityFn");
+      check(ARKStepSetCFLFraction(memory_, settings_.cfl), "ARKStepSetCFLFraction");
+    }
+    return;
+  }
   memory_ = ERKStepCreate(&ArkodeIntegrator::rhsTrampoline, t0, y_, context_);
   if (!memory_) throw std::runtime_error("ERKStepCreate failed");
   check(ERKStepSetUserData(memory_, this), "ERKStepSetUserData");
@@ -54,8 +80,40 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
   }
 }
 
+int ArkodeIntegrator::setFixedStep(double dt) {
+  return imex() ? ARKStepSetFixedStep(memory_, dt) : ERKStepSetFixedStep(memory_, dt);
+}
+
+int ArkodeIntegrator::evolve(double tout, double* t) {
+  return imex() ? ARKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP)
+                : ERKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP);
+}
+
+int ArkodeIntegrator::resetTo(double t) {
+  return imex() ? ARKStepReset(memory_, t, y_) : ERKStepReset(memory_, t, y_);
+}
+
+const char* ArkodeIntegrator::flagName(int flag) const {
+  return imex() ? ARKStepGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
+}
+
+std::string ArkodeIntegrator::describe() const {
+  if (imex()) {
+    return "ARKStep IMEX, ARK3(2)4L[2]SA (order 3), implicit part by Newton (linear) with "
+           "matrix-free GMRES (Krylov dimension " +
+           std::to_string(kKrylovDimension) + ")";
+  }
+  return "ERKStep, table " + settings_.table + " (order " + std::to_string(order_) + ")";
+}
+
 ArkodeIntegrator::~ArkodeIntegrator() {
-  if (memory_) ERKStepFree(&memory_);
+  if (memory_) {
+    if (imex())
+      ARKStepFree(&memory_);
+    else
+      ERKStepFree(&memory_);
+  }
+  if (linearSolver_) SUNLinSolFree(linearSolver_);
   if (start_) N_VDestroy(start_);
   if (y_) N_VDestroy(y_);
   if (table_) ARKodeButcherTable_Free(table_);
@@ -65,7 +123,7 @@ ArkodeIntegrator::~ArkodeIntegrator() {
 void ArkodeIntegrator::check(int flag, const char* call) const {
   if (flag < 0) {
     std::ostringstream s;
-    s << call << " failed: " << ERKStepGetReturnFlagName(flag) << " (t = " << t_ << ")";
+    s << call << " failed: " << flagName(flag) << " (t = " << t_ << ")";
     throw std::runtime_error(s.str());
   }
 }
@@ -82,6 +140,17 @@ int ArkodeIntegrator::rhsTrampoline(double t, N_Vector y, N_Vector ydot, void* s
   auto* me = static_cast<ArkodeIntegrator*>(self);
   try {
     me->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  } catch (...) {
+    me->callbackError_ = std::current_exception();
+    return -1;
+  }
+}
+
+int ArkodeIntegrator::implicitTrampoline(double t, N_Vector y, N_Vector ydot, void* self) {
+  auto* me = static_cast<ArkodeIntegrator*>(self);
+  try {
+    me->implicitRhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     return 0;
   } catch (...) {
     me->callbackError_ = std::current_exception();
@@ -115,25 +184,27 @@ double ArkodeIntegrator::step(double tStop) {
       std::exception_ptr failure = callbackError_;
       callbackError_ = nullptr;
       N_VScale(1.0, start_, y_);
-      check(ERKStepReset(memory_, t_, y_), "ERKStepReset");
+      check(resetTo(t_), "ARKODE reset");
       if (halvings == kMaxHalvings) std::rethrow_exception(failure);
       ++rejected_;
       dt *= 0.5;
     }
   } else {
-    check(ERKStepSetStopTime(memory_, tStop), "ERKStepSetStopTime");
+    check(imex() ? ARKStepSetStopTime(memory_, tStop) : ERKStepSetStopTime(memory_, tStop),
+          "ARKODE SetStopTime");
     double t = t_;
-    const int flag = ERKStepEvolve(memory_, tStop, y_, &t, ARK_ONE_STEP);
+    const int flag = evolve(tStop, &t);
     rethrowCallbackError();
     if (flag < 0) {
       std::ostringstream s;
-      s << "ARKODE ERKStepEvolve failed at t = " << t_ << " s: " << ERKStepGetReturnFlagName(flag);
+      s << "ARKODE's step failed at t = " << t_ << " s: " << flagName(flag);
       throw UnstableError(s.str());
     }
     if (validate_) validate_(t, N_VGetArrayPointer(y_));
     t_ = t;
   }
-  check(ERKStepGetLastStep(memory_, &lastStep_), "ERKStepGetLastStep");
+  check(imex() ? ARKStepGetLastStep(memory_, &lastStep_) : ERKStepGetLastStep(memory_, &lastStep_),
+        "ARKODE GetLastStep");
   ++steps_;
   return t_;
 }
@@ -142,10 +213,10 @@ bool ArkodeIntegrator::attemptFixedStep(double dt, double tStop) {
   // No ARKODE stop time here: at a stop time ARKODE returns its dense-output interpolant, not
   // the step's own result, which would change the scheme on the last step. tout lies beyond
   // the step so that ARKODE returns the step's own result.
-  check(ERKStepSetFixedStep(memory_, dt), "ERKStepSetFixedStep");
+  check(setFixedStep(dt), "ARKODE SetFixedStep");
   double t = t_;
   const double tout = tStop + (tStop - t_) + 1.0;
-  const int flag = ERKStepEvolve(memory_, tout, y_, &t, ARK_ONE_STEP);
+  const int flag = evolve(tout, &t);
   if (callbackError_) {
     try {
       std::rethrow_exception(callbackError_);
@@ -157,7 +228,7 @@ bool ArkodeIntegrator::attemptFixedStep(double dt, double tStop) {
   }
   if (flag < 0) {
     std::ostringstream s;
-    s << "ARKODE ERKStepEvolve failed at t = " << t_ << " s: " << ERKStepGetReturnFlagName(flag);
+    s << "ARKODE's step failed at t = " << t_ << " s: " << flagName(flag);
     throw UnstableError(s.str());
   }
   if (validate_) {
@@ -173,18 +244,36 @@ bool ArkodeIntegrator::attemptFixedStep(double dt, double tStop) {
 }
 
 void ArkodeIntegrator::reset() {
-  check(ERKStepReset(memory_, t_, y_), "ERKStepReset");
+  check(resetTo(t_), "ARKODE reset");
 }
 
 long ArkodeIntegrator::workspaceReals() const {
   long reals = 0, integers = 0;
-  ERKStepGetWorkSpace(memory_, &reals, &integers);
+  if (imex())
+    ARKStepGetWorkSpace(memory_, &reals, &integers);
+  else
+    ERKStepGetWorkSpace(memory_, &reals, &integers);
   return reals;
 }
 
 long ArkodeIntegrator::rhsEvaluations() const {
+  long n = 0, implicit = 0;
+  if (imex())
+    ARKStepGetNumRhsEvals(memory_, &n, &implicit);
+  else
+    ERKStepGetNumRhsEvals(memory_, &n);
+  return n;
+}
+
+long ArkodeIntegrator::implicitEvaluations() const {
+  long explicitEvals = 0, n = 0;
+  if (imex()) ARKStepGetNumRhsEvals(memory_, &explicitEvals, &n);
+  return n;
+}
+
+long ArkodeIntegrator::linearIterations() const {
   long n = 0;
-  ERKStepGetNumRhsEvals(memory_, &n);
+  if (imex()) ARKStepGetNumLinIters(memory_, &n);
   return n;
 }
 

@@ -1,6 +1,11 @@
 #pragma once
 // RAII wrapper of ARKODE's ERKStep whose state vector wraps the particle state in place
-// (N_VMake_Serial over the caller's memory). Two step controls:
+// (N_VMake_Serial over the caller's memory). With an implicit right-hand side it is ARKStep's
+// additive (IMEX) Runge-Kutta method instead: the explicit rhs is the explicit part, the
+// implicit one is solved by ARKODE's Newton iteration (declared linear, as heat conduction in
+// T = e / c_v is) with GMRES on difference-quotient Jacobian products (matrix-free, no
+// preconditioner), and the additive pair ARK3(2)4L[2]SA of Kennedy & Carpenter (order 3)
+// replaces the scene's Butcher table. Two step controls:
 //   "cfl":      every step is dt = cfl * stableStep(t, y) (tau of the paper), no error control;
 //   "adaptive": ARKODE's embedded error control with rtol/atol, capped by its stability
 //               function, which returns stableStep; ARKODE's CFL fraction is set to `cfl`
@@ -17,6 +22,7 @@
 
 #include <arkode/arkode_butcher.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_nvector.h>
 
 #include "framework/scene/Scene.hpp"
@@ -31,9 +37,10 @@ class ArkodeIntegrator {
   // Throws NonPhysicalStateError if state y is not physical.
   using Validate = std::function<void(double t, const double* y)>;
   static constexpr int kMaxHalvings = 10;
+  static constexpr int kKrylovDimension = 50;  // GMRES vectors before a restart
 
   ArkodeIntegrator(double* state, std::size_t size, double t0, const IntegratorSettings& settings,
-                   Rhs rhs, StableStep stableStep, Validate validate = {});
+                   Rhs rhs, StableStep stableStep, Validate validate = {}, Rhs implicitRhs = {});
   ~ArkodeIntegrator();
   ArkodeIntegrator(const ArkodeIntegrator&) = delete;
   ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
@@ -49,6 +56,12 @@ class ArkodeIntegrator {
   // Sets the step count (a restart continues the count of the run it continues).
   void setSteps(long steps) { steps_ = steps; }
   long rhsEvaluations() const;
+  // Evaluations of the implicit part (0 without one) and GMRES iterations.
+  long implicitEvaluations() const;
+  long linearIterations() const;
+  bool imex() const { return static_cast<bool>(implicitRhs_); }
+  // "ERKStep, table NAME" or "ARKStep IMEX, ARK3(2)4L[2]SA, Newton + matrix-free GMRES".
+  std::string describe() const;
   // Reals ARKODE holds for the integration (ERKStepGetWorkSpace: its state-sized vectors).
   long workspaceReals() const;
   // Steps undone and retried with half the step (step rejection).
@@ -57,6 +70,12 @@ class ArkodeIntegrator {
 
  private:
   static int rhsTrampoline(double t, N_Vector y, N_Vector ydot, void* self);
+  static int implicitTrampoline(double t, N_Vector y, N_Vector ydot, void* self);
+  // The ERKStep or ARKStep call of the same name.
+  int setFixedStep(double dt);
+  int evolve(double tout, double* t);
+  int resetTo(double t);
+  const char* flagName(int flag) const;
   static int stabilityTrampoline(N_Vector y, double t, double* hstab, void* self);
   void check(int flag, const char* call) const;
   void rethrowCallbackError();
@@ -65,6 +84,8 @@ class ArkodeIntegrator {
 
   IntegratorSettings settings_;
   Rhs rhs_;
+  Rhs implicitRhs_;
+  SUNLinearSolver linearSolver_ = nullptr;
   StableStep stableStep_;
   Validate validate_;
   N_Vector start_ = nullptr;  // the state at the start of the step being attempted

@@ -6,6 +6,7 @@
 #include "framework/core/Errors.hpp"
 #include "framework/core/SubstantialMatter.hpp"
 #include "materials/RayBeam.hpp"
+#include "physics/common/MatterTable.hpp"
 
 namespace pecm {
 
@@ -17,26 +18,7 @@ BeamDeposition<D>::BeamDeposition(const RunSetup<D>& setup)
         "module 'beam-deposition' acts for a matter of class \"ray-beam\"; add one "
         "as a [[matter]] table instead of naming the module");
   }
-  kappa_.assign(setup.matters.size(), 0.0);
-  for (const auto& [matter, kappa] : beam_->absorption()) {
-    bool found = false;
-    std::string names;
-    for (const SubstantialMatter* m : setup.matters) {
-      names += (names.empty() ? "" : ", ") + m->name();
-      if (m->name() == matter) {
-        kappa_[static_cast<std::size_t>(m->id())] = kappa;
-        found = true;
-      }
-    }
-    if (!found) {
-      beam_->node()
-          .table("absorption")
-          .fail(matter,
-                "is no substantial matter of the scene; "
-                "valid names: " +
-                    names);
-    }
-  }
+  kappa_ = perMatter(beam_->node(), "absorption", setup.matters);
   // Unit vectors across the beam: n x z-hat-like choices, orthonormal to n.
   const auto& n = beam_->direction();
   if constexpr (D == 2) {
