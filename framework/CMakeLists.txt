@@ -13,6 +13,7 @@ add_library(pecm_framework SHARED
   exact/RadialProblem.cpp
   exact/RiemannProblem.cpp
   exact/SedovSolution.cpp
+  exact/ChapmanJouguet.cpp
   io/Hdf5Reader.cpp
   io/Hdf5Writer.cpp
   io/XdmfWriter.cpp

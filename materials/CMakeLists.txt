@@ -1,6 +1,7 @@
 add_library(pecm_materials SHARED
   Fluid.cpp
   IdealGasEos.cpp
+  JwlEos.cpp
   LinearMieGruneisenEos.cpp
   MaterialsBuiltins.cpp
   RayBeam.cpp

@@ -2,6 +2,7 @@
 
 #include "materials/Fluid.hpp"
 #include "materials/IdealGasEos.hpp"
+#include "materials/JwlEos.hpp"
 #include "materials/LinearMieGruneisenEos.hpp"
 #include "materials/RayBeam.hpp"
 
@@ -21,6 +22,10 @@ void registerBuiltinMaterials(Catalog& catalog) {
         return std::make_unique<RayBeam>(node, context);
       });
   catalog.addEos("ideal-gas", "p = (gamma - 1) rho e", &IdealGasEos::fromScene);
+  catalog.addEos("jwl",
+                 "detonation products, p = A (1 - w/(R1 V)) e^(-R1 V) + B (1 - w/(R2 V)) "
+                 "e^(-R2 V) + w rho e",
+                 &JwlEos::fromScene);
   catalog.addEos("linear-mie-gruneisen", "p = c0^2 (rho - rho0) + (gamma - 1) rho e",
                  &LinearMieGruneisenEos::fromScene);
 }
