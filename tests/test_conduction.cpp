@@ -22,9 +22,8 @@ constexpr double kRho = 1000.0, kCv = 1000.0;
 
 struct ConductionRun {
   RunSummary summary;
-  double l1 = 0.0;             // L1 of e against the exact solution over the domain, J/kg
-  double amplitude = 0.0;      // the exact solution's range, J/kg
-  double explicitLimit = 0.0;  // the explicit diffusion limit at the start, s
+  double l1 = 0.0;         // L1 of e against the exact solution over the domain, J/kg
+  double amplitude = 0.0;  // the exact solution's range, J/kg
 };
 
 // Runs `scene` with `set` and measures e against exact(x).
@@ -33,7 +32,6 @@ ConductionRun run(const std::string& scene, std::vector<std::string> set, Exact 
   SourceScene s(scene, std::move(set));
   Simulation<1> sim(s.scene, s.catalog);
   ConductionRun r;
-  const double h = s.scene.hOverDx * s.scene.dx;
   r.summary = pecm::test::runWithoutOutput(sim);
   const auto& c = sim.cloud();
   double lo = kInfinity, hi = -kInfinity;
@@ -45,7 +43,6 @@ ConductionRun run(const std::string& scene, std::vector<std::string> set, Exact 
   }
   r.l1 /= 2.0;  // the domain's length
   r.amplitude = hi - lo;
-  (void)h;
   return r;
 }
 

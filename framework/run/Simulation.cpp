@@ -231,19 +231,21 @@ void Simulation<D>::buildModules() {
     const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");
     modules.push_back(entry.create.template get<D>()(setup));
   }
+  // The exact Riemann, Noh and Sedov solutions know no sources and no added modules.
+  auto dropExactSolutions = [&](const std::string& what) {
+    if (riemann_ || radial_) {
+      exactFailure_ = what + " adds to the flow, which no exact solution of the program includes";
+    }
+    riemann_.reset();
+    radial_.reset();
+  };
   // Virtual matters act through their source modules (a beam through its deposition).
   for (const auto& matter : matters_) {
     const auto* virtualMatter = dynamic_cast<const VirtualMatter*>(matter.get());
     if (!virtualMatter) continue;
     RunSetup<D> sourceSetup = setup;
     sourceSetup.source = virtualMatter;
-    // The exact Riemann, Noh and Sedov solutions know no sources.
-    if (riemann_ || radial_) {
-      exactFailure_ = "the " + virtualMatter->className() + " '" + virtualMatter->name() +
-                      "' adds to the flow, which no exact solution of the program includes";
-    }
-    riemann_.reset();
-    radial_.reset();
+    dropExactSolutions("the " + virtualMatter->className() + " '" + virtualMatter->name() + "'");
     for (const std::string& name : virtualMatter->sourceModules()) {
       const auto& entry = catalog_.modules().at(name, "matter '" + matter->name() + "'");
       modules.push_back(entry.create.template get<D>()(sourceSetup));
@@ -262,12 +264,7 @@ void Simulation<D>::buildModules() {
     }
     RunSetup<D> moduleSetup = setup;
     moduleSetup.options = &node;
-    if (riemann_ || radial_) {
-      exactFailure_ =
-          "module '" + type + "' adds to the flow, which no exact solution of the program includes";
-    }
-    riemann_.reset();
-    radial_.reset();
+    dropExactSolutions("module '" + type + "'");
     modules.push_back(entry.create.template get<D>()(moduleSetup));
   }
   scheduler_ = std::make_unique<Scheduler<D>>(std::move(modules));
