@@ -24,6 +24,7 @@ add_library(pecm_framework SHARED
   run/Lattice.cpp
   run/Scheduler.cpp
   run/Simulation.cpp
+  run/SimulationModules.cpp
   run/SimulationParticles.cpp
   run/SimulationRun.cpp
   run/RunGuards.cpp

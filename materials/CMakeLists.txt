@@ -1,4 +1,5 @@
 add_library(pecm_materials SHARED
+  Explosive.cpp
   Fluid.cpp
   IdealGasEos.cpp
   JwlEos.cpp

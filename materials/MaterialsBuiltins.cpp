@@ -1,5 +1,6 @@
 #include "materials/MaterialsBuiltins.hpp"
 
+#include "materials/Explosive.hpp"
 #include "materials/Fluid.hpp"
 #include "materials/IdealGasEos.hpp"
 #include "materials/JwlEos.hpp"
@@ -13,6 +14,13 @@ void registerBuiltinMaterials(Catalog& catalog) {
       "fluid", "substantial matter without strength: EOS, modularizing factors, cavitation",
       [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
         return std::make_unique<Fluid>(node, context);
+      });
+  catalog.addMatterClass(
+      "explosive",
+      "solid explosive that a program burn converts into its products matter, releasing its "
+      "chemical energy",
+      [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
+        return std::make_unique<Explosive>(node, context);
       });
   catalog.addMatterClass(
       "ray-beam",

@@ -1,6 +1,7 @@
 add_library(pecm_physics SHARED
   PhysicsBuiltins.cpp
   beam/BeamDeposition.cpp
+  burn/ProgramBurn.cpp
   conduction/HeatConduction.cpp
   boundaries/BufferBoundary.cpp
   boundaries/MirrorBoundaries.cpp

@@ -3,6 +3,7 @@
 #include "physics/beam/BeamDeposition.hpp"
 #include "physics/boundaries/BufferBoundary.hpp"
 #include "physics/boundaries/MirrorBoundaries.hpp"
+#include "physics/burn/ProgramBurn.hpp"
 #include "physics/common/DensitySummation.hpp"
 #include "physics/common/VelocityDivergence.hpp"
 #include "physics/conduction/HeatConduction.hpp"
@@ -72,6 +73,10 @@ void registerBuiltinPhysics(Catalog& catalog) {
   catalog.addModule("beam-deposition",
                     "energy a ray-beam deposits, Beer-Lambert dI/ds = -kappa_m rho I along rays",
                     ModuleFactory::of<BeamDeposition>());
+  catalog.addModule("program-burn",
+                    "an explosive's detonation: program burn at speed D, its particles moved to "
+                    "the products matter, the chemical energy released over the burn width",
+                    ModuleFactory::of<ProgramBurn>());
   catalog.addModule("heat-conduction",
                     "Fourier conduction, Cleary & Monaghan's SPH form; implicit (IMEX) or explicit "
                     "([[module]] type = \"heat-conduction\")",

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 
@@ -24,6 +25,17 @@ RunSummary runWithoutOutput(Simulation<D>& simulation) {
   RunOptions options;
   options.writeOutput = false;
   return simulation.run(options);
+}
+
+// The message of the InputError that building the 1D scene raises, or "no error".
+inline std::string inputError(const std::string& file, std::vector<std::string> overrides) {
+  try {
+    SourceScene s(file, std::move(overrides));
+    Simulation<1> simulation(s.scene, s.catalog);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 inline RunSummary runWithoutOutput(const std::string& file, std::vector<std::string> overrides) {

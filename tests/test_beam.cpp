@@ -104,13 +104,7 @@ TEST(RayBeam, RunKeepsTheEnergyBudgetAndAccountsTheBeam) {
 
 TEST(RayBeam, BadInputNamesTheKey) {
   auto message = [](std::vector<std::string> set) {
-    try {
-      SourceScene s("scenes/multiphysics/beam-slab.toml", std::move(set));
-      Simulation<1> sim(s.scene, s.catalog);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return pecm::test::inputError("scenes/multiphysics/beam-slab.toml", std::move(set));
   };
   EXPECT_NE(message({"matter.beam.absorption={ metal = 0.1 }"}).find("absorption.metal"),
             std::string::npos);

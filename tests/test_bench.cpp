@@ -57,13 +57,7 @@ TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
 
 TEST(BenchScene, BadResolutionAndWindowAreInputErrors) {
   auto message = [](std::vector<std::string> set) {
-    try {
-      SourceScene s(kScene, std::move(set));
-      Simulation<1> sim(s.scene, s.catalog);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return pecm::test::inputError(kScene, std::move(set));
   };
   EXPECT_NE(message({"discretization.dx=0.01"}).find("either dx or n_left"), std::string::npos);
   EXPECT_NE(message({"discretization.n_left=0"}).find("n_left: must be >= 1"), std::string::npos);

@@ -38,7 +38,7 @@ TEST(Jwl, DerivativesAndSoundSpeedAreConsistent) {
 }
 
 TEST(Jwl, ChapmanJouguetStateOfTntMatchesTheHandbook) {
-  const ChapmanJouguetState cj = chapmanJouguet(kTnt, kRho0, 0.0, kE0);
+  const DetonationState cj = chapmanJouguet(kTnt, kRho0, 0.0, kE0);
   std::printf(
       "TNT CJ: D = %.1f m/s (handbook 6930), p = %.3f GPa (21.0), rho = %.1f kg/m^3, "
       "u = %.1f m/s\n",

@@ -59,6 +59,7 @@ void expectSameFields(const io::SnapshotData& a, const io::SnapshotData& b,
   EXPECT_EQ(a.p, b.p) << what << ": p";
   EXPECT_EQ(a.h, b.h) << what << ": h";
   EXPECT_EQ(a.id, b.id) << what << ": id";
+  EXPECT_EQ(a.matter, b.matter) << what << ": matter";
 }
 
 // cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate by
@@ -215,6 +216,35 @@ TEST_P(Restart, ContinuesBitwise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("sph", "pecm", "crksph"));
+
+// A burn regroups the cloud whenever particles change matter: the restart takes the snapshot's
+// particle order and matters, and goes on bit for bit.
+TEST(Restart, ContinuesBitwiseThroughMassTransfer) {
+  const std::string burn = scene("scenes/multiphysics/detonation-tnt.toml");
+  const std::string common = " --set output.every=2e-6 --set run.t_end=6e-6";
+  const fs::path full = freshDir("burn-full"), half = freshDir("burn-half"),
+                 moved = freshDir("burn-moved");
+  ASSERT_EQ(pecmCommand("run " + burn + common + " --out " + full.string()).code, 0);
+  ASSERT_EQ(
+      pecmCommand("run " + burn + common + " --set run.t_end=4e-6 --out " + half.string()).code, 0);
+  const fs::path halfFile = half / "detonation-tnt.h5";
+  const Result r = pecmCommand("run " + burn + common + " --out " + moved.string() + " --restart " +
+                               halfFile.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  io::Hdf5Reader a(full / "detonation-tnt.h5"), b(moved / "detonation-tnt.h5");
+  ASSERT_EQ(a.snapshots().size(), 4u);
+  ASSERT_EQ(b.snapshots().size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    expectSameFields(a.read(k), b.read(k), "snapshot " + std::to_string(k));
+  }
+  EXPECT_NE(a.read(1).id, a.read(3).id);  // the order did change on the way
+  const auto ha = a.history(), hb = b.history();
+  ASSERT_EQ(ha.size(), hb.size());
+  for (std::size_t k = 0; k < ha.size(); ++k) {
+    EXPECT_EQ(ha[k].total, hb[k].total) << k;
+    EXPECT_EQ(ha[k].external, hb[k].external) << k;
+  }
+}
 
 TEST(Restart, BadRestartFilesAreInputErrors) {
   const fs::path out = freshDir("restart-bad");

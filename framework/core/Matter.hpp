@@ -4,6 +4,7 @@
 // shared cloud, an EOS and its own modularizing factors; VirtualMatter has no mass (rays,
 // fields, radiation) and acts on substantial matter through sources.
 #include <string>
+#include <vector>
 
 namespace pecm {
 
@@ -23,6 +24,9 @@ class Matter {
   virtual bool isSubstantial() const = 0;
   // One-line description with every parameter (written to the output file).
   virtual std::string describe() const = 0;
+  // Names of the registered modules through which this matter acts beyond the method's
+  // equations (a beam's deposition, an explosive's burn); none by default.
+  virtual std::vector<std::string> sourceModules() const { return {}; }
 
  private:
   std::string name_;

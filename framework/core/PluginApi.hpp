@@ -7,7 +7,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 3;
+inline constexpr int kPluginAbiVersion = 4;
 
 struct PluginApi {
   int abiVersion;

@@ -25,9 +25,28 @@ void readFactor(const SceneNode& f, const char* key, double& value) {
 SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& context)
     : Matter(node.string("name"), node.string("class")) {
   if (name().empty()) node.fail("name", "must not be empty");
+  rho0_ = node.positive("rho");
+  if (!node.has("region")) {
+    // A matter without region starts with no particles and receives them by mass transfer
+    // (an explosive's products): it has no initial state, and rho is its EOS's reference.
+    for (const char* key : {"e", "p", "v", "hot_spot"}) {
+      if (node.has(key)) {
+        node.fail(key,
+                  "has no meaning for a matter without region: it starts with no particles "
+                  "(give a region, or leave the key out)");
+      }
+    }
+    BuildContext eosContext{context.catalog, context.dimension, rho0_};
+    const SceneNode eosNode = node.table("eos");
+    const std::string type = eosNode.string("type");
+    eos_ = context.catalog.eos()
+               .at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"))
+               .create(eosNode, eosContext);
+    readFactors(node);
+    return;
+  }
   shape_ = readShape(node, context.dimension);
   region_ = shape_->bounds();
-  rho0_ = node.positive("rho");
 
   const int dim = context.dimension;
   if (node.isTable("v")) {
@@ -82,6 +101,10 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
                        spot->choice("profile", "uniform", {"uniform", "gaussian"}) == "gaussian"};
   }
 
+  readFactors(node);
+}
+
+void SubstantialMatter::readFactors(const SceneNode& node) {
   if (auto f = node.optionalTable("factors")) {
     readFactor(*f, "alpha", factors_.alpha);
     readFactor(*f, "beta", factors_.beta);
@@ -109,7 +132,8 @@ std::string SubstantialMatter::describe() const {
   std::ostringstream s;
   s.precision(17);
   s << className() << " '" << name() << "': rho0=" << rho0_ << " e0=" << e0_
-    << " p0=" << initialPressure() << "; region: " << shape_->describe();
+    << " p0=" << initialPressure()
+    << "; region: " << (shape_ ? shape_->describe() : std::string("none (starts empty)"));
   if (radial_) s << "; radial velocity " << radial_->speed;
   if (hotSpot_) s << "; hot spot " << hotSpot_->energy << " within " << hotSpot_->radius;
   s << "; eos: " << eos_->describe() << "; factors: " << factors_.describe();

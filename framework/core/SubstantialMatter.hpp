@@ -20,6 +20,8 @@
 //   eos = { type = "linear-mie-gruneisen", c0 = 1290.0, gamma = 5.0 }
 //   factors = { alpha = 1.0, beta = 2.0, eps = 0.01, g1 = 0.1, g2 = 0.2, eta = 0.01,
 //               delta = 0.5, theta = 0.01 }  # optional: the paper's Table 3 by default
+// Without `region` the matter starts empty (no e, p, v or hot_spot; rho is its EOS's reference
+// density): it receives particles by mass transfer, as an explosive's products do.
 #include <array>
 #include <memory>
 #include <optional>
@@ -45,10 +47,13 @@ class SubstantialMatter : public Matter {
 
   const Eos& eos() const { return *eos_; }
   const ModularizingFactors& factors() const { return factors_; }
+  // A matter without region starts with no particles and receives them by mass transfer (the
+  // products of an explosive's burn); it has no shape, no initial state and no region.
+  bool startsEmpty() const { return !shape_; }
   const Shape& shape() const { return *shape_; }
   // The box holding the shape (the shape itself when isBox()).
   const Region& region() const { return region_; }
-  bool isBox() const { return shape_->isBox(); }
+  bool isBox() const { return !shape_ || shape_->isBox(); }
   double initialDensity() const { return rho0_; }
   double initialEnergy() const { return e0_; }
   double initialPressure() const { return eos_->pressure(rho0_, e0_); }
@@ -90,6 +95,8 @@ class SubstantialMatter : public Matter {
                            std::span<double> p, std::span<double> c) const;
 
  protected:
+  void readFactors(const SceneNode& node);
+
   std::unique_ptr<Eos> eos_;
   ModularizingFactors factors_;
 

@@ -14,8 +14,8 @@ class VirtualMatter : public Matter {
  public:
   using Matter::Matter;
   bool isSubstantial() const final { return false; }
-  // Names of the registered modules through which this matter acts.
-  virtual std::vector<std::string> sourceModules() const = 0;
+  // A virtual matter acts only through its modules: every class names them.
+  std::vector<std::string> sourceModules() const override = 0;
 };
 
 }  // namespace pecm

@@ -33,6 +33,10 @@ class InterfaceGapTracker {
     Index worst = -1;  // the particle of the largest gap
   };
   Gap measure(const io::SnapshotView& s) const;
+  // After the cloud was reordered (a mass transfer): particle i is now particle to[i].
+  void renumber(const std::vector<Index>& to) {
+    for (Index& i : set_) i = to[static_cast<std::size_t>(i)];
+  }
   static constexpr double kSearchSpacings = 4.0;
 
  private:

@@ -7,14 +7,17 @@
 // is solved at each v by secant steps on p (one step is exact for a Mie-Grueneisen EOS, p linear
 // in e), and D^2 is minimised by golden-section search. At the CJ point the flow behind the
 // front is sonic, D = u + c (a check the tests make with the EOS's own sound speed).
+// A detonation driven faster than D_CJ with nothing behind it to support it (a program burn at a
+// prescribed D > D_CJ) is weak: its state is where the Rayleigh line of that D cuts the Hugoniot
+// on the side of less compression, rho < rho_CJ, and the flow behind is supersonic, u + c < D.
 #include "framework/core/Eos.hpp"
 
 namespace pecm {
 
-struct ChapmanJouguetState {
-  double detonationSpeed = 0.0;  // D_CJ, m/s
-  double pressure = 0.0;         // p_CJ, Pa
-  double density = 0.0;          // rho_CJ
+struct DetonationState {
+  double detonationSpeed = 0.0;  // D, m/s
+  double pressure = 0.0;         // p behind the front, Pa
+  double density = 0.0;          // rho behind the front
   double energy = 0.0;           // e_CJ, J/kg
   double velocity = 0.0;         // particle velocity behind the front, u = D (1 - rho0 / rho)
 };
@@ -22,6 +25,10 @@ struct ChapmanJouguetState {
 // The products' Hugoniot pressure at density rho from the unreacted state.
 double hugoniotPressure(const Eos& products, double rho0, double p0, double e0, double rho);
 
-ChapmanJouguetState chapmanJouguet(const Eos& products, double rho0, double p0, double e0);
+DetonationState chapmanJouguet(const Eos& products, double rho0, double p0, double e0);
+
+// The weak detonation at speed D >= D_CJ (the CJ state at D = D_CJ). Throws std::domain_error
+// below D_CJ: no steady detonation runs slower.
+DetonationState weakDetonation(const Eos& products, double rho0, double p0, double e0, double D);
 
 }  // namespace pecm

@@ -2,6 +2,7 @@
 // A physics module (Spheral's Physics package interface): it declares the fields it reads and
 // writes, adds its contribution to the rates in evaluate(), and may limit the time step.
 // The scheduler calls each module once per stage (one virtual call per module, never per pair).
+#include <cstdint>
 #include <string>
 
 #include "framework/run/Fields.hpp"
@@ -26,6 +27,15 @@ class PhysicsModule {
   // Largest stable step at Courant number 1 from the latest evaluation (+inf: no limit).
   virtual StepLimit stableTimeStep() const { return {}; }
   virtual TimePart timePart() const { return TimePart::Explicit; }
+  // Mass transfer between matters, at the end of each accepted step at time t: sets matter[i]
+  // of the real particles (id: their stable ids, n of them) that change matter now, and returns
+  // true if any did; the run then regroups the cloud by matter. None by default.
+  virtual bool transferMatter(double /*t*/, const std::int64_t* /*id*/, std::int32_t* /*matter*/,
+                              std::size_t /*n*/) {
+    return false;
+  }
+  // What transferMatter moves, for the module graph (empty: nothing).
+  virtual std::string transfer() const { return {}; }
 };
 
 }  // namespace pecm

@@ -11,7 +11,7 @@ namespace pecm {
 
 RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, std::size_t n,
                               const std::int64_t* id, const std::int32_t* matter, double tEnd,
-                              std::optional<std::pair<int, int>> gapMatters) {
+                              std::optional<std::pair<int, int>> gapMatters, bool transfers) {
   const std::string where = "--restart " + file.string() + ": ";
   std::unique_ptr<io::Hdf5Reader> reader;
   try {
@@ -41,7 +41,19 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
   r.state = reader->read(index);
   const io::SnapshotData& s = r.state;
   bool same = s.rho.size() == n;
-  for (std::size_t i = 0; same && i < n; ++i) same = s.id[i] == id[i] && s.matter[i] == matter[i];
+  if (transfers && same) {
+    // Ids are a permutation of the scene's (which are 0 .. n-1 in the scene's order).
+    // (The caller checks the matters: grouped in id order.)
+    std::vector<bool> seen(n, false);
+    for (std::size_t i = 0; same && i < n; ++i) {
+      const std::int64_t k = s.id[i];
+      same = k >= 0 && k < static_cast<std::int64_t>(n) && !seen[static_cast<std::size_t>(k)];
+      if (same) seen[static_cast<std::size_t>(k)] = true;
+    }
+  }
+  for (std::size_t i = 0; !transfers && same && i < n; ++i) {
+    same = s.id[i] == id[i] && s.matter[i] == matter[i];
+  }
   if (!same) {
     throw InputError(where + "its particles (" + std::to_string(s.rho.size()) +
                      ") are not the scene's (" + std::to_string(n) +

@@ -24,9 +24,12 @@ struct RestartPoint {
 };
 
 // `id` and `matter` are the scene's particles (n of them); gapMatters the two matters of a
-// two-state scene whose interface gap is measured.
+// two-state scene whose interface gap is measured. With `transfers` (a run with mass transfer)
+// the snapshot's particles may be in another order and other matters: its ids must then be
+// the scene's ids in some order, and its matters the scene's.
 RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, std::size_t n,
                               const std::int64_t* id, const std::int32_t* matter, double tEnd,
-                              std::optional<std::pair<int, int>> gapMatters);
+                              std::optional<std::pair<int, int>> gapMatters,
+                              bool transfers = false);
 
 }  // namespace pecm

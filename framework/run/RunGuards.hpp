@@ -31,6 +31,10 @@ class RunGuards {
   static std::string likelyCause(double cfl);
   long inversionSteps() const { return inversionSteps_; }
   double deepestInversion() const { return maxDepth_; }
+  // After the cloud was reordered (a mass transfer): particle i is now particle to[i].
+  void renumber(const std::vector<Index>& to) {
+    for (Index& i : order_) i = to[static_cast<std::size_t>(i)];
+  }
   void afterStep(const ParticleCloud<D>& cloud, double t, long step, double stableDt, double cfl,
                  const std::string& stepLimitText);
 

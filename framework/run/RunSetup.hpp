@@ -1,6 +1,7 @@
 #pragma once
 // What a physics-module factory gets to build its module: the scene, the substantial matters
 // (ordered by id), the kernel, and what the scene switches on.
+#include <cstddef>
 #include <vector>
 
 #include "framework/kernels/Kernels.hpp"
@@ -36,6 +37,9 @@ struct RunSetup {
   const SceneNode* options = nullptr;
   // The grid spacing of the scene's lattice (m).
   double dx = 0.0;
+  // The initial positions, D per particle, indexed by particle id (a burn's lighting times).
+  const double* initialX = nullptr;
+  std::size_t particles = 0;
 };
 
 }  // namespace pecm

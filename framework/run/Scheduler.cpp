@@ -50,6 +50,22 @@ StepLimit Scheduler<D>::stableTimeStep() const {
 }
 
 template <int D>
+bool Scheduler<D>::transferMatter(double t, const std::int64_t* id, std::int32_t* matter,
+                                  std::size_t n) const {
+  bool moved = false;
+  for (const auto& m : modules_) moved |= m->transferMatter(t, id, matter, n);
+  return moved;
+}
+
+template <int D>
+bool Scheduler<D>::transfersMatter() const {
+  for (const auto& m : modules_) {
+    if (!m->transfer().empty()) return true;
+  }
+  return false;
+}
+
+template <int D>
 FieldSet Scheduler<D>::written() const {
   FieldSet s;
   for (const auto& m : modules_) s = s | m->writes();
@@ -83,6 +99,7 @@ std::string Scheduler<D>::explain() const {
       << " -> " << m.writes().describe();
     if (!after.empty()) s << "  (after " << after << ")";
     s << "\n";
+    if (!m.transfer().empty()) s << "      mass transfer at step ends: " << m.transfer() << "\n";
   }
   return s.str();
 }

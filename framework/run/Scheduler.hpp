@@ -30,6 +30,11 @@ class Scheduler {
     }
   }
   StepLimit stableTimeStep() const;
+  // Every module's mass transfer at the end of a step (PhysicsModule::transferMatter); true if
+  // some particle changed matter.
+  bool transferMatter(double t, const std::int64_t* id, std::int32_t* matter, std::size_t n) const;
+  // True if some module transfers mass between matters.
+  bool transfersMatter() const;
   // Union of the fields written by the modules.
   FieldSet written() const;
   std::vector<std::string> moduleNames() const;

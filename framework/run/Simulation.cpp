@@ -5,17 +5,10 @@
 #include <sstream>
 
 #include "framework/core/Errors.hpp"
-#include "framework/core/VirtualMatter.hpp"
 #include "framework/run/Parallel.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
 
 namespace pecm {
-
-namespace {
-
-const char* kAxes[3] = {"x", "y", "z"};
-
-}  // namespace
 
 template <int D>
 Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
@@ -23,16 +16,26 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   makeKernel(scene.kernel, kernel_);
   buildMatters();
-  try {
-    bool confined = true;  // walls or periodic faces across the flow keep it planar
-    for (int a = 1; a < D; ++a) {
-      for (const std::string& kind : scene.boundary[a]) {
-        confined &= kind == "wall" || kind == "periodic";
+  std::string emptyMatter;
+  for (const auto* m : matterView_) {
+    if (m->startsEmpty() && emptyMatter.empty()) emptyMatter = m->name();
+  }
+  if (!emptyMatter.empty()) {
+    exactFailure_ = "matter '" + emptyMatter +
+                    "' starts empty and receives particles by mass transfer, which no exact "
+                    "solution of the program includes";
+  } else {
+    try {
+      bool confined = true;  // walls or periodic faces across the flow keep it planar
+      for (int a = 1; a < D; ++a) {
+        for (const std::string& kind : scene.boundary[a]) {
+          confined &= kind == "wall" || kind == "periodic";
+        }
       }
+      riemann_ = RiemannProblem::of(matterView_, D, confined);
+    } catch (const std::exception& e) {
+      exactFailure_ = e.what();  // the run goes on without errors against an exact solution
     }
-    riemann_ = RiemannProblem::of(matterView_, D, confined);
-  } catch (const std::exception& e) {
-    exactFailure_ = e.what();  // the run goes on without errors against an exact solution
   }
   if (scene.metricsWindow && riemann_ &&
       !riemann_->restrictTo((*scene.metricsWindow)[0], (*scene.metricsWindow)[1])) {
@@ -91,6 +94,7 @@ void Simulation<D>::buildMatters() {
   }
   for (std::size_t a = 0; a < matterView_.size(); ++a) {
     for (std::size_t b = a + 1; b < matterView_.size(); ++b) {
+      if (matterView_[a]->startsEmpty() || matterView_[b]->startsEmpty()) continue;
       if (matterView_[a]->isBox() && matterView_[b]->isBox() &&
           matterView_[a]->region().overlaps(matterView_[b]->region())) {
         const SceneNode& node = substantialNodes_[b];
@@ -99,8 +103,18 @@ void Simulation<D>::buildMatters() {
       }
     }
   }
-  domain_ = matterView_.front()->region();
+  const SubstantialMatter* first = nullptr;
   for (const auto* m : matterView_) {
+    if (!m->startsEmpty() && !first) first = m;
+  }
+  if (!first) {
+    throw InputError(scene_.root.location() +
+                     ": every substantial matter is without region; at least one needs a region "
+                     "to hold particles at t = 0");
+  }
+  domain_ = first->region();
+  for (const auto* m : matterView_) {
+    if (m->startsEmpty()) continue;
     for (int a = 0; a < D; ++a) {
       domain_.lo[a] = std::min(domain_.lo[a], m->region().lo[a]);
       domain_.hi[a] = std::max(domain_.hi[a], m->region().hi[a]);
@@ -121,6 +135,7 @@ void Simulation<D>::checkForGaps() const {
   }
   double covered = 0.0, box = 1.0;
   for (const auto* m : matterView_) {
+    if (m->startsEmpty()) continue;
     double volume = 1.0;
     for (int a = 0; a < D; ++a) volume *= m->region().length(a);
     covered += volume;
@@ -131,8 +146,10 @@ void Simulation<D>::checkForGaps() const {
   s.precision(6);
   std::size_t after = 0;
   if (D == 1) {  // name the gap: the first matter whose region starts right of all before it
-    std::vector<std::size_t> order(matterView_.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < matterView_.size(); ++k) {
+      if (!matterView_[k]->startsEmpty()) order.push_back(k);
+    }
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return matterView_[a]->region().lo[0] < matterView_[b]->region().lo[0];
     });
@@ -168,7 +185,9 @@ void Simulation<D>::findRadialProblem() {
   }
   // Noh's margin: two kernel radii at the initial smoothing length.
   const double margin = 2.0 * kernelSupport(kernel_) * scene_.hOverDx * scene_.dx;
-  if (!riemann_) radial_ = RadialProblem::of(matterView_, D, mirrors, scene_.dx, margin);
+  bool empty = false;  // a matter that starts empty: no exact solution (see the constructor)
+  for (const auto* m : matterView_) empty |= m->startsEmpty();
+  if (!riemann_ && !empty) radial_ = RadialProblem::of(matterView_, D, mirrors, scene_.dx, margin);
   if (scene_.metricsRadius > 0.0) {
     if (!radial_) {
       scene_.root.table("metrics").fail(
@@ -177,107 +196,6 @@ void Simulation<D>::findRadialProblem() {
           "velocity; Sedov: one at rest with a hot spot), and this scene is none");
     }
     radial_->setMeasureRadius(scene_.metricsRadius);
-  }
-}
-
-template <int D>
-void Simulation<D>::buildBoundaries() {
-  const std::string where = scene_.document->file().string() + ": boundary.";
-  for (int a = 0; a < D; ++a) {
-    const auto& kinds = scene_.boundary[a];
-    if ((kinds[0] == "periodic") != (kinds[1] == "periodic")) {
-      throw InputError(where + kAxes[a] +
-                       ": periodic must be set on both faces of an axis (got [\"" + kinds[0] +
-                       "\", \"" + kinds[1] + "\"])");
-    }
-    for (int side = 0; side < 2; ++side) {
-      if (side == 1 && kinds[1] == "periodic") break;  // one object handles the axis
-      const auto& entry = catalog_.boundaries().at(kinds[side], where + kAxes[a]);
-      BoundarySetup<D> setup{scene_, a, side, domain_};
-      boundaries_.push_back(entry.create.template get<D>()(setup));
-    }
-  }
-}
-
-template <int D>
-void Simulation<D>::buildModules() {
-  MethodRequirements req;
-  for (const auto* m : matterView_) {
-    req.viscosity |= m->factors().viscosityOn();
-    req.heatFlux |= m->factors().heatFluxOn();
-    req.velocityAdjustment |= m->factors().velocityAdjustmentOn();
-  }
-  const SceneNode disc = scene_.root.table("discretization");
-  req.densitySummation =
-      disc.choice("density", "continuity", {"continuity", "summation"}) == "summation";
-  densitySummation_ = req.densitySummation;
-  const SceneNode run = scene_.root.table("run");
-  const auto& method =
-      catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
-  RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
-  setup.dx = scene_.dx;
-  // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons
-  // (pecm compare, --method): their keys and values are checked here by building those
-  // methods' modules, which are then dropped.
-  for (const auto* entry : catalog_.methods().entries()) {
-    if (entry->name == scene_.method || !scene_.root.has(entry->name)) continue;
-    for (const std::string& name : entry->create(req)) {
-      const auto& other = catalog_.modules().at(name, "method '" + entry->name + "'");
-      other.create.template get<D>()(setup);
-    }
-  }
-  std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
-  for (const std::string& name : method.create(req)) {
-    const auto& entry = catalog_.modules().at(name, "method '" + scene_.method + "'");
-    modules.push_back(entry.create.template get<D>()(setup));
-  }
-  // The exact Riemann, Noh and Sedov solutions know no sources and no added modules.
-  auto dropExactSolutions = [&](const std::string& what) {
-    if (riemann_ || radial_) {
-      exactFailure_ = what + " adds to the flow, which no exact solution of the program includes";
-    }
-    riemann_.reset();
-    radial_.reset();
-  };
-  // Virtual matters act through their source modules (a beam through its deposition).
-  for (const auto& matter : matters_) {
-    const auto* virtualMatter = dynamic_cast<const VirtualMatter*>(matter.get());
-    if (!virtualMatter) continue;
-    RunSetup<D> sourceSetup = setup;
-    sourceSetup.source = virtualMatter;
-    dropExactSolutions("the " + virtualMatter->className() + " '" + virtualMatter->name() + "'");
-    for (const std::string& name : virtualMatter->sourceModules()) {
-      const auto& entry = catalog_.modules().at(name, "matter '" + matter->name() + "'");
-      modules.push_back(entry.create.template get<D>()(sourceSetup));
-    }
-  }
-  // Modules the scene names in [[module]] tables, after those of the method and the matters.
-  for (const SceneNode& node : scene_.modules) {
-    const std::string type = node.string("type");
-    const auto& entry =
-        catalog_.modules().at(type, node.location("type") + ": " + node.keyPath("type"));
-    for (const auto& m : modules) {
-      if (m->name() == type) {
-        node.fail("type", "module '" + type + "' is already part of the run (method '" +
-                              scene_.method + "' or a matter names it)");
-      }
-    }
-    RunSetup<D> moduleSetup = setup;
-    moduleSetup.options = &node;
-    dropExactSolutions("module '" + type + "'");
-    modules.push_back(entry.create.template get<D>()(moduleSetup));
-  }
-  scheduler_ = std::make_unique<Scheduler<D>>(std::move(modules));
-  if (scheduler_->written().contains(Field::ExternalEnergy)) {
-    // The external-energy account: one more integrated scalar, zero at t = 0.
-    cloud_.layout.extra = 1;
-    cloud_.state.resize(cloud_.layout.size(), 0.0);
-    scratchRates_.resize(cloud_.layout.size(), 0.0);
-  }
-  derived_.assign(static_cast<int>(Field::Count), {});
-  const FieldSet written = scheduler_->written();
-  for (Field f : {Field::VelocityDivergence}) {
-    if (written.contains(f)) derived_[static_cast<int>(f)].resize(cloud_.size());
   }
 }
 
@@ -351,6 +269,7 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   s.rho = L.rho(y);
   s.e = L.e(y);
   s.ghosts = &cloud_.ghosts;
+  s.id = cloud_.id.data();
   s.m = cloud_.m.data();
   s.h = cloud_.h.data();
   s.matter = cloud_.matter.data();
@@ -396,23 +315,6 @@ void Simulation<D>::rhsImplicit(double t, const double* y, double* ydot) {
   stage_.drho = kept.drho;
   stage_.de = kept.de;
   stage_.dExternal = kept.dExternal;
-}
-
-template <int D>
-std::string Simulation<D>::explain() const {
-  std::string s = "module graph of " + scene_.document->file().string() + " (method " +
-                  scene_.method + ", D = " + std::to_string(D) + "), in evaluation order:\n" +
-                  scheduler_->explain();
-  s += "  integrated state per particle: position, velocity, density, energy";
-  if (cloud_.layout.extra) s += "; and the external-energy account";
-  s += "\n  time integration: ";
-  if (scheduler_->hasImplicit()) {
-    s += "ARKStep IMEX, ARK3(2)4L[2]SA: the explicit modules in the explicit part, the implicit "
-         "ones solved by Newton with matrix-free GMRES\n";
-  } else {
-    s += "ERKStep, table " + scene_.integrator.table + " (no implicit module)\n";
-  }
-  return s;
 }
 
 template <int D>

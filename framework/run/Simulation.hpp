@@ -102,6 +102,11 @@ class Simulation {
   const std::optional<RadialProblem>& radialProblem() const { return radial_; }
   // Why a two-matter 1D scene has no exact solution (empty if it has one or is no such scene).
   const std::string& exactFailure() const { return exactFailure_; }
+  // Mass transfer at the end of a step at time t (an explosive's burn): the modules set the
+  // new matters, and the cloud is regrouped by matter (a stable counting sort) so that each
+  // matter's particles stay one range. Returns the new index of each old particle, or nothing
+  // if no particle moved. Neighbour lists and rates are invalidated; the caller resets ARKODE.
+  std::vector<Index> transferMatter(double t);
   // Updates p and c of the cloud's current state (for output and diagnostics).
   void updateDerived();
   // The density of the current state: the state's rho, or the summation (density summation).
@@ -120,6 +125,13 @@ class Simulation {
   // Adds each matter's hot spot energy to e of its particles within the spot, per unit mass.
   void depositHotSpots();
   void buildModules();
+  // A restart of a run with mass transfer: the cloud takes the snapshot's particle order (by
+  // id) and matters. False if those matters are not grouped in id order.
+  bool adoptOrder(const std::vector<std::int64_t>& id, const std::vector<std::int32_t>& matter);
+  // New particle k is old particle from[k], in every per-particle array.
+  void permuteParticles(const std::vector<Index>& from);
+  // Sets each matter's range from the cloud's matter ids; false if they are not grouped.
+  bool updateRanges();
   void prepareStage(double t, const double* y);
   // Zeroes ydot and points the stage's rates into it.
   void bindRates(double* ydot);

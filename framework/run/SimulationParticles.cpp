@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "framework/core/Errors.hpp"
 #include "framework/run/Lattice.hpp"
@@ -43,11 +44,14 @@ void Simulation<D>::buildParticles() {
                                    "): it caps h_i = h_over_dx (m_i / rho_i)^(1/D) from above");
   }
   double rhoMax = 0.0;
-  for (const auto* m : matterView_) rhoMax = std::max(rhoMax, m->initialDensity());
+  for (const auto* m : matterView_) {
+    if (!m->startsEmpty()) rhoMax = std::max(rhoMax, m->initialDensity());
+  }
   std::vector<double> spacing;
   for (const auto* m : matterView_) {
-    spacing.push_back(equalMass ? scene_.dx * std::pow(rhoMax / m->initialDensity(), 1.0 / D)
-                                : scene_.dx);
+    spacing.push_back(equalMass && !m->startsEmpty()
+                          ? scene_.dx * std::pow(rhoMax / m->initialDensity(), 1.0 / D)
+                          : scene_.dx);
   }
   const double dx = *std::max_element(spacing.begin(), spacing.end());
   std::vector<Region> fill;
@@ -70,7 +74,9 @@ void Simulation<D>::buildParticles() {
   // that fails (or a count that overflows).
   double estimate = 0.0;
   for (std::size_t k = 0; k < fill.size(); ++k) {
-    estimate += Lattice<D>::estimateCells(fill[k], spacing[k], kind);
+    if (!matterView_[k]->startsEmpty()) {
+      estimate += Lattice<D>::estimateCells(fill[k], spacing[k], kind);
+    }
   }
   if (!(estimate <= static_cast<double>(scene_.maxParticles))) {
     std::ostringstream m;
@@ -88,6 +94,7 @@ void Simulation<D>::buildParticles() {
   std::size_t n = 0;
   for (std::size_t k = 0; k < fill.size(); ++k) {
     const SubstantialMatter* m = matterView_[k];
+    if (m->startsEmpty()) continue;  // it receives particles by mass transfer
     const Lattice<D> L(fill[k], spacing[k], kind);
     volumes[k] = L.pointVolume();
     const Region& box = m->region();
@@ -150,7 +157,7 @@ void Simulation<D>::checkShapeOverlaps() const {
   for (std::size_t a = 0; a < matterView_.size(); ++a) {
     for (std::size_t b = 0; b < matterView_.size(); ++b) {
       const SubstantialMatter *ma = matterView_[a], *mb = matterView_[b];
-      if (a == b || (ma->isBox() && mb->isBox())) continue;
+      if (a == b || (ma->isBox() && mb->isBox()) || ma->startsEmpty()) continue;
       for (Index i = mb->begin(); i < mb->end(); ++i) {
         std::array<double, 3> x{0.0, 0.0, 0.0};
         for (int d = 0; d < D; ++d) x[d] = cloud_.x()[D * i + d];
@@ -194,6 +201,85 @@ void Simulation<D>::depositHotSpots() {
       cloud_.e()[inside[q]] += weight[q] * spot->energy / mass;
     }
   }
+}
+
+template <int D>
+std::vector<Index> Simulation<D>::transferMatter(double t) {
+  if (!scheduler_->transferMatter(t, cloud_.id.data(), cloud_.matter.data(), cloud_.size())) {
+    return {};
+  }
+  // A stable counting sort by matter id: each matter's particles keep their order.
+  const std::size_t n = cloud_.size();
+  std::vector<std::size_t> next(matterView_.size() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++next[static_cast<std::size_t>(cloud_.matter[i]) + 1];
+  for (std::size_t k = 1; k < next.size(); ++k) next[k] += next[k - 1];
+  std::vector<Index> from(n), to(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = next[static_cast<std::size_t>(cloud_.matter[i])]++;
+    from[k] = static_cast<Index>(i);
+    to[i] = static_cast<Index>(k);
+  }
+  permuteParticles(from);
+  if (!updateRanges()) throw std::logic_error("mass transfer left the cloud out of matter order");
+  return to;
+}
+
+template <int D>
+bool Simulation<D>::adoptOrder(const std::vector<std::int64_t>& id,
+                               const std::vector<std::int32_t>& matter) {
+  const std::size_t n = cloud_.size();
+  std::vector<Index> where(n, -1), from(n);
+  for (std::size_t i = 0; i < n; ++i) where[static_cast<std::size_t>(cloud_.id[i])] = Index(i);
+  for (std::size_t k = 0; k < n; ++k) from[k] = where[static_cast<std::size_t>(id[k])];
+  permuteParticles(from);
+  std::copy(matter.begin(), matter.end(), cloud_.matter.begin());
+  return updateRanges();
+}
+
+template <int D>
+void Simulation<D>::permuteParticles(const std::vector<Index>& from) {
+  const std::size_t n = cloud_.size();
+  // Every per-particle array of the real particles: new particle k is old particle from[k].
+  auto permute = [&](auto* data, std::size_t width) {
+    using T = std::remove_reference_t<decltype(*data)>;
+    const std::vector<T> old(data, data + width * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = static_cast<std::size_t>(from[k]);
+      std::copy(old.begin() + width * i, old.begin() + width * (i + 1), data + width * k);
+    }
+  };
+  permute(cloud_.x(), D);
+  permute(cloud_.v(), D);
+  permute(cloud_.rho(), 1);
+  permute(cloud_.e(), 1);
+  permute(cloud_.m.data(), 1);
+  permute(cloud_.h.data(), 1);
+  permute(cloud_.matter.data(), 1);
+  permute(cloud_.p.data(), 1);
+  permute(cloud_.c.data(), 1);
+  permute(cloud_.id.data(), 1);
+  permute(initialX_.data(), D);
+  permute(summedRho_.data(), 1);
+  std::vector<Index> to(n);
+  for (std::size_t k = 0; k < n; ++k) to[static_cast<std::size_t>(from[k])] = Index(k);
+  interfaceGaps_.renumber(to);
+  for (std::size_t k = 0; k < n; ++k) radius_[k] = support_ * cloud_.h[k];
+  neighbors_.invalidate();  // ghosts and lists name the old indices
+  haveRates_ = false;       // and so do the latest rates
+}
+
+template <int D>
+bool Simulation<D>::updateRanges() {
+  // The cloud is grouped by matter id, in id order.
+  const std::size_t n = cloud_.size();
+  Index begin = 0;
+  for (const auto* m : matterView_) {
+    Index end = begin;
+    while (end < Index(n) && cloud_.matter[end] == m->id()) ++end;
+    const_cast<SubstantialMatter*>(m)->setParticleRange(begin, end);
+    begin = end;
+  }
+  return begin == Index(n);
 }
 
 template class Simulation<1>;

@@ -72,8 +72,13 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   if (!options.restartFile.empty()) {
     std::optional<std::pair<int, int>> gapMatters;
     if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
+    const bool transfers = scheduler_->transfersMatter();
     restart = readRestartPoint(options.restartFile, D, cloud_.size(), cloud_.id.data(),
-                               cloud_.matter.data(), scene_.tEnd, gapMatters);
+                               cloud_.matter.data(), scene_.tEnd, gapMatters, transfers);
+    if (transfers && !adoptOrder(restart->state.id, restart->state.matter)) {
+      throw InputError("--restart " + options.restartFile.string() +
+                       ": its particles are not grouped by matter; the file is damaged");
+    }
   }
 
   std::unique_ptr<io::Hdf5Writer> h5;
@@ -222,6 +227,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
       bool wrapped = false;
       for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
       if (wrapped) integrator.reset();
+      const std::vector<Index> moved = transferMatter(t);
+      if (!moved.empty()) {
+        guards.renumber(moved);
+        integrator.reset();
+      }
       updateSummedDensity(t);
       prepareStage(t, cloud_.state.data());
       if (options.progress) {
@@ -286,8 +296,11 @@ void Simulation<D>::finishReport(RunSummary& summary) const {
   ErrorReport& r = summary.report;
   const io::HistoryRow& a = summary.initial;
   const io::HistoryRow& b = summary.final;
-  // Energy added from outside (a beam) is not a conservation error.
-  r.dERel = ((b.total - b.external) - (a.total - a.external)) / std::abs(a.total);
+  // Energy added from outside (a beam, a burn's chemical energy) is not a conservation error;
+  // the drift is relative to the larger of the initial energy and the energy added (a charge
+  // at rest with e = 0 starts with none).
+  const double scale = std::max(std::abs(a.total), std::abs(b.external - a.external));
+  r.dERel = ((b.total - b.external) - (a.total - a.external)) / scale;
   double dp = 0.0;
   for (int d = 0; d < 3; ++d) dp += std::pow(b.momentum[d] - a.momentum[d], 2);
   r.dPRel = summary.momentumScale > 0.0 ? std::sqrt(dp) / summary.momentumScale : 0.0;

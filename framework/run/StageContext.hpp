@@ -29,6 +29,7 @@ struct StageContext {
   const double* v = nullptr;
   const double* rho = nullptr;
   const double* e = nullptr;
+  const std::int64_t* id = nullptr;  // stable particle ids (real particles)
   // Mutable so that a module replacing a state field (density summation) refreshes the ghosts.
   GhostSet<D>* ghosts = nullptr;
 

@@ -32,6 +32,7 @@ void BufferBoundary<D>::extendRegions(const std::vector<const SubstantialMatter*
   const double face = side_ == 0 ? domain_.lo[axis_] : domain_.hi[axis_];
   const double tol = 1e-9 * std::max(1.0, std::abs(face));
   for (std::size_t k = 0; k < matters.size(); ++k) {
+    if (matters[k]->startsEmpty()) continue;
     const Region& r = matters[k]->region();
     const double edge = side_ == 0 ? r.lo[axis_] : r.hi[axis_];
     if (std::abs(edge - face) > tol) continue;
