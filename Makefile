@@ -7,7 +7,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   python3-numpy python3-h5py python3-matplotlib libbenchmark-dev
 
 .PHONY: deps configure build run test clean paper convergence bench bench-sod bench-ex4 bench-micro \
-  test-asan fuzz deps-clang stress multid
+  test-asan fuzz deps-clang stress multid multiphysics
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -188,3 +188,16 @@ bench-micro: deps
 # under 20 min on two cores).
 multid: build
 	/usr/bin/python3 apps/multid_doc.py $(BUILD)/bin/pecm results/multid docs/multid.md docs/figures
+
+# The coupled scenes of docs/multiphysics.md with every method (pecm compare), their tables
+# (results/multiphysics/*-compare.md, *-table.md) and figures (docs/figures/*.png); 30 s.
+MULTIPHYSICS_SCENES = explosive-plate beam-ablation
+multiphysics: build
+	@mkdir -p results/multiphysics
+	@for s in $(MULTIPHYSICS_SCENES); do \
+	  $(BUILD)/bin/pecm compare scenes/multiphysics/$$s.toml --methods sph,rkpm,cspm,msph,pecm,crksph \
+	    --out results/multiphysics > results/multiphysics/$$s-compare.log 2>&1; \
+	  /usr/bin/python3 apps/plot_multiphysics.py results/multiphysics $$s > results/multiphysics/$$s-table.md; \
+	  cp results/multiphysics/$$s.png docs/figures/$$s.png; \
+	done
+	@echo "wrote results/multiphysics/ and the figures of docs/figures/ ($(MULTIPHYSICS_SCENES))"

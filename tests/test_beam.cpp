@@ -116,3 +116,25 @@ TEST(RayBeam, BadInputNamesTheKey) {
             std::string::npos);
   EXPECT_NE(message({"matter.beam.intensity=-1.0"}).find("matter[2].intensity"), std::string::npos);
 }
+
+// The coupled scene (scenes/multiphysics/beam-ablation.toml, its method pecm): the pulse,
+// 1e13 W/m^2 for 1 us with a 0.05 us fall, 1.025e7 J/m^2 in all, crosses the transparent gas
+// and the aluminium absorbs 1 - exp(-tau) of it, tau = kappa sigma = 0.37 * 2700 * 0.005 (in 1D
+// the column mass sigma does not change as the metal moves). The heated face expands into the
+// gas and the metal's front face moves out.
+TEST(RayBeam, AblationSceneAbsorbsThePulseAndPushesTheGas) {
+  SourceScene s("scenes/multiphysics/beam-ablation.toml");
+  Simulation<1> sim(s.scene, s.catalog);
+  const double face0 = sim.cloud().x()[sim.matters()[0]->end() - 1];
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  ASSERT_NEAR(r.endTime, 1.0e-5, 1e-15);
+  const double fluence = 1.0e13 * (1.0e-6 + 0.5 * 0.05e-6);
+  const double absorbed = fluence * (1.0 - std::exp(-0.37 * 2700.0 * 0.005));
+  EXPECT_NEAR(r.final.external / absorbed, 1.0, 1e-3);
+  const auto* metal = sim.matters()[0];
+  double face = -1.0;
+  for (Index i = metal->begin(); i < metal->end(); ++i) face = std::max(face, sim.cloud().x()[i]);
+  std::printf("absorbed %.6g of %.6g J/m^2; front face %.4g -> %.4g mm\n", r.final.external,
+              absorbed, face0 * 1e3, face * 1e3);
+  EXPECT_GT(face - face0, 0.1e-3);  // measured 0.27 mm (pecm)
+}

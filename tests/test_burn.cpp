@@ -186,3 +186,28 @@ TEST(ProgramBurn, ListShowsTheMultiphysicsEntries) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " in\n" << r.output;
   }
 }
+
+// The coupled scene (scenes/multiphysics/explosive-plate.toml, its method pecm): the charge
+// burns out and drives the plate; at t_end the plate's speed is near Gurney's open-faced
+// sandwich estimate, sqrt(2 E_G) [((1 + 2 M/C)^3 + 1) / (6 (1 + M/C)) + M/C]^(-1/2) = 835 m/s
+// with TNT's sqrt(2 E_G) = 2440 m/s (measured: pecm 712, sph 755, crksph 763 m/s; Gurney's
+// estimate is good to about 10 %).
+TEST(ProgramBurn, ExplosivePlateBurnsOutAndDrivesThePlateNearGurney) {
+  SourceScene s("scenes/multiphysics/explosive-plate.toml");
+  Simulation<1> sim(s.scene, s.catalog);
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  ASSERT_NEAR(r.endTime, 3.0e-5, 1e-15);
+  EXPECT_EQ(sim.matters()[0]->end() - sim.matters()[0]->begin(), 0);  // all burnt
+  const auto* metal = sim.matters()[2];
+  double mass = 0.0, momentum = 0.0;
+  for (Index i = metal->begin(); i < metal->end(); ++i) {
+    mass += sim.cloud().m[i];
+    momentum += sim.cloud().m[i] * sim.cloud().v()[i];
+  }
+  const double ratio = (15750.0 * 0.01) / (1630.0 * 0.05);
+  const double gurney =
+      2440.0 / std::sqrt((std::pow(1.0 + 2.0 * ratio, 3) + 1.0) / (6.0 * (1.0 + ratio)) + ratio);
+  EXPECT_NEAR(gurney, 835.0, 1.0);
+  std::printf("plate speed %.1f m/s, Gurney %.1f m/s\n", momentum / mass, gurney);
+  EXPECT_NEAR(momentum / mass / gurney, 1.0, 0.2);
+}
