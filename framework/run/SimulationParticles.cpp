@@ -1,5 +1,6 @@
 // The initial particles of a scene: each matter's lattice points inside its shape, their state,
-// the hot spots, and the check that no particle lies in two matters' shapes.
+// the hot spots, and the check that no particle lies in two matters' shapes; and the cloud's
+// regrouping by matter after a mass transfer (or on a restart of a run with one).
 #include <algorithm>
 #include <cmath>
 #include <sstream>
