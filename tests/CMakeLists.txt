@@ -50,7 +50,7 @@ pecm_test(test_beam test_beam.cpp)
 pecm_test(test_conduction test_conduction.cpp)
 pecm_test(test_jwl test_jwl.cpp)
 pecm_test(test_burn test_burn.cpp)
-add_dependencies(test_burn pecm)
+add_dependencies(test_burn pecm pecm_body_force)
 add_dependencies(test_conduction pecm)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)

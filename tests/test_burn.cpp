@@ -179,10 +179,12 @@ TEST(ProgramBurn, BadInputNamesTheKey) {
 }
 
 TEST(ProgramBurn, ListShowsTheMultiphysicsEntries) {
-  const auto r = pecm::test::runPecm("list");
+  // The built-in entries, and the module plugin's with the file it came from.
+  const auto r = pecm::test::runPecm("list --plugin " + std::string(PECM_TEST_BINARY_DIR) +
+                                     "/lib/libpecm_body_force.so");
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* name :
-       {"explosive", "program-burn", "jwl", "ray-beam", "beam-deposition", "heat-conduction"}) {
+  for (const char* name : {"explosive", "program-burn", "jwl", "ray-beam", "beam-deposition",
+                           "heat-conduction", "body-force", "libpecm_body_force.so"}) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " in\n" << r.output;
   }
 }
