@@ -26,6 +26,12 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
     : Matter(node.string("name"), node.string("class")) {
   if (name().empty()) node.fail("name", "must not be empty");
   rho0_ = node.positive("rho");
+  BuildContext eosContext{context.catalog, context.dimension, rho0_};
+  const SceneNode eosNode = node.table("eos");
+  const std::string type = eosNode.string("type");
+  const auto& entry =
+      context.catalog.eos().at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"));
+  eos_ = entry.create(eosNode, eosContext);
   if (!node.has("region")) {
     // A matter without region starts with no particles and receives them by mass transfer
     // (an explosive's products): it has no initial state, and rho is its EOS's reference.
@@ -36,12 +42,6 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
                   "(give a region, or leave the key out)");
       }
     }
-    BuildContext eosContext{context.catalog, context.dimension, rho0_};
-    const SceneNode eosNode = node.table("eos");
-    const std::string type = eosNode.string("type");
-    eos_ = context.catalog.eos()
-               .at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"))
-               .create(eosNode, eosContext);
     readFactors(node);
     return;
   }
@@ -66,13 +66,6 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
     }
     for (int d = 0; d < dim; ++d) v0_[d] = v[d];
   }
-
-  BuildContext eosContext{context.catalog, context.dimension, rho0_};
-  const SceneNode eosNode = node.table("eos");
-  const std::string type = eosNode.string("type");
-  const auto& entry =
-      context.catalog.eos().at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"));
-  eos_ = entry.create(eosNode, eosContext);
 
   const bool hasE = node.has("e");
   const bool hasP = node.has("p");

@@ -59,8 +59,7 @@ ProgramBurn<D>::ProgramBurn(const RunSetup<D>& setup)
     state << "D = " << speed_ << " m/s (no CJ state: " << e.what() << ")";
   }
   state_ = state.str();
-  const double speed = speed_;
-  tau_ = explosive_->burnWidth() * h0_ / speed;
+  tau_ = explosive_->burnWidth() * h0_ / speed_;
   lighting_.assign(setup.particles, std::numeric_limits<double>::infinity());
   const auto& point = explosive_->detonationPoint();
   // At construction particle ids are the cloud's indices.
@@ -69,15 +68,9 @@ ProgramBurn<D>::ProgramBurn(const RunSetup<D>& setup)
     for (int a = 0; a < D; ++a) {
       r2 += std::pow(setup.initialX[D * static_cast<std::size_t>(i) + a] - point[a], 2);
     }
-    lighting_[static_cast<std::size_t>(i)] = explosive_->detonationTime() + std::sqrt(r2) / speed;
+    lighting_[static_cast<std::size_t>(i)] = explosive_->detonationTime() + std::sqrt(r2) / speed_;
     lastLit_ = std::max(lastLit_, lighting_[static_cast<std::size_t>(i)]);
   }
-}
-
-template <int D>
-double ProgramBurn<D>::burnFraction(double t, std::int64_t id) const {
-  const double s = std::clamp((t - lightingTime(id)) / tau_, 0.0, 1.0);
-  return s * s * (3.0 - 2.0 * s);
 }
 
 template <int D>

@@ -36,12 +36,6 @@ class ProgramBurn final : public PhysicsModule<D> {
                       std::size_t n) override;
   std::string transfer() const override;
 
-  // The lighting time of particle `id` (+infinity for particles of other matters).
-  double lightingTime(std::int64_t id) const { return lighting_[static_cast<std::size_t>(id)]; }
-  double detonationSpeed() const { return speed_; }
-  // The fraction of q released by time t, lambda((t - t_l) / tau).
-  double burnFraction(double t, std::int64_t id) const;
-
  private:
   const Explosive* explosive_;
   const SubstantialMatter* products_ = nullptr;
