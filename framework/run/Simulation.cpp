@@ -16,12 +16,8 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   makeKernel(scene.kernel, kernel_);
   buildMatters();
-  std::string emptyMatter;
-  for (const auto* m : matterView_) {
-    if (m->startsEmpty() && emptyMatter.empty()) emptyMatter = m->name();
-  }
-  if (!emptyMatter.empty()) {
-    exactFailure_ = "matter '" + emptyMatter +
+  if (emptyMatter_) {
+    exactFailure_ = "matter '" + emptyMatter_->name() +
                     "' starts empty and receives particles by mass transfer, which no exact "
                     "solution of the program includes";
   } else {
@@ -106,6 +102,7 @@ void Simulation<D>::buildMatters() {
   const SubstantialMatter* first = nullptr;
   for (const auto* m : matterView_) {
     if (!m->startsEmpty() && !first) first = m;
+    if (m->startsEmpty() && !emptyMatter_) emptyMatter_ = m;
   }
   if (!first) {
     throw InputError(scene_.root.location() +
@@ -185,9 +182,10 @@ void Simulation<D>::findRadialProblem() {
   }
   // Noh's margin: two kernel radii at the initial smoothing length.
   const double margin = 2.0 * kernelSupport(kernel_) * scene_.hOverDx * scene_.dx;
-  bool empty = false;  // a matter that starts empty: no exact solution (see the constructor)
-  for (const auto* m : matterView_) empty |= m->startsEmpty();
-  if (!riemann_ && !empty) radial_ = RadialProblem::of(matterView_, D, mirrors, scene_.dx, margin);
+  // A matter that starts empty: no exact solution (see the constructor).
+  if (!riemann_ && !emptyMatter_) {
+    radial_ = RadialProblem::of(matterView_, D, mirrors, scene_.dx, margin);
+  }
   if (scene_.metricsRadius > 0.0) {
     if (!radial_) {
       scene_.root.table("metrics").fail(

@@ -156,6 +156,7 @@ class Simulation {
   std::vector<std::unique_ptr<Matter>> matters_;
   std::vector<const SubstantialMatter*> matterView_;
   std::vector<SceneNode> substantialNodes_;  // the [[matter]] tables of matterView_, in order
+  const SubstantialMatter* emptyMatter_ = nullptr;  // the first matter without region, if any
   std::vector<std::unique_ptr<Boundary<D>>> boundaries_;
   std::optional<RiemannProblem> riemann_;
   std::optional<RadialProblem> radial_;

@@ -76,6 +76,7 @@ ProgramBurn<D>::ProgramBurn(const RunSetup<D>& setup)
 template <int D>
 void ProgramBurn<D>::evaluate(StageContext<D>& s) {
   t_ = s.t;
+  if (s.t >= lastLit_ + tau_) return;  // every particle has its energy
   const double q = explosive_->chemicalEnergy();
   double power = 0.0;
   // The explosive's particles still in its range (lit during this step) and those in the
