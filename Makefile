@@ -4,9 +4,9 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-program-options-dev \
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
-  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev
+  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format
 
-.PHONY: deps configure build run test clean paper convergence bench bench-sod bench-ex4 bench-micro \
+.PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 bench-micro \
   test-asan fuzz deps-clang stress multid multiphysics
 
 deps:
@@ -19,7 +19,13 @@ deps:
 	  $$SUDO apt-get update && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y $$missing; \
 	else echo "all Debian packages present"; fi
 
-$(BUILD)/build.ninja: CMakeLists.txt
+# The flags of the last configure: a build whose CMAKE_FLAGS changed is configured again from a
+# fresh cache (a flag left out then takes its default, not the cached value).
+$(BUILD)/cmake-flags.txt: FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(CMAKE_FLAGS)' | cmp -s - $@ || { echo '$(CMAKE_FLAGS)' > $@; rm -f $(BUILD)/CMakeCache.txt; }
+
+$(BUILD)/build.ninja: CMakeLists.txt $(BUILD)/cmake-flags.txt
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
 configure: deps $(BUILD)/build.ninja
@@ -69,6 +75,14 @@ fuzz: deps-clang
 
 clean:
 	rm -rf $(BUILD)
+
+# clang-format (the repo's .clang-format) over every C++ file of the repository: format-check
+# fails on the first file that differs (CI runs it), format rewrites them.
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.ipp')
+format-check: deps
+	clang-format --dry-run --Werror $(FORMAT_FILES)
+format: deps
+	clang-format -i $(FORMAT_FILES)
 
 # The paper's examples, every method, at the paper's resolution (Table 3: dx = 0.5 mm):
 # results/paper/<scene>-compare.{csv,md,png}; the scenes run JOBS at a time.

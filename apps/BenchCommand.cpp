@@ -22,7 +22,7 @@
 
 #include "apps/ChildRun.hpp"
 #include "apps/Commands.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 
 namespace pecm {
 

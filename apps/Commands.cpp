@@ -1,6 +1,6 @@
 #include "apps/Commands.hpp"
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "framework/core/Catalog.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/catalog/Catalog.hpp"
 #include "framework/kernels/Kernels.hpp"
 #include "framework/run/Simulation.hpp"
 #include "framework/time/ButcherTables.hpp"

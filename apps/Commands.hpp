@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 #include "framework/scene/Scene.hpp"
 
 namespace pecm {

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "apps/Commands.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 
 namespace pecm {

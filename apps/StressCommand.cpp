@@ -25,7 +25,7 @@
 
 #include "apps/ChildRun.hpp"
 #include "apps/Commands.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/io/Hdf5Reader.hpp"
 
 namespace pecm {

@@ -19,8 +19,8 @@
 #include <iostream>
 
 #include "apps/Commands.hpp"
-#include "framework/core/Errors.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
 
 namespace po = boost::program_options;
 

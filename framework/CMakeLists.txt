@@ -1,48 +1,105 @@
-add_library(pecm_framework SHARED
-  core/Catalog.cpp
-  core/FrameworkBuiltins.cpp
-  core/ModularizingFactors.cpp
-  core/Shape.cpp
-  core/SubstantialMatter.cpp
-  diagnostics/ErrorMetrics.cpp
-  diagnostics/InterfaceGap.cpp
-  diagnostics/RadialMetrics.cpp
-  exact/ExactRiemannSolver.cpp
-  exact/Hugoniot.cpp
-  exact/Isentrope.cpp
-  exact/RadialProblem.cpp
-  exact/RiemannProblem.cpp
-  exact/SedovSolution.cpp
-  exact/ChapmanJouguet.cpp
-  io/Hdf5Reader.cpp
-  io/Hdf5Writer.cpp
-  io/XdmfWriter.cpp
-  kernels/Kernels.cpp
-  neighbors/NeighborList.cpp
-  run/EosModule.cpp
-  run/Fields.cpp
-  run/Lattice.cpp
-  run/Scheduler.cpp
-  run/Simulation.cpp
-  run/SimulationModules.cpp
-  run/SimulationParticles.cpp
-  run/SimulationRun.cpp
-  run/RunGuards.cpp
-  run/Restart.cpp
-  scene/Scene.cpp
-  scene/SceneDocument.cpp
-  scene/SceneNode.cpp
-  scene/TomlSafety.cpp
-  time/ArkodeIntegrator.cpp
-  time/ButcherTables.cpp
-  time/ParallelVectorOps.cpp
-)
-target_include_directories(pecm_framework PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(pecm_framework PUBLIC BOOST_DLL_USE_STD_FS)
-target_link_libraries(pecm_framework
-  PUBLIC Eigen3::Eigen SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-         tomlplusplus::tomlplusplus Boost::filesystem ${CMAKE_DL_LIBS}
-  PRIVATE HDF5::HDF5 pecm_warnings)
+# The framework's layers (docs/architecture.md), from the ground up. Each folder is a library
+# target that links only the layers it names; CMake refuses a cycle among them, the linker
+# (-Wl,--no-undefined) a call against the direction, and the pecm_layer_check step of the
+# build (cmake/LayerCheck.cmake) an #include of a layer the folder does not reach.
+#
+# pecm_layer(NAME [SOURCES ...] [DEPENDS layer ...] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+function(pecm_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS")
+  set(target pecm_${name})
+  if(arg_SOURCES)
+    add_library(${target} SHARED ${arg_SOURCES})
+    set(scope PUBLIC)
+    target_link_libraries(${target} PRIVATE pecm_warnings ${arg_PRIVATE_LIBS})
+    # Sanitized builds leave the sanitizer runtime to the executable (clang's shared objects
+    # do not link it), so only the plain builds check for undefined symbols.
+    if(NOT PECM_SANITIZE AND NOT PECM_FUZZ)
+      target_link_options(${target} PRIVATE -Wl,--no-undefined)
+    endif()
+  else()
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR})
+  foreach(dep IN LISTS arg_DEPENDS)
+    if(NOT TARGET pecm_${dep})
+      message(FATAL_ERROR "layer ${name}: depends on '${dep}', which is not defined below it")
+    endif()
+    target_link_libraries(${target} ${scope} pecm_${dep})
+  endforeach()
+  target_link_libraries(${target} ${scope} ${arg_PUBLIC_LIBS})
+  set_property(GLOBAL APPEND PROPERTY PECM_LAYERS ${name})
+endfunction()
+
+set(pecm_openmp "")
 if(PECM_WITH_OPENMP)
-  target_link_libraries(pecm_framework PUBLIC OpenMP::OpenMP_CXX)
+  set(pecm_openmp OpenMP::OpenMP_CXX)
 endif()
+
+pecm_layer(base PUBLIC_LIBS Eigen3::Eigen ${pecm_openmp})
+pecm_layer(kernels DEPENDS base SOURCES kernels/Kernels.cpp)
+pecm_layer(io DEPENDS base PUBLIC_LIBS HDF5::HDF5
+  SOURCES io/Hdf5Reader.cpp io/Hdf5Writer.cpp io/XdmfWriter.cpp)
+pecm_layer(scene DEPENDS base kernels PUBLIC_LIBS tomlplusplus::tomlplusplus
+  SOURCES scene/Scene.cpp scene/SceneDocument.cpp scene/SceneNode.cpp scene/TomlSafety.cpp)
+pecm_layer(core DEPENDS base scene
+  SOURCES core/ModularizingFactors.cpp core/Shape.cpp core/SubstantialMatter.cpp)
+pecm_layer(exact DEPENDS core
+  SOURCES exact/ChapmanJouguet.cpp exact/ExactRiemannSolver.cpp exact/Hugoniot.cpp
+          exact/Isentrope.cpp exact/RadialProblem.cpp exact/RiemannProblem.cpp
+          exact/SedovSolution.cpp)
+pecm_layer(neighbors DEPENDS base SOURCES neighbors/NeighborList.cpp)
+pecm_layer(diagnostics DEPENDS exact io neighbors
+  SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
+pecm_layer(time DEPENDS base scene
+  PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+  SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/ParallelVectorOps.cpp)
+pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
+pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
+  SOURCES catalog/Catalog.cpp catalog/EosModule.cpp catalog/FrameworkBuiltins.cpp)
+target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
+pecm_layer(run DEPENDS catalog diagnostics time
+  SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
+          run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
+          run/SimulationRun.cpp)
+
+# The whole framework, for materials, physics, plugins and tests.
+add_library(pecm_framework INTERFACE)
+target_link_libraries(pecm_framework INTERFACE pecm_run)
+
+# The layer graph as the targets hold it (bottom-up, direct dependencies), for the include check
+# and for the diagram of docs/architecture.md (test Layers.DocumentedGraphIsTheBuilt).
+get_property(pecm_layers GLOBAL PROPERTY PECM_LAYERS)
+set(graph "")
+foreach(layer IN LISTS pecm_layers)
+  get_target_property(type pecm_${layer} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    get_target_property(links pecm_${layer} INTERFACE_LINK_LIBRARIES)
+  else()
+    get_target_property(links pecm_${layer} LINK_LIBRARIES)
+  endif()
+  set(deps "")
+  foreach(link IN LISTS links)
+    if(link MATCHES "^pecm_(.+)$" AND NOT link STREQUAL "pecm_warnings")
+      list(APPEND deps ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  list(JOIN deps " " deps)
+  string(APPEND graph "${layer}: ${deps}\n")
+endforeach()
+set(PECM_LAYER_GRAPH ${CMAKE_BINARY_DIR}/framework-layers.txt CACHE INTERNAL "")
+file(WRITE ${PECM_LAYER_GRAPH} "${graph}")
+
+file(GLOB_RECURSE pecm_checked_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/framework/*.hpp ${PROJECT_SOURCE_DIR}/framework/*.cpp
+     ${PROJECT_SOURCE_DIR}/framework/*.ipp ${PROJECT_SOURCE_DIR}/materials/*.hpp
+     ${PROJECT_SOURCE_DIR}/materials/*.cpp ${PROJECT_SOURCE_DIR}/physics/*.hpp
+     ${PROJECT_SOURCE_DIR}/physics/*.cpp ${PROJECT_SOURCE_DIR}/physics/*.ipp)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/layer-check.stamp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${PECM_LAYER_GRAPH}
+          -P ${PROJECT_SOURCE_DIR}/cmake/LayerCheck.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/layer-check.stamp
+  DEPENDS ${pecm_checked_sources} ${PECM_LAYER_GRAPH} ${PROJECT_SOURCE_DIR}/cmake/LayerCheck.cmake
+  COMMENT "Checking the framework's layers (includes against the target graph)")
+add_custom_target(pecm_layer_check ALL DEPENDS ${CMAKE_BINARY_DIR}/layer-check.stamp)

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "framework/core/Catalog.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/catalog/Catalog.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 

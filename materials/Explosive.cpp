@@ -3,8 +3,8 @@
 #include <exception>
 #include <sstream>
 
-#include "framework/core/Catalog.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/catalog/Catalog.hpp"
 #include "framework/core/Shape.hpp"
 
 namespace pecm {

@@ -3,7 +3,7 @@
 // examples 1-3).
 //
 // Usage:  eos = { type = "ideal-gas", gamma = 1.4 }      # gamma > 1
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 

@@ -11,7 +11,7 @@
 //                 omega = 0.30, rho0 = 1630.0 }        # TNT, Dobratz & Crawford (1985)
 #include <memory>
 
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 

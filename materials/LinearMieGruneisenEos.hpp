@@ -13,7 +13,7 @@
 //                 sound_speed = "consistent" }  # or "gamma-law"
 #include <limits>
 
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 

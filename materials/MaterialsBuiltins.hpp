@@ -1,5 +1,5 @@
 #pragma once
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 

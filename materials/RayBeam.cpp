@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 

@@ -6,9 +6,11 @@ add_library(pecm_physics SHARED
   boundaries/BufferBoundary.cpp
   boundaries/MirrorBoundaries.cpp
   common/DensitySummation.cpp
+  common/ReproducingKernel.cpp
   common/VelocityDivergence.cpp
   crksph/CrkHydro.cpp
   cspm/CspmHydro.cpp
+  msph/MsphCorrection.cpp
   msph/MsphHydro.cpp
   pecm/PecmHydro.cpp
   rkpm/RkpmHydro.cpp

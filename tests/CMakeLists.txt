@@ -1,18 +1,27 @@
 include(GoogleTest)
 
-# pecm_test(NAME SOURCES... [LABELS L...]): a GoogleTest program, each test a CTest test.
+# pecm_test(NAME SOURCES... [LABELS L...] [LONG FILTER]): a GoogleTest program, each test a
+# CTest test with the program's labels. The tests that the GoogleTest filter FILTER selects
+# ("Suite.Name:*Other.Name*") get the label "long" as well: whole runs that take minutes under
+# the sanitizers, which CI's sanitizer job leaves out (-LE) and `make test` runs.
 function(pecm_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LONG" "LABELS")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE pecm_physics GTest::gtest_main HDF5::HDF5 pecm_warnings)
   target_compile_definitions(${name} PRIVATE PECM_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # One OpenMP thread per test: ctest runs tests side by side (-j), and spinning OpenMP teams
   # on shared cores slow each other threefold. tests/test_threads.cpp sets its own counts.
+  set(properties ENVIRONMENT OMP_NUM_THREADS=1)
   if(arg_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS "${arg_LABELS}" ENVIRONMENT OMP_NUM_THREADS=1)
+    list(APPEND properties LABELS "${arg_LABELS}")
+  endif()
+  if(arg_LONG)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${arg_LONG}"
+                         PROPERTIES ${properties})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${arg_LONG}"
+                         PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS "long;${arg_LABELS}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   endif()
 endfunction()
 
@@ -34,20 +43,23 @@ add_dependencies(test_error_metrics pecm)
 pecm_test(test_corrections test_corrections.cpp)
 pecm_test(test_methods test_methods.cpp)
 pecm_test(test_interfaces test_interfaces.cpp)
-pecm_test(test_paper_regression test_paper_regression.cpp)
+pecm_test(test_paper_regression test_paper_regression.cpp LONG "*PaperRegression.MatchesTheRecordedErrors*")
 pecm_test(test_contact_riemann test_contact_riemann.cpp)
+pecm_test(test_pair_physics test_pair_physics.cpp)
+pecm_test(test_scheduler test_scheduler.cpp)
 # The sweep of every method over every paper scene at 1 mm (49 runs): 137 test-seconds of the
 # suite, 3747 under the sanitizers (31 min on two cores, timed under load), so CI's sanitizer
 # run leaves it out (-LE sweep; docs/decisions.md).
 pecm_test(test_paper_scenes test_paper_scenes.cpp LABELS sweep)
 pecm_test(test_bench test_bench.cpp)
-pecm_test(test_multid test_multid.cpp)
+pecm_test(test_multid test_multid.cpp
+          LONG "*PlanarSod.EveryMethodRunsTheStripAndTheSlab*:PlanarSod.CspmHolds*")
 pecm_test(test_shapes test_shapes.cpp)
 pecm_test(test_threads test_threads.cpp)
 pecm_test(test_vector_ops test_vector_ops.cpp)
 pecm_test(test_radial test_radial.cpp)
 pecm_test(test_beam test_beam.cpp)
-pecm_test(test_conduction test_conduction.cpp)
+pecm_test(test_conduction test_conduction.cpp LONG "HeatConduction.ImplicitSteps*")
 pecm_test(test_jwl test_jwl.cpp)
 pecm_test(test_burn test_burn.cpp)
 add_dependencies(test_burn pecm pecm_body_force)
@@ -55,7 +67,8 @@ add_dependencies(test_conduction pecm)
 # The coarse Noh run is 25 s in Release: under the sanitizers it goes with the sweep.
 pecm_test(test_noh_run test_noh_run.cpp LABELS sweep)
 pecm_test(test_scene_readings test_scene_readings.cpp LABELS sweep)
-pecm_test(test_reliability test_reliability.cpp)
+pecm_test(test_reliability test_reliability.cpp
+          LONG "Determinism.SameSceneTwiceIsBitwiseIdentical:Stress.ClassifiesStableStoppedAndFailedRuns")
 add_dependencies(test_reliability pecm)
 # A plugin built for another plugin ABI (tests/data/bad_scenes/plugin_wrong_abi.toml).
 add_library(pecm_test_old_abi MODULE plugins/OldAbiPlugin.cpp)
@@ -77,3 +90,25 @@ add_test(NAME Plugins.BuildOutOfTheTreeAndLoad
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugins_out_of_tree.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR} $<TARGET_FILE:pecm>)
 set_tests_properties(Plugins.BuildOutOfTheTreeAndLoad PROPERTIES LABELS sweep)
+
+# The framework's layers (docs/architecture.md): the documented graph is the one the targets
+# hold; the include check refuses an upward include (a fixture tree with one) and a graph whose
+# layer depends on one above it.
+set(layer_check ${PROJECT_SOURCE_DIR}/cmake/LayerCheck.cmake)
+add_test(NAME Layers.DocumentedGraphIsTheBuilt
+         COMMAND ${CMAKE_COMMAND} -DMODE=doc -DDOC=${PROJECT_SOURCE_DIR}/docs/architecture.md
+                 -DLAYERS=${PECM_LAYER_GRAPH} -P ${layer_check})
+add_test(NAME Layers.TheTreeFollowsTheGraph
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${PECM_LAYER_GRAPH}
+                 -P ${layer_check})
+add_test(NAME Layers.UpwardIncludeIsRefused
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_upward
+                 -DLAYERS=${PECM_LAYER_GRAPH} -P ${layer_check})
+set_tests_properties(Layers.UpwardIncludeIsRefused PROPERTIES PASS_REGULAR_EXPRESSION
+  "framework/core/Upward.hpp: includes \"framework/run/Simulation.hpp\": layer core reaches only: core base scene kernels")
+add_test(NAME Layers.CycleIsRefused
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_upward
+                 -DLAYERS=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_upward/cycle-layers.txt
+                 -P ${layer_check})
+set_tests_properties(Layers.CycleIsRefused PROPERTIES PASS_REGULAR_EXPRESSION
+  "layer core depends on")

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 

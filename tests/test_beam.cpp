@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "tests/SourceScene.hpp"
 
 using namespace pecm;

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "tests/SourceScene.hpp"
 
 using namespace pecm;

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/exact/ChapmanJouguet.hpp"
 #include "framework/run/Conservation.hpp"
 #include "tests/PecmCommand.hpp"

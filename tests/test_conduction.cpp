@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "physics/conduction/HeatConduction.hpp"
 #include "tests/PecmCommand.hpp"
 #include "tests/SourceScene.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
 
 using namespace pecm;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "tests/SourceScene.hpp"
 
 using namespace pecm;

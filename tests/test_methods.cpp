@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/diagnostics/InterfaceGap.hpp"
 #include "tests/SourceScene.hpp"
 

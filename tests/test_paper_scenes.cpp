@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "tests/SourceScene.hpp"
 
 using namespace pecm;

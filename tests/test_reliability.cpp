@@ -13,9 +13,9 @@
 #include <iterator>
 #include <string>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/catalog/EosModule.hpp"
 #include "framework/io/Hdf5Reader.hpp"
-#include "framework/run/EosModule.hpp"
 #include "framework/run/RunGuards.hpp"
 #include "tests/PecmCommand.hpp"
 #include "tests/SourceScene.hpp"
@@ -333,7 +333,11 @@ TEST(Stress, ClassifiesStableStoppedAndFailedRuns) {
     std::ifstream f(p, std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   };
-  for (const char* lib : {"libpecm_framework.so", "libpecm_physics.so", "libpecm_materials.so"}) {
+  for (const char* lib :
+       {"libpecm_kernels.so", "libpecm_io.so", "libpecm_scene.so", "libpecm_core.so",
+        "libpecm_exact.so", "libpecm_neighbors.so", "libpecm_diagnostics.so", "libpecm_time.so",
+        "libpecm_module.so", "libpecm_catalog.so", "libpecm_run.so", "libpecm_materials.so",
+        "libpecm_physics.so"}) {
     ASSERT_TRUE(fs::exists(out / "program" / "lib" / lib)) << lib;
     EXPECT_EQ(bytes(out / "program" / "lib" / lib), bytes(build / "lib" / lib)) << lib;
   }

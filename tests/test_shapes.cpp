@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Lattice.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"

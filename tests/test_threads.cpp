@@ -1,4 +1,4 @@
-// Thread independence (framework/run/Parallel.hpp): every particle loop owns its particle, so a
+// Thread independence (framework/base/Parallel.hpp): every particle loop owns its particle, so a
 // run on 2 threads must equal the run on 1 bit for bit, for every method: the neighbour lists,
 // and the whole state after a 2D run (a coarse Noh implosion on a jittered lattice, and the
 // Sedov blast with density summation). Without OpenMP the two runs are trivially the same.
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <random>
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 #include "tests/SourceScene.hpp"
 
 using namespace pecm;

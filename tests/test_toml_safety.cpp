@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/scene/SceneNode.hpp"
 #include "framework/scene/TomlSafety.hpp"
 

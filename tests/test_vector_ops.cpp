@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/time/ParallelVectorOps.hpp"
 
 using namespace pecm;

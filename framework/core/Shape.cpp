@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 #include "framework/scene/SceneNode.hpp"
 
 namespace pecm {

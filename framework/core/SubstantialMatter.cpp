@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Catalog.hpp"
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/core/BuildContext.hpp"
 #include "framework/scene/SceneNode.hpp"
 
 namespace pecm {
@@ -26,12 +26,9 @@ SubstantialMatter::SubstantialMatter(const SceneNode& node, const BuildContext& 
     : Matter(node.string("name"), node.string("class")) {
   if (name().empty()) node.fail("name", "must not be empty");
   rho0_ = node.positive("rho");
-  BuildContext eosContext{context.catalog, context.dimension, rho0_};
-  const SceneNode eosNode = node.table("eos");
-  const std::string type = eosNode.string("type");
-  const auto& entry =
-      context.catalog.eos().at(type, eosNode.location("type") + ": " + eosNode.keyPath("type"));
-  eos_ = entry.create(eosNode, eosContext);
+  BuildContext eosContext = context;
+  eosContext.referenceDensity = rho0_;
+  eos_ = context.makeEos(node.table("eos"), eosContext);
   if (!node.has("region")) {
     // A matter without region starts with no particles and receives them by mass transfer
     // (an explosive's products): it has no initial state, and rho is its EOS's reference.

@@ -27,12 +27,12 @@
 #include <optional>
 #include <span>
 
+#include "framework/base/Types.hpp"
 #include "framework/core/Eos.hpp"
 #include "framework/core/Matter.hpp"
 #include "framework/core/ModularizingFactors.hpp"
 #include "framework/core/Region.hpp"
 #include "framework/core/Shape.hpp"
-#include "framework/core/Types.hpp"
 
 namespace pecm {
 

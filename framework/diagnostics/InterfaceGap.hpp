@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 #include "framework/io/OutputTypes.hpp"
 
 namespace pecm {

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 
 namespace pecm {
 
@@ -26,7 +26,6 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     for (std::size_t k = b; k < end; ++k) extended_[k] = (1.0 + skin) * radius[k];
   });
   const double cut = parallelMax(nAll, 0.0, [&](std::size_t k) { return extended_[k]; });
-  listRange_ = cut;
 
   std::array<double, D> lo, hi;
   for (int d = 0; d < D; ++d) {

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
 
@@ -43,8 +43,6 @@ class NeighborList {
   // Makes the next needsRebuild true (a restart point: the lists are rebuilt from the state
   // there, as a run restarted there builds them).
   void invalidate() { stale_ = true; }
-  // The largest listed distance max_k E_k of the last build.
-  double listRange() const { return listRange_; }
 
  private:
   // True if some owner moved farther than `limit` since the build.
@@ -54,7 +52,6 @@ class NeighborList {
   std::vector<Index> neighbors_;
   std::vector<double> builtPositions_;  // owners, at the build
   std::vector<double> extended_;        // E_k of every point, at the build
-  double listRange_ = 0.0;
   long builds_ = 0;
   bool stale_ = false;
   // Work arrays of the cell list, kept to avoid reallocations.

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "framework/run/GhostSet.hpp"
+#include "framework/module/GhostSet.hpp"
 
 namespace pecm {
 

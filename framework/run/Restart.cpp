@@ -4,7 +4,7 @@
 #include <memory>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 
 namespace pecm {

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 
 namespace pecm {
 

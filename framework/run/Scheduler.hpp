@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/run/PhysicsModule.hpp"
+#include "framework/module/PhysicsModule.hpp"
 
 namespace pecm {
 

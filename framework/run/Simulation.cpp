@@ -4,9 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
+#include "framework/time/ButcherTables.hpp"
 
 namespace pecm {
 
@@ -14,6 +15,7 @@ template <int D>
 Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     : scene_(scene), catalog_(catalog) {
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
+  checkButcherTable(scene.integrator.table, scene.integrator.tableWhere);
   makeKernel(scene.kernel, kernel_);
   buildMatters();
   if (emptyMatter_) {
@@ -61,7 +63,7 @@ void Simulation<D>::buildMatters() {
     const std::string cls = node.string("class");
     const auto& entry =
         catalog_.matterClasses().at(cls, node.location("class") + ": " + node.keyPath("class"));
-    BuildContext context{catalog_, D, 0.0};
+    const BuildContext context = buildContext(catalog_, D);
     auto matter = entry.create(node, context);
     for (const auto& other : matters_) {
       if (other->name() == matter->name()) {

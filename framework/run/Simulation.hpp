@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 #include "framework/diagnostics/InterfaceGap.hpp"
@@ -20,10 +20,16 @@
 #include "framework/io/OutputTypes.hpp"
 #include "framework/neighbors/NeighborList.hpp"
 #include "framework/run/ParticleCloud.hpp"
+#include "framework/run/Restart.hpp"
 #include "framework/run/Scheduler.hpp"
 #include "framework/scene/Scene.hpp"
 
 namespace pecm {
+
+class ArkodeIntegrator;
+class RunOutput;
+template <int D>
+class RunGuards;
 
 struct Progress {
   double t, tEnd, dt, wallSeconds;
@@ -150,6 +156,34 @@ class Simulation {
   // Sets the state (x, v, e, rho, h) to a snapshot's (a restart).
   void restoreState(const io::SnapshotData& s);
   void finishReport(RunSummary& summary) const;
+
+  // The parts of run() (SimulationRun.cpp): what they share, the restart loader, the output
+  // files and step, the step loop and its interruption by a signal.
+  struct RunContext {
+    const RunOptions& options;
+    RunSummary& summary;
+    RunOutput* out;
+    ArkodeIntegrator* integrator;
+    RunGuards<D>* guards;
+    std::chrono::steady_clock::time_point start;
+    double wall() const {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  };
+  std::optional<RestartPoint> loadRestart(const RunOptions& options);
+  RunOutput openOutput(const RunOptions& options, const RestartPoint* restart,
+                       RunSummary& summary) const;
+  // Writes a snapshot and its history row (and measures the interface gap); returns the row.
+  io::HistoryRow writeOutput(RunOutput& out, ErrorReport& report, double t, long step,
+                             const std::string& status, const std::string& reason);
+  void stopOutput(RunOutput& out, ErrorReport& report, double t, long step,
+                  const std::string& status, const std::string& reason);
+  ArkodeIntegrator makeIntegrator(double t);
+  // One step to at most tOut, a failure turned into an UnstableError that says why.
+  double advance(ArkodeIntegrator& integrator, double tOut);
+  // Steps from t to t_end (t follows the run, also when it throws).
+  void stepLoop(RunContext& run, double& t);
+  [[noreturn]] void interrupt(RunContext& run, double t, bool betweenOutputs);
 
   const Scene& scene_;
   const Catalog& catalog_;

@@ -2,7 +2,7 @@
 // of the method, of the matters (sources) and of the [[module]] tables, and the module graph.
 #include <algorithm>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 
 namespace pecm {
@@ -47,7 +47,7 @@ void Simulation<D>::buildModules() {
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
-  RunSetup<D> setup{scene_, catalog_, matterView_, kernel_, req};
+  RunSetup<D> setup{scene_, matterView_, kernel_, req};
   setup.dx = scene_.dx;
   setup.initialX = initialX_.data();
   setup.particles = cloud_.size();

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/run/Lattice.hpp"
 #include "framework/run/Simulation.hpp"
 

@@ -7,14 +7,15 @@
 #include <limits>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/catalog/EosModule.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 #include "framework/io/Hdf5Writer.hpp"
 #include "framework/io/XdmfWriter.hpp"
 #include "framework/run/Conservation.hpp"
-#include "framework/run/EosModule.hpp"
 #include "framework/run/Restart.hpp"
 #include "framework/run/RunGuards.hpp"
+#include "framework/run/RunOutput.hpp"
 #include "framework/run/Simulation.hpp"
 
 #include "framework/diagnostics/RadialMetrics.hpp"
@@ -56,97 +57,161 @@ void Simulation<D>::restoreState(const io::SnapshotData& s) {
 }
 
 template <int D>
+std::optional<RestartPoint> Simulation<D>::loadRestart(const RunOptions& options) {
+  if (options.restartFile.empty()) return std::nullopt;
+  std::optional<std::pair<int, int>> gapMatters;
+  if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
+  const bool transfers = scheduler_->transfersMatter();
+  RestartPoint restart = readRestartPoint(options.restartFile, D, cloud_.size(), cloud_.id.data(),
+                                          cloud_.matter.data(), scene_.tEnd, gapMatters, transfers);
+  if (transfers && !adoptOrder(restart.state.id, restart.state.matter)) {
+    throw InputError("--restart " + options.restartFile.string() +
+                     ": its particles are not grouped by matter; the file is damaged");
+  }
+  return restart;
+}
+
+template <int D>
+RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoint* restart,
+                                    RunSummary& summary) const {
+  if (!options.writeOutput) return {};
+  const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
+  summary.h5File = options.outDir / (stem + ".h5");
+  summary.xdmfFile = options.outDir / (stem + ".xdmf");
+  io::RunInfo info;
+  info.version = PECM_VERSION;
+  info.method = scene_.method;
+  info.dimension = D;
+  info.sceneText = scene_.document->text();
+  for (const auto& m : matters_) {
+    info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
+  }
+  return RunOutput(options.outDir, summary.h5File, summary.xdmfFile, info, cloud_.size(), restart,
+                   options.restartFile);
+}
+
+template <int D>
+io::HistoryRow Simulation<D>::writeOutput(RunOutput& out, ErrorReport& report, double t, long step,
+                                          const std::string& status, const std::string& reason) {
+  updateDerived();
+  const io::HistoryRow row = conservationTotals(cloud_, t);
+  if (riemann_) {
+    report.gapTimes.push_back(t);
+    report.gaps.push_back(
+        interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
+  } else if (!interfaceGaps_.empty()) {
+    report.gapTimes.push_back(t);
+    report.gaps.push_back(interfaceGaps_.measure(snapshot(t, step)).max);
+  }
+  out.write(snapshot(t, step), row, status, reason);
+  return row;
+}
+
+// A run that stops writes the state it stopped at as a last snapshot marked with the reason
+// (if that state is finite) and the file's status; earlier snapshots stay as they are.
+template <int D>
+void Simulation<D>::stopOutput(RunOutput& out, ErrorReport& report, double t, long step,
+                               const std::string& status, const std::string& reason) {
+  if (!out.writing()) return;
+  bool finite = true;
+  for (double value : cloud_.state) finite &= std::isfinite(value);
+  try {
+    if (finite) writeOutput(out, report, t, step, status, reason);
+  } catch (const std::exception&) {
+    finite = false;
+  }
+  out.finish(status, finite
+                         ? reason
+                         : reason + " (the state it stopped at is not finite and was not written)");
+}
+
+template <int D>
+double Simulation<D>::advance(ArkodeIntegrator& integrator, double tOut) {
+  beginStep();
+  try {
+    return integrator.step(tOut);
+  } catch (const StepCollapseError& e) {
+    throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+  } catch (const NonPhysicalStateError& e) {
+    std::ostringstream s;
+    s << e.what() << "; at step " << integrator.steps() + 1 << " no step down to 2^-"
+      << ArkodeIntegrator::kMaxHalvings << " of the stable one keeps the state physical"
+      << "; likely cause: " << RunGuards<D>::likelyCause(scene_.integrator.cfl);
+    throw UnstableError(s.str());
+  }
+}
+
+template <int D>
+void Simulation<D>::stepLoop(RunContext& run, double& t) {
+  ArkodeIntegrator& integrator = *run.integrator;
+  const double tEnd = scene_.tEnd;
+  const double every = scene_.outputEvery;
+  const double tolerance = 1e-12 * tEnd;
+  long nextOutput = 1;
+  while (static_cast<double>(nextOutput) * every <= t + tolerance) ++nextOutput;
+  while (t < tEnd - tolerance) {
+    const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
+    t = advance(integrator, tOut);
+    run.guards->afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
+                          describeStepLimit());
+    bool wrapped = false;
+    for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
+    if (wrapped) integrator.reset();
+    const std::vector<Index> moved = transferMatter(t);
+    if (!moved.empty()) {
+      run.guards->renumber(moved);
+      integrator.reset();
+    }
+    updateSummedDensity(t);
+    prepareStage(t, cloud_.state.data());
+    if (run.options.progress) {
+      run.options.progress({t, tEnd, integrator.lastStep(), run.wall(), integrator.steps()});
+    }
+    if (t >= tOut - tolerance) {
+      writeOutput(*run.out, run.summary.report, t, integrator.steps(), "complete", {});
+      ++nextOutput;
+      // A snapshot is a restart point: the run goes on from it as a run restarted there does
+      // (neighbour lists rebuilt, first stable step from the rates at this state, ARKODE reset),
+      // so that a restart reproduces the uninterrupted run bitwise.
+      neighbors_.invalidate();
+      haveRates_ = false;
+      integrator.reset();
+    }
+    if (run.options.interrupt && *run.options.interrupt) {
+      interrupt(run, t, t < tOut - tolerance);
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::interrupt(RunContext& run, double t, bool betweenOutputs) {
+  const int signal = *run.options.interrupt;
+  std::ostringstream s;
+  s << "stopped by signal " << signal << " at t = " << t << " s after " << run.integrator->steps()
+    << " steps";
+  if (run.out->writing()) {
+    s << "; " << run.summary.h5File.string()
+      << " holds every snapshot so far, the last one at this time";
+  }
+  if (betweenOutputs) {
+    stopOutput(*run.out, run.summary.report, t, run.integrator->steps(), "interrupted", s.str());
+  } else {
+    run.out->finish("interrupted", s.str());
+  }
+  throw InterruptedError(s.str(), signal);
+}
+
+template <int D>
 RunSummary Simulation<D>::run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   RunSummary summary;
   summary.method = scene_.method;
   summary.particles = cloud_.size();
   summary.modules = scheduler_->moduleNames();
   summary.exactFailure = exactFailure_;
   if (options.explain) options.explain(explain());
-
-  std::optional<RestartPoint> restart;
-  if (!options.restartFile.empty()) {
-    std::optional<std::pair<int, int>> gapMatters;
-    if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
-    const bool transfers = scheduler_->transfersMatter();
-    restart = readRestartPoint(options.restartFile, D, cloud_.size(), cloud_.id.data(),
-                               cloud_.matter.data(), scene_.tEnd, gapMatters, transfers);
-    if (transfers && !adoptOrder(restart->state.id, restart->state.matter)) {
-      throw InputError("--restart " + options.restartFile.string() +
-                       ": its particles are not grouped by matter; the file is damaged");
-    }
-  }
-
-  std::unique_ptr<io::Hdf5Writer> h5;
-  std::unique_ptr<io::XdmfWriter> xdmf;
-  if (options.writeOutput) {
-    // An output folder that cannot be made or written is bad input (exit 2), found before
-    // anything is written.
-    std::error_code failed;
-    std::filesystem::create_directories(options.outDir, failed);
-    if (failed || access(options.outDir.c_str(), W_OK) != 0) {
-      throw InputError("--out " + options.outDir.string() + ": cannot write the output folder (" +
-                       (failed ? failed.message() : std::string("no write permission")) +
-                       "); give a folder that can be created and written");
-    }
-    const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
-    summary.h5File = options.outDir / (stem + ".h5");
-    summary.xdmfFile = options.outDir / (stem + ".xdmf");
-    io::RunInfo info;
-    info.version = PECM_VERSION;
-    info.method = scene_.method;
-    info.dimension = D;
-    info.sceneText = scene_.document->text();
-    for (const auto& m : matters_) {
-      info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
-    }
-    xdmf =
-        std::make_unique<io::XdmfWriter>(summary.xdmfFile, summary.h5File.filename().string(), D);
-    if (restart) {
-      // The run goes on in the output file: a copy of the restart file unless it is that file.
-      std::error_code same;
-      if (!std::filesystem::equivalent(options.restartFile, summary.h5File, same)) {
-        std::filesystem::copy_file(options.restartFile, summary.h5File,
-                                   std::filesystem::copy_options::overwrite_existing);
-      }
-      h5 = std::make_unique<io::Hdf5Writer>(summary.h5File,
-                                            io::Hdf5Writer::Resume{restart->index + 1});
-      for (const io::SnapshotInfo& s : restart->kept) {
-        xdmf->addSnapshot(s.name, s.time, cloud_.size());
-      }
-    } else {
-      h5 = std::make_unique<io::Hdf5Writer>(summary.h5File, info);
-      if (D == 1) h5->writeZeros(cloud_.size());
-    }
-  }
-  ErrorReport& report = summary.report;
-  auto output = [&](double t, long step, const std::string& status, const std::string& reason) {
-    updateDerived();
-    const io::HistoryRow row = conservationTotals(cloud_, t);
-    if (riemann_) {
-      report.gapTimes.push_back(t);
-      report.gaps.push_back(
-          interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
-    } else if (!interfaceGaps_.empty()) {
-      report.gapTimes.push_back(t);
-      report.gaps.push_back(interfaceGaps_.measure(snapshot(t, step)).max);
-    }
-    if (h5) {
-      io::SnapshotView view = snapshot(t, step);
-      view.status = status;
-      view.reason = reason;
-      h5->writeSnapshot(view);
-      h5->appendHistory(row);
-      char name[16];
-      std::snprintf(name, sizeof name, "%06zu", h5->snapshotCount() - 1);
-      xdmf->addSnapshot(name, t, cloud_.size());
-    }
-    return row;
-  };
+  const std::optional<RestartPoint> restart = loadRestart(options);
+  RunOutput out = openOutput(options, restart ? &*restart : nullptr, summary);
 
   double t = 0.0;
   double scale0 = 0.0;
@@ -159,114 +224,25 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     updateSummedDensity(t);
     summary.initial = restart->initial;
     scale0 = restart->initialMomentumScale;
-    report.gapTimes = restart->gapTimes;
-    report.gaps = restart->gaps;
+    summary.report.gapTimes = restart->gapTimes;
+    summary.report.gaps = restart->gaps;
   } else {
     updateSummedDensity(t);
-    summary.initial = output(t, 0, "complete", {});
+    summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
     scale0 = momentumScale(cloud_);
   }
-  ArkodeIntegrator integrator(
-      cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
-      [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
-      [this](double tt, const double* y) { return stableStep(tt, y); },
-      [this](double tt, const double* y) {
-        prepareStage(tt, y);
-        checkPhysicalState(stage_, matterView_);
-      },
-      scheduler_->hasImplicit()
-          ? ArkodeIntegrator::Rhs(
-                [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })
-          : ArkodeIntegrator::Rhs());
+  ArkodeIntegrator integrator = makeIntegrator(t);
   summary.integrator = integrator.describe();
   RunGuards<D> guards(scene_.guards, matterView_,
                       scene_.boundary[0][0] == "periodic" ? domain_.length(0) : 0.0);
   guards.start(initialX_.data(), cloud_.size());
   if (restart) integrator.setSteps(restart->state.step);
 
-  // A run that stops writes the state it stopped at as a last snapshot marked with the reason
-  // (if that state is finite) and the file's status; earlier snapshots stay as they are.
-  auto stop = [&](const std::string& status, const std::string& reason) {
-    if (!h5) return;
-    bool finite = true;
-    for (double value : cloud_.state) finite &= std::isfinite(value);
-    try {
-      if (finite) output(t, integrator.steps(), status, reason);
-    } catch (const std::exception&) {
-      finite = false;
-    }
-    h5->setStatus(status, finite ? reason
-                                 : reason +
-                                       " (the state it stopped at is not finite and was "
-                                       "not written)");
-    h5->close();
-  };
-
-  const double tEnd = scene_.tEnd;
-  const double every = scene_.outputEvery;
-  const double tolerance = 1e-12 * tEnd;
-  long nextOutput = 1;
-  while (static_cast<double>(nextOutput) * every <= t + tolerance) ++nextOutput;
+  RunContext run{options, summary, &out, &integrator, &guards, start};
   try {
-    while (t < tEnd - tolerance) {
-      const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
-      beginStep();
-      try {
-        t = integrator.step(tOut);
-      } catch (const StepCollapseError& e) {
-        throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
-      } catch (const NonPhysicalStateError& e) {
-        std::ostringstream s;
-        s << e.what() << "; at step " << integrator.steps() + 1 << " no step down to 2^-"
-          << ArkodeIntegrator::kMaxHalvings << " of the stable one keeps the state physical"
-          << "; likely cause: " << RunGuards<D>::likelyCause(scene_.integrator.cfl);
-        throw UnstableError(s.str());
-      }
-      guards.afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
-                       describeStepLimit());
-      bool wrapped = false;
-      for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
-      if (wrapped) integrator.reset();
-      const std::vector<Index> moved = transferMatter(t);
-      if (!moved.empty()) {
-        guards.renumber(moved);
-        integrator.reset();
-      }
-      updateSummedDensity(t);
-      prepareStage(t, cloud_.state.data());
-      if (options.progress) {
-        options.progress({t, tEnd, integrator.lastStep(), wall(), integrator.steps()});
-      }
-      if (t >= tOut - tolerance) {
-        output(t, integrator.steps(), "complete", {});
-        ++nextOutput;
-        // A snapshot is a restart point: the run goes on from it as a run restarted there does
-        // (neighbour lists rebuilt, first stable step from the rates at this state, ARKODE reset),
-        // so that a restart reproduces the uninterrupted run bitwise.
-        neighbors_.invalidate();
-        haveRates_ = false;
-        integrator.reset();
-      }
-      if (options.interrupt && *options.interrupt) {
-        const int signal = *options.interrupt;
-        std::ostringstream s;
-        s << "stopped by signal " << signal << " at t = " << t << " s after " << integrator.steps()
-          << " steps";
-        if (h5) {
-          s << "; " << summary.h5File.string()
-            << " holds every snapshot so far, the last one at this time";
-        }
-        if (t < tOut - tolerance) {
-          stop("interrupted", s.str());
-        } else if (h5) {
-          h5->setStatus("interrupted", s.str());
-          h5->close();
-        }
-        throw InterruptedError(s.str(), signal);
-      }
-    }
+    stepLoop(run, t);
   } catch (const UnstableError& e) {
-    stop("aborted", e.what());
+    stopOutput(out, summary.report, t, integrator.steps(), "aborted", e.what());
     throw;
   }
   summary.final = conservationTotals(cloud_, t);
@@ -282,13 +258,26 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.orderInversionSteps = guards.inversionSteps();
   summary.deepestInversion = guards.deepestInversion();
   finishReport(summary);
-  if (h5) {
-    h5->writeErrors(errorRecord(report));
-    h5->setStatus("complete");
-    h5->close();
-  }
-  summary.wallSeconds = wall();
+  out.writeErrors(errorRecord(summary.report));
+  out.finish("complete");
+  summary.wallSeconds = run.wall();
   return summary;
+}
+
+template <int D>
+ArkodeIntegrator Simulation<D>::makeIntegrator(double t) {
+  return ArkodeIntegrator(
+      cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
+      [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
+      [this](double tt, const double* y) { return stableStep(tt, y); },
+      [this](double tt, const double* y) {
+        prepareStage(tt, y);
+        checkPhysicalState(stage_, matterView_);
+      },
+      scheduler_->hasImplicit()
+          ? ArkodeIntegrator::Rhs(
+                [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })
+          : ArkodeIntegrator::Rhs());
 }
 
 template <int D>

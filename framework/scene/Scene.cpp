@@ -1,9 +1,8 @@
 #include "framework/scene/Scene.hpp"
 
-#include "framework/core/Errors.hpp"
-#include "framework/core/Types.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Types.hpp"
 #include "framework/kernels/Kernels.hpp"
-#include "framework/time/ButcherTables.hpp"
 
 namespace pecm {
 
@@ -71,13 +70,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     IntegratorSettings& i = s.integrator;
     i.type = integ->choice("type", "arkode_erk", {"arkode_erk"});
     i.table = integ->string("table", i.table);
-    if (ARKodeButcherTable t = makeButcherTable(i.table)) {
-      ARKodeButcherTable_Free(t);
-    } else {
-      std::string list;
-      for (const auto& n : butcherTableNames()) list += (list.empty() ? "" : ", ") + n;
-      integ->fail("table", "unknown Butcher table '" + i.table + "'. Valid tables: " + list);
-    }
+    // The name is checked by the time layer (checkButcherTable) when the run is built.
+    i.tableWhere = integ->location("table") + ": " + integ->keyPath("table");
     i.cfl = integ->positive("cfl", i.cfl);
     if (i.cfl > 1.0) integ->fail("cfl", "must be in (0, 1] (got " + std::to_string(i.cfl) + ")");
     i.step = integ->choice("step", "cfl", {"cfl", "adaptive"});

@@ -38,8 +38,9 @@ namespace pecm {
 struct IntegratorSettings {
   std::string type = "arkode_erk";
   std::string table = "ssprk3";
-  double cfl = 0.5;          // tau of the paper: fraction of the stable step
-  std::string step = "cfl";  // "cfl": fixed step cfl * stable step; "adaptive"
+  std::string tableWhere = "integrator.table";  // file:line:column: key, for its errors
+  double cfl = 0.5;                             // tau of the paper: fraction of the stable step
+  std::string step = "cfl";                     // "cfl": fixed step cfl * stable step; "adaptive"
   double rtol = 1e-4;
   double atol = 1e-8;
   long maxSteps = 50'000'000;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/scene/SceneNode.hpp"
 #include "framework/scene/TomlSafety.hpp"
 

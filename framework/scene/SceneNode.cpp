@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 
 namespace pecm {
 

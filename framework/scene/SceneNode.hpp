@@ -59,9 +59,6 @@ class SceneNode {
   // TOML text of this table on one line, e.g. for describing an EOS in the output file.
   std::string text() const;
   const SceneDocument& document() const { return *doc_; }
-  // Accepts `key` as valid without reading it (a table that configures another method of a
-  // comparison, which this run does not use and does not validate).
-  void accept(std::string_view key) const { markKnown(key); }
 
  private:
   const toml::node* find(std::string_view key) const;

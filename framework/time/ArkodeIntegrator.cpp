@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/time/ButcherTables.hpp"
 #include "framework/time/ParallelVectorOps.hpp"
 
@@ -23,13 +23,8 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
       stableStep_(std::move(stableStep)),
       validate_(std::move(validate)),
       t_(t0) {
+  checkButcherTable(settings_.table, settings_.tableWhere);
   table_ = makeButcherTable(settings_.table);
-  if (!table_) {
-    std::string list;
-    for (const auto& n : butcherTableNames()) list += (list.empty() ? "" : ", ") + n;
-    throw InputError("integrator.table: unknown Butcher table '" + settings_.table +
-                     "'. Valid tables: " + list);
-  }
   order_ = table_->q;
   if (settings_.step == "adaptive" && table_->d == nullptr) {
     ARKodeButcherTable_Free(table_);

@@ -1,5 +1,7 @@
 #include "framework/time/ButcherTables.hpp"
 
+#include "framework/base/Errors.hpp"
+
 #include <arkode/arkode_butcher_erk.h>
 
 namespace pecm {
@@ -38,6 +40,16 @@ ARKodeButcherTable makeButcherTable(const std::string& name) {
     if (name == n) return ARKodeButcherTable_LoadERKByName(n);
   }
   return nullptr;
+}
+
+void checkButcherTable(const std::string& name, const std::string& where) {
+  if (ARKodeButcherTable t = makeButcherTable(name)) {
+    ARKodeButcherTable_Free(t);
+    return;
+  }
+  std::string list;
+  for (const auto& n : butcherTableNames()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError(where + ": unknown Butcher table '" + name + "'. Valid tables: " + list);
 }
 
 }  // namespace pecm

@@ -17,5 +17,8 @@ namespace pecm {
 std::vector<std::string> butcherTableNames();
 // A new table (caller frees it with ARKodeButcherTable_Free), or nullptr for an unknown name.
 ARKodeButcherTable makeButcherTable(const std::string& name);
+// Throws InputError "where: unknown Butcher table 'name'. Valid tables: ..." for an unknown name
+// (where: the scene's file:line:column: integrator.table).
+void checkButcherTable(const std::string& name, const std::string& where);
 
 }  // namespace pecm

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 
 namespace pecm {
 

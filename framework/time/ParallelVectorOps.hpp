@@ -1,6 +1,6 @@
 #pragma once
 // The serial N_Vector's operations that ARKODE's explicit steppers use, run over particle-state
-// blocks on the OpenMP threads (framework/run/Parallel.hpp). Installed on the integrator's state
+// blocks on the OpenMP threads (framework/base/Parallel.hpp). Installed on the integrator's state
 // vector, they pass to its clones (N_VClone copies the operations table).
 //   Element-wise operations compute exactly what SUNDIALS's serial ones do, special cases of
 //   N_VLinearSum included, so a run is bitwise the same as with the serial vector.

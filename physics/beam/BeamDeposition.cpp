@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 #include "framework/core/SubstantialMatter.hpp"
 #include "materials/RayBeam.hpp"
 #include "physics/common/MatterTable.hpp"

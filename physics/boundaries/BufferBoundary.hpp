@@ -6,7 +6,7 @@
 //   W = safety * max(0, u_in + c) * t_end + 2 kappa h,
 // rounded up to whole particle spacings (kappa h: the kernel's support radius; safety is
 // boundary.buffer_safety, 1.25 by default).
-#include "framework/run/Boundary.hpp"
+#include "framework/module/Boundary.hpp"
 
 namespace pecm {
 

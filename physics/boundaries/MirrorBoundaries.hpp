@@ -8,7 +8,7 @@
 //               range exceeds L: a narrow strip whose kernels outgrow it, docs/multid.md), and
 //               particles leaving the box re-enter.
 //   "free":     nothing beyond the face (a free surface, vacuum outside).
-#include "framework/run/Boundary.hpp"
+#include "framework/module/Boundary.hpp"
 
 namespace pecm {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/exact/ChapmanJouguet.hpp"
-#include "framework/run/Parallel.hpp"
 #include "framework/scene/Scene.hpp"
 #include "materials/Explosive.hpp"
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 

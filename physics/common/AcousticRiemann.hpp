@@ -13,7 +13,7 @@
 // in tension), P* is set to 0: the exact Riemann solution there is a cavity.
 #include <algorithm>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
 

@@ -1,6 +1,6 @@
 #include "physics/common/DensitySummation.hpp"
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 
 namespace pecm {
 

@@ -7,8 +7,8 @@
 // summation after every step, so snapshots show the summed density.
 #include <vector>
 
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 

@@ -15,13 +15,16 @@
 // surface, a vacuum edge, an isolated particle: reciprocal 1-norm condition number below 1e-12,
 // from the explicit inverse) falls back to order n - 1, down to 0 (Shepard normalisation); the
 // number of fallbacks is counted.
+// The moment sums and solves (ReproducingKernel.ipp) are compiled once, in
+// ReproducingKernel.cpp, for every dimension, order and kernel (computeMany with N = 1, 2); the
+// per-pair functions below are inline.
 #include <Eigen/Dense>
 #include <array>
 #include <span>
 #include <vector>
 
-#include "framework/run/Parallel.hpp"
-#include "framework/run/StageContext.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/module/StageContext.hpp"
 #include "physics/common/RkMoments.hpp"
 
 namespace pecm {
@@ -170,5 +173,3 @@ class ReproducingKernel {
 };
 
 }  // namespace pecm
-
-#include "physics/common/ReproducingKernel.ipp"

@@ -1,4 +1,7 @@
-// Implementation of ReproducingKernel (included by ReproducingKernel.hpp).
+// The template bodies of ReproducingKernel, included by the file that instantiates them
+// (ReproducingKernel.cpp).
+#include "physics/common/ReproducingKernel.hpp"
+
 #include <cmath>
 
 namespace pecm {

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
 

@@ -12,9 +12,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
+
+// The signal speed of the first limit, with a member's viscosity coefficients (alpha, beta)
+// and the largest |mu_ij| of the owner's pairs.
+inline double monaghanSignalSpeed(double c, double alpha, double beta, double muMax) {
+  return c + 1.2 * (alpha * c + beta * muMax);
+}
 
 inline double changeLimitedStep(double rho, double drho) {
   return drho != 0.0 && rho > 0.0 ? 0.5 * rho / std::abs(drho) : kInfinity;

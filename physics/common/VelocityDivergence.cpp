@@ -1,6 +1,6 @@
 #include "physics/common/VelocityDivergence.hpp"
-#include "framework/run/PairLoop.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/module/PairLoop.hpp"
 
 namespace pecm {
 

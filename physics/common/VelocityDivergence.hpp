@@ -2,8 +2,8 @@
 // Module "velocity-divergence": the SPH estimate
 //   div v_i = sum_j V_j (v_j - v_i) . grad_i W_ij,   V_j = m_j / rho_j,
 // used by the artificial heat flux (Noh-type term g2 h^2 (|div v| - div v)).
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/core/SubstantialMatter.hpp"
-#include "framework/run/PairLoop.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/module/PairLoop.hpp"
 #include "framework/scene/SceneNode.hpp"
 #include "physics/common/MatterTable.hpp"
 

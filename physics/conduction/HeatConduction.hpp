@@ -31,8 +31,8 @@
 //   heat_capacity = { metal = 450.0 }     # c_v per conducting matter, J/(kg K): T = e / c_v
 #include <vector>
 
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 

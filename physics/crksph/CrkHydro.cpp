@@ -1,30 +1,28 @@
 #include "physics/crksph/CrkHydro.hpp"
-#include "framework/run/PairLoop.hpp"
+#include "framework/module/PairLoop.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/scene/Scene.hpp"
 #include "physics/common/AcousticRiemann.hpp"
-#include "physics/common/TimeStepLimits.hpp"
+#include "physics/common/HydroSweep.hpp"
+#include "physics/crksph/CrkPairPhysics.hpp"
 
 namespace pecm {
 
 template <int D>
 CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
-  if (auto options = setup.scene.root.optionalTable("crksph")) {
+  const auto options = setup.scene.root.optionalTable("crksph");
+  if (options) {
     cl_ = options->positive("cl", 2.0, /*allowZero=*/true);
     cq_ = options->positive("cq", 1.0, /*allowZero=*/true);
     splitWidth_ = options->positive("split_width", splitWidth_, /*allowZero=*/true);
     splitOfSmaller_ = options->choice("split_scale", "sum", {"sum", "smaller"}) == "smaller";
     energyWeighted_ = options->choice("work_split", "energy-weighted",
                                       {"equal", "energy-weighted"}) == "energy-weighted";
-    const std::string pairState =
-        options->choice("pair_state", "mean", {"mean", "riemann", "riemann-interface"});
-    pairState_ = pairState == "riemann"             ? PairState::Riemann
-                 : pairState == "riemann-interface" ? PairState::RiemannInterface
-                                                    : PairState::Mean;
+    pairState_ = readPairState(options);
     reconstruct_ = options->choice("reconstruction", "none", {"none", "limited"}) == "limited";
   }
   summation_ = setup.requirements.densitySummation;
@@ -63,127 +61,75 @@ void CrkHydro<D>::velocityGradient(const StageContext<D>& s) {
 }
 
 template <int D>
-double CrkHydro<D>::workShare(double mi, double mj, double ei, double ej, double pairWork) const {
-  const double bi = mi / (mi + mj);
-  const double eji = ej - ei;
-  // w (|e_i| + |e_j|), or w min(|e_i|, |e_j|): then the colder particle's share of a cooling
-  // pair's work, b_i (1 + chi), falls with its own energy and cannot take it below zero.
-  const double scale =
-      splitOfSmaller_ ? std::min(std::abs(ei), std::abs(ej)) : std::abs(ei) + std::abs(ej);
-  const double width = splitWidth_ * scale + 1e-300;
-  const double sign = pairWork > 0.0 ? 1.0 : (pairWork < 0.0 ? -1.0 : 0.0);
-  const double chi = sign * eji / (std::abs(eji) + width);
-  return chi > 0.0 ? bi + chi * (1.0 - bi) : bi * (1.0 + chi);
-}
-
-template <int D>
 void CrkHydro<D>::evaluate(StageContext<D>& s) {
-  s.volumes(volumes_);
   std::visit(
       [&](auto k) {
         using K = decltype(k);
-        rk_.template compute<K>(s, volumes_);
+        rk_.template compute<K>(s, s.volumes());
         rk_.extendToGhosts(s);
         if (reconstruct_) velocityGradient<K>(s);
-        dispatch<K>(s);
+        sweep<K>(s);
       },
       s.kernel);
 }
 
 template <int D>
 template <class K>
-void CrkHydro<D>::dispatch(StageContext<D>& s) {
-  auto withState = [&]<bool Reconstruct, bool EnergyWeighted>() {
-    switch (pairState_) {
-      case PairState::Mean:
-        return sweep<K, Reconstruct, EnergyWeighted, PairState::Mean>(s);
-      case PairState::Riemann:
-        return sweep<K, Reconstruct, EnergyWeighted, PairState::Riemann>(s);
-      case PairState::RiemannInterface:
-        return sweep<K, Reconstruct, EnergyWeighted, PairState::RiemannInterface>(s);
-    }
-  };
-  withFlags(withState, reconstruct_, energyWeighted_);
-}
-
-template <int D>
-template <class K, bool Reconstruct, bool EnergyWeighted, typename CrkHydro<D>::PairState State>
 void CrkHydro<D>::sweep(StageContext<D>& s) {
   constexpr double kEps2 = 0.01;
-  stableStep_ = parallelForLimit(s.n, [&](std::size_t i, StepLimit& limit) {
+  const double* V = s.ghosts->volumeAll();
+  stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
     const double rhoi = s.rho[i], pi = s.p[i], ci = s.c[i], hi = s.h[i];
-    const double Vi = volumes_[i];
+    const double massI = s.m[i];
     double drho = 0.0, work = 0.0, muMax = 0.0;
     Vec<D> force = Vec<D>::Zero();
     forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
-      const Index j = pair.j;
-      const std::size_t jj = static_cast<std::size_t>(j);
+      const std::size_t j = static_cast<std::size_t>(pair.j);
       const Vec<D>& xij = pair.xij;
-      const double r2 = pair.r2;
       const double W = kernelValue<K, D>(pair.r, pair.hij);
       const Vec<D> gradW = kernelGradient<K>(pair);
       // grad_i W^R_ij, and grad_j W^R_ji (x_ji = -x_ij, grad_j W_ji = -grad_i W_ij).
       const Vec<D> gi = rk_.gradient(i, xij, W, gradW);
-      const Vec<D> gj = rk_.gradient(jj, Vec<D>(-xij), W, Vec<D>(-gradW));
-      const Vec<D> vij = vi - s.velocity(j);
-      if (State == PairState::Riemann ||
-          (State == PairState::RiemannInterface && s.matter[j] != s.matter[i])) {
-        // The pair's acoustic Riemann state: p_i + p_j + Q_i + Q_j -> 2 P*, each side receives
-        // the work of the contact pressure on its own motion relative to v*, v_ij -> 2 (v_i - v*)
-        // in the mass equation (physics/common/AcousticRiemann.hpp).
+      const Vec<D> gj = rk_.gradient(j, Vec<D>(-xij), W, Vec<D>(-gradW));
+      const Vec<D> vij = vi - s.velocity(pair.j);
+      if (usesRiemann(pairState_, s.matter[i], s.matter[j])) {
+        // Each side receives the work of the contact pressure on its own motion relative to
+        // v*, v_ij -> 2 (v_i - v*) in the mass equation.
         const RiemannPairState<D> star = acousticPairState<D>(
-            xij, pair.r, vi, s.velocity(j), pi, s.p[j], rhoi * ci, s.density(j) * s.c[j]);
-        const Vec<D> Fij = (-Vi * volumes_[jj] * star.p) * (gi - gj);
+            xij, pair.r, vi, s.velocity(pair.j), pi, s.p[j], rhoi * ci, s.density(pair.j) * s.c[j]);
+        const Vec<D> Fij = crkRiemannForce<D>(V[i], V[j], star.p, gi, gj);
         force += Fij;
         work -= Fij.dot(vi - star.v);
-        drho += volumes_[jj] * 2.0 * (vi - star.v).dot(gi);
+        drho += V[j] * 2.0 * (vi - star.v).dot(gi);
         return;
       }
       const double hj = s.h[j];
-      double vx = vij.dot(xij);
-      if constexpr (Reconstruct) {
-        const Vec<D> half = 0.5 * xij;
-        const Vec<D> di = gradV_[i] * half, dj = gradV_[jj] * half;
-        const double gi2 = half.dot(di), gj2 = half.dot(dj);
-        double phi = 0.0;
-        if (gi2 * gj2 > 0.0) {
-          const double ai = std::abs(gi2), aj = std::abs(gj2);
-          const double r = std::min(ai, aj) / std::max(ai, aj);  // min(g_i / g_j, g_j / g_i)
-          phi = 4.0 * r / ((1.0 + r) * (1.0 + r));
-          const double eta = pair.r / std::max(hi, hj);
-          if (eta < etaCrit_) {
-            const double fold = (eta - etaCrit_) / etaFold_;
-            phi *= std::exp(-fold * fold);
-          }
-        }
-        vx = (vij - phi * (di + dj)).dot(xij);
-      }
-      const double mui = std::min(0.0, vx / hi / (r2 / (hi * hi) + kEps2));
-      const double muj = std::min(0.0, vx / hj / (r2 / (hj * hj) + kEps2));
-      const double Qi = rhoi * (-cl_ * ci * mui + cq_ * mui * mui);
-      const double Qj = s.density(j) * (-cl_ * s.c[j] * muj + cq_ * muj * muj);
-      muMax = std::max(muMax, std::abs(mui));
-      const Vec<D> Fij = (-0.5 * Vi * volumes_[jj] * (pi + s.p[j] + Qi + Qj)) * (gi - gj);
+      const double vx = reconstruct_
+                            ? crkReconstructedApproach<D>(vij, xij, gradV_[i], gradV_[j], pair.r,
+                                                          hi, hj, etaCrit_, etaFold_)
+                            : vij.dot(xij);
+      const CrkViscosityTerm qi = crkSideViscosity(vx, pair.r2, hi, ci, rhoi, cl_, cq_, kEps2);
+      const CrkViscosityTerm qj =
+          crkSideViscosity(vx, pair.r2, hj, s.c[j], s.density(pair.j), cl_, cq_, kEps2);
+      muMax = std::max(muMax, std::abs(qi.mu));
+      const Vec<D> Fij = crkPairForce<D>(V[i], V[j], pi, s.p[j], qi.q, qj.q, gi, gj);
       force += Fij;
       const double pairWork = -Fij.dot(vij);
-      if constexpr (EnergyWeighted)
-        work += workShare(s.m[i], s.m[j], s.e[i], s.energy(j), pairWork) * pairWork;
-      else
-        work += 0.5 * pairWork;
-      drho += volumes_[jj] * vij.dot(gi);
+      work += (energyWeighted_ ? crkWorkShare(massI, s.m[j], s.e[i], s.energy(pair.j), pairWork,
+                                              splitWidth_, splitOfSmaller_)
+                               : 0.5) *
+              pairWork;
+      drho += V[j] * vij.dot(gi);
     });
-    const double mi = s.m[i];
-    if (!summation_) s.drho[i] += rhoi * drho;
-    s.de[i] += work / mi;
-    for (int d = 0; d < D; ++d) s.dv[D * i + d] += force[d] / mi;
-    const double signal = ci + 1.2 * (cl_ * ci + cq_ * muMax);
-    if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
-    const double a = force.norm() / mi;
-    if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
-    limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : rhoi * drho), ii, "density change");
+    OwnerRates<D> r;
+    r.drho = rhoi * drho;
+    r.de = work / massI;
+    r.dv = force / massI;
+    r.signal = monaghanSignalSpeed(ci, cl_, cq_, muMax);
+    return r;
   });
 }
 

@@ -36,8 +36,9 @@
 // Not included: the heat flux of the matters' factors (CRKSPH has none).
 #include <vector>
 
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
+#include "physics/common/PairState.hpp"
 #include "physics/common/ReproducingKernel.hpp"
 
 namespace pecm {
@@ -59,17 +60,12 @@ class CrkHydro final : public PhysicsModule<D> {
   long fallbacks() const { return rk_.fallbacks(); }
 
  private:
-  // The pair state, the viscosity's reconstruction and the work split are template parameters
-  // of the sweep (no branch on an option per pair).
-  enum class PairState { Mean, Riemann, RiemannInterface };
-  template <class K, bool Reconstruct, bool EnergyWeighted, PairState State>
+  // One sweep per kernel; the options are run-time branches on members that do not change
+  // during the sweep. The pair interaction is CrkPairPhysics.hpp's.
+  template <class K>
   void sweep(StageContext<D>& s);
   template <class K>
-  void dispatch(StageContext<D>& s);
-  template <class K>
   void velocityGradient(const StageContext<D>& s);
-  // Fraction of a pair's work -F_ij . v_ij that particle i receives.
-  double workShare(double mi, double mj, double ei, double ej, double pairWork) const;
 
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;
@@ -81,7 +77,6 @@ class CrkHydro final : public PhysicsModule<D> {
   std::vector<Eigen::Matrix<double, D, D>> gradV_;  // dv_a / dx_b, real then ghost
   PairState pairState_ = PairState::Mean;
   ReproducingKernel<D, 1> rk_;
-  std::vector<double> volumes_;
   StepLimit stableStep_;
 };
 

@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
-#include "framework/run/PairLoop.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/module/PairLoop.hpp"
 
 #include "physics/sph/KernelGradient.hpp"
 
@@ -33,19 +33,19 @@ class CspmCorrection {
  public:
   static constexpr const char* kModuleName = "cspm-hydro";
   static constexpr const char* kOptionsTable = "cspm";
-  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
+  static constexpr SphFormNames kDefaultForms{"volume", "difference", "difference"};
   explicit CspmCorrection(const RunSetup<D>&) {}
 
   template <class K, class Sweep>
   void apply(const StageContext<D>& s, Sweep&& sweep) {
     using Matrix = Eigen::Matrix<double, D, D>;
     inverse_.resize(s.n);
-    s.volumes(volumes_);
+    const std::span<const double> volumes = s.volumes();
     parallelFor(s.n, [&](std::size_t i) {
       const Vec<D> xi = s.position(static_cast<Index>(i));
       Matrix A = Matrix::Zero();
       forEachPair<K>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
-        A -= volumes_[static_cast<std::size_t>(pair.j)] * kernelGradient<K>(pair) *
+        A -= volumes[static_cast<std::size_t>(pair.j)] * kernelGradient<K>(pair) *
              pair.xij.transpose();
       });
       // Fixed-size closed-form inverse; singular when |det A| < 1e-12 |A|^D.
@@ -69,7 +69,6 @@ class CspmCorrection {
 
  private:
   std::vector<Eigen::Matrix<double, D, D>> inverse_;
-  std::vector<double> volumes_;
   long fallbacks_ = 0;
 };
 

@@ -11,8 +11,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "framework/run/PairLoop.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/module/PairLoop.hpp"
 #include "physics/sph/KernelGradient.hpp"
 
 namespace pecm {
@@ -79,7 +79,7 @@ class MsphCorrection {
  public:
   static constexpr const char* kModuleName = "msph-hydro";
   static constexpr const char* kOptionsTable = "msph";
-  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
+  static constexpr SphFormNames kDefaultForms{"volume", "difference", "difference"};
   using System = MsphSystem<D>;
   static constexpr int K = System::K;
   MsphCorrection() = default;
@@ -87,53 +87,21 @@ class MsphCorrection {
 
   template <class Kernel, class Sweep>
   void apply(const StageContext<D>& s, Sweep&& sweep) {
-    using Matrix = Eigen::Matrix<double, K, K>;
-    rows_.resize(s.n);
-    s.volumes(volumes_);
-    parallelFor(s.n, [&](std::size_t i) {
-      const Vec<D> xi = s.position(static_cast<Index>(i));
-      const double hi = s.h[i];
-      const double Vi = volumes_[i];
-      Matrix A = Vi * System::template testFunctions<Kernel>(Vec<D>::Zero(), 0.0, hi) *
-                 System::taylorTerms(Vec<D>::Zero()).transpose();
-      forEachPair<Kernel>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
-        A += volumes_[static_cast<std::size_t>(pair.j)] *
-             System::template testFunctions<Kernel>(pair.xij, pair.r, pair.hij) *
-             System::taylorTerms(pair.xij).transpose();
-      });
-      rows_[i] = solveRows(A);
-    });
+    computeRows<Kernel>(s);
     sweep(MsphGradient<D>{&rows_});
   }
   long fallbacks() const { return fallbacks_; }
 
  private:
+  // The gradient rows of every owner (MsphCorrection.cpp, compiled once per dimension and
+  // kernel).
+  template <class Kernel>
+  void computeRows(const StageContext<D>& s);
   // Gradient rows of A^{-1}; on a singular A the first-order block, then the plain gradient
   // (the rows that pick grad W out of psi).
-  typename System::Rows solveRows(const Eigen::Matrix<double, K, K>& A) {
-    typename System::Rows R = System::Rows::Zero();
-    const Eigen::PartialPivLU<Eigen::Matrix<double, K, K>> lu(A);
-    if (lu.rcond() > 1e-12) {
-      R = lu.inverse().template middleRows<D>(1);
-      if (R.allFinite()) return R;
-    }
-#pragma omp atomic
-    ++fallbacks_;
-    constexpr int k1 = 1 + D;
-    const Eigen::Matrix<double, k1, k1> A1 = A.template topLeftCorner<k1, k1>();
-    const Eigen::PartialPivLU<Eigen::Matrix<double, k1, k1>> lu1(A1);
-    R.setZero();
-    if (lu1.rcond() > 1e-12) {
-      R.template leftCols<k1>() = lu1.inverse().template middleRows<D>(1);
-      if (R.allFinite()) return R;
-    }
-    R.setZero();
-    for (int a = 0; a < D; ++a) R(a, 1 + a) = 1.0;
-    return R;
-  }
+  typename System::Rows solveRows(const Eigen::Matrix<double, K, K>& A);
 
   std::vector<typename System::Rows> rows_;
-  std::vector<double> volumes_;
   long fallbacks_ = 0;
 };
 

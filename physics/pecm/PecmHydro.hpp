@@ -9,7 +9,8 @@
 //   Pi_ij  = (-alpha c_ij mu_ij + beta mu_ij^2) rho_ij   if v_ij . x_ij < 0 (a pressure)
 //   H_ij   = 2 zeta_ij rho_ij (e_i - e_j) x_ij / (r_ij^2 + eta h_ij^2)
 //   Phi_ij = delta h_ij x_ij (p_i - p_j) / ((r_ij^2 + theta h_ij^2) c_ij rho_ij)
-// mu_ij and zeta_i as in SPH. Sums include j = i (the paper's sum_{j=1}^N).
+// mu_ij and zeta_i as in SPH; the pair interaction is PecmPairPhysics.hpp's. Sums include
+// j = i (the paper's sum_{j=1}^N).
 // Readings (docs/methods.md), options of the method's table ([pecm] or [pecm-consistent]):
 //   order    = 2                      n_c (Table 3)
 //   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
@@ -28,9 +29,10 @@
 //              (physics/common/AcousticRiemann.hpp)
 #include <vector>
 
-#include "framework/core/ModularizingFactors.hpp"
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
+#include "physics/common/MatterPairFactors.hpp"
+#include "physics/common/PairState.hpp"
 #include "physics/common/ReproducingKernel.hpp"
 
 namespace pecm {
@@ -49,14 +51,9 @@ class PecmHydro final : public PhysicsModule<D> {
   long fallbacks() const;
 
  private:
-  // The pair state (pair_state), heat flux, velocity adjustment and gradient reading are template
-  // parameters and the pressure and heat-gradient readings per-sweep coefficients: the pair body
-  // has no branch on an option.
-  enum class PairState { Mean, Riemann, RiemannInterface };
+  // One sweep per kernel and order (the reproducing kernels' fixed sizes); the readings are
+  // run-time branches on members that do not change during the sweep.
   template <class K, int Order>
-  void dispatch(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
-                const ReproducingKernel<D, Order>& massRk);
-  template <class K, int Order, bool Heat, bool Adjust, bool FullGradient, PairState State>
   void sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
              const ReproducingKernel<D, Order>& massRk);
 
@@ -66,14 +63,11 @@ class PecmHydro final : public PhysicsModule<D> {
   bool rkHeatGradient_ = false;     // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
   bool kernelViscousWork_ = false;  // viscous_work = "kernel" (Pi/2 u . grad W)
   PairState pairState_ = PairState::Mean;
-  std::size_t matterCount_ = 0;
-  std::vector<ModularizingFactors> own_;
-  std::vector<ModularizingFactors> pair_;
+  MatterPairFactors factors_;
   bool heat_ = false;
   bool adjust_ = false;
   bool summation_ = false;  // density by summation: no continuity rate
   std::vector<double> zeta_;
-  std::vector<double> volumes_;
   ReproducingKernel<D, 1> volume1_, mass1_;
   ReproducingKernel<D, 2> volume2_, mass2_;
   StepLimit stableStep_;

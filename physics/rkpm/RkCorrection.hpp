@@ -30,16 +30,16 @@ class RkCorrection {
  public:
   static constexpr const char* kModuleName = "rkpm-hydro";
   static constexpr const char* kOptionsTable = "rkpm";
-  static constexpr SphForms kDefaultForms{"volume", "difference", "difference"};
+  static constexpr SphFormNames kDefaultForms{"volume", "difference", "difference"};
   explicit RkCorrection(const RunSetup<D>& setup);
   int order() const { return order_; }
 
   template <class K, class Sweep>
   void apply(const StageContext<D>& s, Sweep&& sweep) {
-    s.volumes(volumes_);
+    const std::span<const double> volumes = s.volumes();
     std::visit(
         [&](auto& rk) {
-          rk.template compute<K>(s, volumes_);
+          rk.template compute<K>(s, volumes);
           using RK = std::decay_t<decltype(rk)>;
           sweep(RkGradient<D, RK::kOrder>{&rk});
         },
@@ -52,7 +52,6 @@ class RkCorrection {
  private:
   int order_ = 1;
   std::variant<ReproducingKernel<D, 0>, ReproducingKernel<D, 1>, ReproducingKernel<D, 2>> kernels_;
-  std::vector<double> volumes_;
 };
 
 }  // namespace pecm

@@ -34,16 +34,19 @@
 // Time step (Monaghan 1989): dt_i = h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)), and
 // sqrt(h_i / |a_i|).
 //
+// The pair interactions are physics/sph/SphPairPhysics.hpp's named functions.
 // The class is the SPH family: the Correction policy (physics/sph/KernelGradient.hpp) replaces
 // grad_i W_ij by a corrected gradient: none for sph, the reproducing kernel for rkpm
 // (physics/rkpm), CSPM's normalised gradient for cspm (physics/cspm). The options are read from
 // the method's table ([sph], [rkpm], [cspm]).
 #include <vector>
 
-#include "framework/core/ModularizingFactors.hpp"
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
+#include "physics/common/MatterPairFactors.hpp"
+#include "physics/common/PairState.hpp"
 #include "physics/sph/KernelGradient.hpp"
+#include "physics/sph/SphPairPhysics.hpp"
 
 namespace pecm {
 
@@ -61,35 +64,23 @@ class SphHydro final : public PhysicsModule<D> {
   long fallbacks() const { return correction_.fallbacks(); }
 
  private:
-  // Which pair state the sweep uses (pair_state): instantiated per value, so that the pair
-  // body holds no branch on the option.
-  enum class PairState { Mean, Riemann, RiemannInterface };
-  template <class K, bool Viscosity, bool Heat, PairState State, class Gradient>
+  // One sweep per kernel and gradient; the options are run-time branches on members that do
+  // not change during the sweep.
+  template <class K, class Gradient>
   void sweep(StageContext<D>& s, const Gradient& gradient);
-  template <class K, bool Viscosity, bool Heat, PairState State>
-  void run(StageContext<D>& s);
-  // Per-particle weights of the chosen forms (real then ghost), refreshed every stage.
+  // The neighbours' weights (SphNeighbour: m p / rho^2, V p) and the heat diffusivity, real
+  // then ghost, refreshed every stage.
   void prepareWeights(const StageContext<D>& s);
 
   Correction correction_;
-  std::size_t matterCount_ = 0;
-  std::vector<ModularizingFactors> own_;   // per matter
-  std::vector<ModularizingFactors> pair_;  // per matter pair, matterCount_^2
+  MatterPairFactors factors_;
+  SphPairForms forms_;
+  PairState pairState_ = PairState::Mean;
   bool viscosity_ = false;
   bool heat_ = false;
-  bool ownPressure_ = false;
-  bool volumeContinuity_ = false;
-  bool summation_ = false;  // density by summation: no continuity rate
-  bool differenceMomentum_ = false;
-  bool differenceEnergy_ = false;
-  PairState pairState_ = PairState::Mean;
-  // The forms as per-particle weights, so that the pair body has no branch on them:
-  //   momentum  m_j F_ij = B_j s_i + C_j t_i + m_j Pi_ij   (B_j = m_j A_j or V_j p_j, C_j = m_j
-  //             or V_j; s_i = 1 or 1/rho_i, t_i = A_i or -p_i/rho_i; A = p/rho^2)
-  //   energy    E_j u_i + G_j w_i + m_j Pi_ij / 2          (E_j = m_j A_j, G_j = m_j or V_j)
-  //   density   continuity_j (m_j or V_j), times rho_i after the sum for the volume form.
-  std::vector<double> momentumB_, energyE_;  // B_j, E_j
-  std::vector<double> zeta_;                 // heat diffusivity per particle, real then ghost
+  bool summation_ = false;       // density by summation: no continuity rate
+  std::vector<double> mA_, Vp_;  // m_j p_j / rho_j^2, V_j p_j
+  std::vector<double> zeta_;     // heat diffusivity per particle, real then ghost
   StepLimit stableStep_;
 };
 

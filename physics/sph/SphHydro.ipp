@@ -1,48 +1,42 @@
 // Implementation of SphHydro (included by the files that instantiate a method).
-#include "framework/run/PairLoop.hpp"
+#include "framework/module/PairLoop.hpp"
 #include "physics/sph/SphHydro.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "framework/base/Parallel.hpp"
 #include "framework/core/SubstantialMatter.hpp"
-#include "framework/run/Parallel.hpp"
 #include "framework/scene/Scene.hpp"
 #include "physics/common/AcousticRiemann.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/ArtificialViscosity.hpp"
-#include "physics/common/TimeStepLimits.hpp"
+#include "physics/common/HydroSweep.hpp"
 
 namespace pecm {
 
 template <int D, class Correction>
 SphHydro<D, Correction>::SphHydro(const RunSetup<D>& setup)
-    : correction_(setup), matterCount_(setup.matters.size()) {
-  const SphForms defaults = Correction::kDefaultForms;
+    : correction_(setup), factors_(setup.matters) {
+  const SphFormNames defaults = Correction::kDefaultForms;
   std::string energy = defaults.energy, continuity = defaults.continuity,
-              momentum = defaults.momentum, pairState = "mean";
-  if (auto options = setup.scene.root.optionalTable(Correction::kOptionsTable)) {
+              momentum = defaults.momentum;
+  const auto options = setup.scene.root.optionalTable(Correction::kOptionsTable);
+  if (options) {
     energy = options->choice("energy_form", energy, {"symmetric", "own-pressure", "difference"});
     continuity = options->choice("continuity", continuity, {"mass", "volume"});
     momentum = options->choice("momentum_form", momentum, {"symmetric", "difference"});
-    pairState = options->choice("pair_state", pairState, {"mean", "riemann", "riemann-interface"});
   }
-  pairState_ = pairState == "riemann"             ? PairState::Riemann
-               : pairState == "riemann-interface" ? PairState::RiemannInterface
-                                                  : PairState::Mean;
-  ownPressure_ = energy == "own-pressure";
-  differenceEnergy_ = energy == "difference";
-  volumeContinuity_ = continuity == "volume";
-  differenceMomentum_ = momentum == "difference";
+  pairState_ = readPairState(options);
+  forms_.energy = energy == "own-pressure" ? SphEnergyForm::OwnPressure
+                  : energy == "difference" ? SphEnergyForm::Difference
+                                           : SphEnergyForm::Symmetric;
+  forms_.volumeContinuity = continuity == "volume";
+  forms_.differenceMomentum = momentum == "difference";
   summation_ = setup.requirements.densitySummation;
-  for (const auto* m : setup.matters) {
-    own_.push_back(m->factors());
-    viscosity_ |= m->factors().viscosityOn() && pairState_ != PairState::Riemann;
-    heat_ |= m->factors().heatFluxOn();
-  }
-  for (const auto& a : own_) {
-    for (const auto& b : own_) pair_.push_back(ModularizingFactors::pair(a, b));
-  }
+  // A Riemann state on every pair holds the dissipation itself (P*): no viscosity then.
+  viscosity_ = factors_.anyViscosity() && pairState_ != PairState::Riemann;
+  heat_ = factors_.anyHeatFlux();
 }
 
 template <int D, class Correction>
@@ -55,23 +49,15 @@ FieldSet SphHydro<D, Correction>::reads() const {
 
 template <int D, class Correction>
 void SphHydro<D, Correction>::prepareWeights(const StageContext<D>& s) {
-  momentumB_.resize(s.nAll);
-  energyE_.resize(s.nAll);
+  mA_.resize(s.nAll);
+  Vp_.resize(s.nAll);
   const double* V = s.ghosts->volumeAll();
   for (std::size_t j = 0; j < s.nAll; ++j) {
     const double rho = s.density(static_cast<Index>(j));
-    const double mA = s.m[j] * s.p[j] / (rho * rho);
-    momentumB_[j] = differenceMomentum_ ? V[j] * s.p[j] : mA;
-    energyE_[j] = mA;
+    mA_[j] = s.m[j] * s.p[j] / (rho * rho);
+    Vp_[j] = V[j] * s.p[j];
   }
-  if (heat_) {
-    const double* divv = s.field(Field::VelocityDivergence);
-    zeta_.resize(s.nAll);
-    for (std::size_t j = 0; j < s.nAll; ++j) {
-      const ModularizingFactors& f = own_[s.matter[j]];
-      zeta_[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], f.g1, f.g2);
-    }
-  }
+  if (heat_) factors_.fillHeatDiffusivity(s, zeta_);
 }
 
 template <int D, class Correction>
@@ -80,132 +66,70 @@ void SphHydro<D, Correction>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
-        auto withState = [&]<bool Viscosity, bool Heat>() {
-          switch (pairState_) {
-            case PairState::Riemann:
-              // A viscosity never meets pair_state = "riemann" (P* holds the dissipation).
-              if constexpr (!Viscosity) run<K, false, Heat, PairState::Riemann>(s);
-              return;
-            case PairState::RiemannInterface:
-              return run<K, Viscosity, Heat, PairState::RiemannInterface>(s);
-            case PairState::Mean:
-              return run<K, Viscosity, Heat, PairState::Mean>(s);
-          }
-        };
-        withFlags(withState, viscosity_, heat_);
+        correction_.template apply<K>(s, [&](const auto& gradient) { sweep<K>(s, gradient); });
       },
       s.kernel);
 }
 
 template <int D, class Correction>
-template <class K, bool Viscosity, bool Heat, typename SphHydro<D, Correction>::PairState State>
-void SphHydro<D, Correction>::run(StageContext<D>& s) {
-  correction_.template apply<K>(
-      s, [&](const auto& gradient) { sweep<K, Viscosity, Heat, State>(s, gradient); });
-}
-
-template <int D, class Correction>
-template <class K, bool Viscosity, bool Heat, typename SphHydro<D, Correction>::PairState State,
-          class Gradient>
+template <class K, class Gradient>
 void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient) {
-  // The forms' per-particle weights (see prepareWeights); pointers chosen once per sweep.
   const double* V = s.ghosts->volumeAll();
-  const double* continuityW = volumeContinuity_ ? V : s.m;
-  const double* momentumC = differenceMomentum_ ? V : s.m;
-  const double* energyG = differenceEnergy_ ? V : s.m;
-  const double* B = momentumB_.data();
-  const double* E = energyE_.data();
-  const bool symmetricEnergy = !ownPressure_ && !differenceEnergy_;
-  const double energyU = symmetricEnergy ? 0.5 : 0.0;
-  const double riemannOwnEnergy = differenceEnergy_ ? 1.0 : 0.0;  // p_i (1) or P* (0)
-  const double riemannShift = differenceMomentum_ ? 1.0 : 0.0;    // P* - p_i (1) or P* (0)
-  stableStep_ = parallelForLimit(s.n, [&](std::size_t i, StepLimit& limit) {
+  stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
-    const double rhoi = s.rho[i];
-    const double ci = s.c[i];
-    const double hi = s.h[i];
-    const double ei = s.e[i];
-    const double pi = s.p[i];
-    const double invRhoi = 1.0 / rhoi;
-    const double Ai = pi * invRhoi * invRhoi;
-    const double momentumS = differenceMomentum_ ? invRhoi : 1.0;
-    const double momentumT = differenceMomentum_ ? -pi * invRhoi : Ai;
-    const double energyW = differenceEnergy_ ? pi * invRhoi : (ownPressure_ ? Ai : 0.5 * Ai);
+    const double rhoi = s.rho[i], ci = s.c[i], hi = s.h[i], ei = s.e[i];
+    const SphOwner owner = SphOwner::of(s.p[i], rhoi);
     const std::int32_t matterI = s.matter[i];
-    const std::size_t mi = static_cast<std::size_t>(matterI);
-    double drho = 0.0;
-    double de = 0.0;
-    Vec<D> acc = Vec<D>::Zero();
+    OwnerRates<D> r;
     double muMax = 0.0;
     forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
-      const Index j = pair.j;
-      const std::size_t jj = static_cast<std::size_t>(j);
-      const Vec<D>& xij = pair.xij;
-      const double r2 = pair.r2, hij = pair.hij;
-      const Vec<D> gradW = gradient.template pair<K>(i, xij, pair.r, hij, kernelGradient<K>(pair));
-      const double mj = s.m[jj];
-      double rhoij = 0.0;
-      const ModularizingFactors* f = nullptr;
-      if constexpr (Viscosity || Heat) {
-        rhoij = 0.5 * (rhoi + s.density(j));
-        f = &pair_[mi * matterCount_ + static_cast<std::size_t>(s.matter[jj])];
-      }
-      auto meanPair = [&] {
-        const Vec<D> vij = vi - s.velocity(j);
-        const double vdotgradW = vij.dot(gradW);
-        double pij = 0.0;  // Pi_ij
-        if constexpr (Viscosity) {
-          const ViscosityTerm q = monaghanViscosity(vij.dot(xij), r2, hij, 0.5 * (ci + s.c[jj]),
-                                                    rhoij, f->alpha, f->beta, f->eps);
-          pij = q.pi;
+      const std::size_t j = static_cast<std::size_t>(pair.j);
+      const Vec<D> g =
+          gradient.template pair<K>(i, pair.xij, pair.r, pair.hij, kernelGradient<K>(pair));
+      const SphNeighbour nb{s.m[j], V[j], mA_[j], Vp_[j]};
+      const std::int32_t matterJ = s.matter[j];
+      SphPairRates<D> rates;
+      if (usesRiemann(pairState_, matterI, matterJ)) {
+        const RiemannPairState<D> star =
+            acousticPairState<D>(pair.xij, pair.r, vi, s.velocity(pair.j), owner.p, s.p[j],
+                                 rhoi * ci, s.density(pair.j) * s.c[j]);
+        rates = sphRiemannPair(forms_, owner, nb, vi, star, g);
+      } else {
+        const Vec<D> vij = vi - s.velocity(pair.j);
+        double Pi = 0.0;
+        if (viscosity_) {
+          const ModularizingFactors& f = factors_.pair(matterI, matterJ);
+          const ViscosityTerm q =
+              monaghanViscosity(vij.dot(pair.xij), pair.r2, pair.hij, 0.5 * (ci + s.c[j]),
+                                0.5 * (rhoi + s.density(pair.j)), f.alpha, f.beta, f.eps);
+          Pi = q.pi;
           muMax = std::max(muMax, std::abs(q.mu));
         }
-        drho += continuityW[jj] * vdotgradW;
-        acc -= (B[jj] * momentumS + momentumC[jj] * momentumT + mj * pij) * gradW;
-        de += (E[jj] * energyU + energyG[jj] * energyW + 0.5 * mj * pij) * vdotgradW;
-      };
-      auto riemannPair = [&] {
-        // Parshikov & Medin (2002): v_j -> 2 v*_ij - v_i and p_i + p_j -> 2 P*_ij in every form.
-        const RiemannPairState<D> star = acousticPairState<D>(
-            xij, pair.r, vi, s.velocity(j), pi, s.p[jj], rhoi * ci, s.density(j) * s.c[jj]);
-        const double rate = 2.0 * (vi - star.v).dot(gradW);
-        const double VjOverRhoi = V[jj] * invRhoi;
-        drho += continuityW[jj] * rate;
-        acc -= (2.0 * VjOverRhoi * (star.p - riemannShift * pi)) * gradW;
-        de += (star.p + riemannOwnEnergy * (pi - star.p)) * VjOverRhoi * rate;
-      };
-      if constexpr (State == PairState::Mean) {
-        meanPair();
-      } else if constexpr (State == PairState::Riemann) {
-        riemannPair();
-      } else {
-        if (s.matter[jj] != matterI)
-          riemannPair();
-        else
-          meanPair();
+        rates = sphMeanPair(forms_, owner, nb, vij, g, Pi);
       }
-      if constexpr (Heat) {
-        de += mj * heatFluxTerm(0.5 * (zeta_[i] + zeta_[jj]), rhoij, r2, hij, f->eta,
-                                xij.dot(gradW), ei, s.energy(j));
+      r.drho += rates.drho;
+      r.dv += rates.dv;
+      r.de += rates.de;
+      if (heat_) {
+        const ModularizingFactors& f = factors_.pair(matterI, matterJ);
+        r.de +=
+            nb.m * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), 0.5 * (rhoi + s.density(pair.j)),
+                                pair.r2, pair.hij, f.eta, pair.xij.dot(g), ei, s.energy(pair.j));
       }
     });
     if constexpr (Gradient::kSelfTerm) {
       // The corrected gradient's self term: only the symmetric momentum form sees it
       // (v_ii = 0, x_ii = 0, p_i - p_i = 0 elsewhere).
-      if (!differenceMomentum_) acc -= (s.m[i] * 2.0 * Ai) * gradient.template self<K>(i, hi);
+      if (!forms_.differenceMomentum) {
+        r.dv -= (s.m[i] * 2.0 * owner.A) * gradient.template self<K>(i, hi);
+      }
     }
-    if (volumeContinuity_) drho *= rhoi;
-    if (!summation_) s.drho[i] += drho;
-    limit.offer(changeLimitedStep(rhoi, summation_ ? 0.0 : drho), ii, "density change");
-    s.de[i] += de;
-    for (int d = 0; d < D; ++d) s.dv[D * i + d] += acc[d];
-    const ModularizingFactors& own = own_[mi];
-    const double signal = ci + 1.2 * (own.alpha * ci + own.beta * muMax);
-    if (signal > 0.0) limit.offer(hi / signal, ii, "signal speed");
-    const double a = acc.norm();
-    if (a > 0.0) limit.offer(std::sqrt(hi / a), ii, "acceleration");
+    if (forms_.volumeContinuity) r.drho *= rhoi;
+    const ModularizingFactors& own = factors_.own(matterI);
+    r.signal = monaghanSignalSpeed(ci, own.alpha, own.beta, muMax);
+    return r;
   });
 }
 

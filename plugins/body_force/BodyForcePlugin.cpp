@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/PluginApi.hpp"
+#include "framework/catalog/PluginApi.hpp"
 #include "framework/scene/SceneNode.hpp"
 
 namespace {

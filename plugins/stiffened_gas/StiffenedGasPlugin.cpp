@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "framework/core/PluginApi.hpp"
+#include "framework/catalog/PluginApi.hpp"
 #include "framework/scene/SceneNode.hpp"
 
 namespace {

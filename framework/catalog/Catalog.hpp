@@ -11,22 +11,20 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include "framework/catalog/Registry.hpp"
+#include "framework/core/BuildContext.hpp"
 #include "framework/core/Eos.hpp"
 #include "framework/core/Matter.hpp"
-#include "framework/core/Registry.hpp"
-#include "framework/run/Boundary.hpp"
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/module/Boundary.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 
 class Catalog;
 
-struct BuildContext {
-  const Catalog& catalog;
-  int dimension = 1;
-  double referenceDensity = 0.0;  // the zone's initial density (rho0 of a Mie-Grueneisen EOS)
-};
+// The matter-building context whose makeEos looks the EOS type up in `catalog`.
+BuildContext buildContext(const Catalog& catalog, int dimension);
 
 // One factory per dimension for dimension-templated products (modules, boundaries).
 template <template <int> class Product, template <int> class Arg>
@@ -107,7 +105,8 @@ class Catalog {
   Registry<BoundaryFactory> boundaries_{"boundary"};
 };
 
-// Registers the framework's own modules (eos, kinematics) and boundaries.
+// Registers the framework's own modules (eos, kinematics); the boundaries are physics'
+// (registerBuiltinPhysics, physics/PhysicsBuiltins.hpp).
 void registerFrameworkBuiltins(Catalog& catalog);
 
 }  // namespace pecm

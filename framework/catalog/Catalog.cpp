@@ -1,13 +1,24 @@
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 #include <cstdlib>
 #include <sstream>
 
 #include <boost/dll/import.hpp>
 
-#include "framework/core/PluginApi.hpp"
+#include "framework/catalog/PluginApi.hpp"
+#include "framework/scene/SceneNode.hpp"
 
 namespace pecm {
+
+BuildContext buildContext(const Catalog& catalog, int dimension) {
+  BuildContext context;
+  context.dimension = dimension;
+  context.makeEos = [&catalog](const SceneNode& eos, const BuildContext& c) {
+    const std::string type = eos.string("type");
+    return catalog.eos().at(type, eos.location("type") + ": " + eos.keyPath("type")).create(eos, c);
+  };
+  return context;
+}
 
 Catalog::Catalog() = default;
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "framework/run/Fields.hpp"
-#include "framework/run/StageContext.hpp"
-#include "framework/run/StepLimit.hpp"
+#include "framework/base/StepLimit.hpp"
+#include "framework/module/Fields.hpp"
+#include "framework/module/StageContext.hpp"
 
 namespace pecm {
 

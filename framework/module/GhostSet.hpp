@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "framework/core/Types.hpp"
-#include "framework/run/Parallel.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
 
@@ -83,9 +83,6 @@ class GhostSet {
 
   // The ghosts' values (image k at [k]).
   const double* x() const { return x_.data() + D * n_; }
-  const double* v() const { return v_.data() + D * n_; }
-  const double* rho() const { return rho_.data() + n_; }
-  const double* e() const { return e_.data() + n_; }
   // Real then ghost, as of the last update: the pair loops' view of every particle j.
   const double* xAll() const { return x_.data(); }
   const double* vAll() const { return v_.data(); }

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "framework/core/Region.hpp"
-#include "framework/run/GhostSet.hpp"
+#include "framework/module/GhostSet.hpp"
 
 namespace pecm {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The largest stable time step at Courant number 1 and what sets it: the particle and the kind
 // of limit (for the message of a run whose step collapses).
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 
 namespace pecm {
 

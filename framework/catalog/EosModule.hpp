@@ -3,9 +3,9 @@
 // call per matter and stage; ghosts copy their sources. It is also the guard of the run: a
 // non-finite or non-positive density, a non-finite energy or pressure, or an EOS without a
 // real sound speed stops the run, naming the particle, its matter, the time and the quantity.
-#include "framework/run/Parallel.hpp"
-#include "framework/run/PhysicsModule.hpp"
-#include "framework/run/RunSetup.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
 
 namespace pecm {
 

@@ -1,5 +1,5 @@
-#include "framework/core/Catalog.hpp"
-#include "framework/run/EosModule.hpp"
+#include "framework/catalog/Catalog.hpp"
+#include "framework/catalog/EosModule.hpp"
 
 namespace pecm {
 

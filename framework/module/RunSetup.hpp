@@ -18,7 +18,6 @@ struct MethodRequirements {
   bool densitySummation = false;
 };
 
-class Catalog;
 class Matter;
 class SceneNode;
 class SubstantialMatter;
@@ -27,7 +26,6 @@ struct Scene;
 template <int D>
 struct RunSetup {
   const Scene& scene;
-  const Catalog& catalog;
   const std::vector<const SubstantialMatter*>& matters;
   KernelVariant kernel;
   MethodRequirements requirements;

@@ -4,7 +4,7 @@
 // The body is a lambda, inlined into the module's sweep (no call per pair at run time).
 #include <cmath>
 
-#include "framework/run/StageContext.hpp"
+#include "framework/module/StageContext.hpp"
 
 namespace pecm {
 

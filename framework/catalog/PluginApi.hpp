@@ -3,11 +3,11 @@
 //   PECM_PLUGIN_ENTRY { ...register into api->catalog...; return 0; }
 // and is named in a scene's `plugins = ["libmyplugin.so"]` or found on PECM_PLUGIN_PATH.
 // A plugin compiled against another ABI version is refused.
-#include "framework/core/Catalog.hpp"
+#include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 4;
+inline constexpr int kPluginAbiVersion = 5;
 
 struct PluginApi {
   int abiVersion;

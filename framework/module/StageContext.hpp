@@ -8,13 +8,14 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <span>
 #include <vector>
 
-#include "framework/core/Types.hpp"
+#include "framework/base/Types.hpp"
 #include "framework/kernels/Kernels.hpp"
+#include "framework/module/Fields.hpp"
+#include "framework/module/GhostSet.hpp"
 #include "framework/neighbors/NeighborList.hpp"
-#include "framework/run/Fields.hpp"
-#include "framework/run/GhostSet.hpp"
 
 namespace pecm {
 
@@ -67,11 +68,9 @@ struct StageContext {
   // V_j = m_j / rho_j (computed once per stage, and again after a density summation).
   double volume(Index j) const { return ghosts->volumeAll()[static_cast<std::size_t>(j)]; }
   double* field(Field f) const { return derived[static_cast<int>(f)]; }
-  // V_j = m_j / rho_j of every particle, real then ghost.
-  void volumes(std::vector<double>& out) const {
-    out.resize(nAll);
-    std::copy(ghosts->volumeAll(), ghosts->volumeAll() + nAll, out.begin());
-  }
+  // V_j = m_j / rho_j of every particle, real then ghost, read in place (the ghost set's,
+  // valid for the whole stage).
+  std::span<const double> volumes() const { return {ghosts->volumeAll(), nAll}; }
 };
 
 }  // namespace pecm

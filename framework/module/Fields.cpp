@@ -1,4 +1,4 @@
-#include "framework/run/Fields.hpp"
+#include "framework/module/Fields.hpp"
 
 namespace pecm {
 

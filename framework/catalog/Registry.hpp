@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
 
 namespace pecm {
 

@@ -1,11 +1,11 @@
-#include "framework/run/EosModule.hpp"
+#include "framework/catalog/EosModule.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "framework/core/Errors.hpp"
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
 #include "framework/core/SubstantialMatter.hpp"
-#include "framework/run/Parallel.hpp"
 
 namespace pecm {
 

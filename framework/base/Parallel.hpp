@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "framework/run/StepLimit.hpp"
+#include "framework/base/StepLimit.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -1,0 +1,56 @@
+#include "framework/run/RunOutput.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <system_error>
+
+#include "framework/base/Errors.hpp"
+
+namespace pecm {
+
+RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
+                     const std::filesystem::path& xdmfFile, const io::RunInfo& info,
+                     std::size_t particles, const RestartPoint* restart,
+                     const std::filesystem::path& restartFile) {
+  std::error_code failed;
+  std::filesystem::create_directories(dir, failed);
+  if (failed || access(dir.c_str(), W_OK) != 0) {
+    throw InputError("--out " + dir.string() + ": cannot write the output folder (" +
+                     (failed ? failed.message() : std::string("no write permission")) +
+                     "); give a folder that can be created and written");
+  }
+  xdmf_ = std::make_unique<io::XdmfWriter>(xdmfFile, h5File.filename().string(), info.dimension);
+  if (restart) {
+    std::error_code same;
+    if (!std::filesystem::equivalent(restartFile, h5File, same)) {
+      std::filesystem::copy_file(restartFile, h5File,
+                                 std::filesystem::copy_options::overwrite_existing);
+    }
+    h5_ = std::make_unique<io::Hdf5Writer>(h5File, io::Hdf5Writer::Resume{restart->index + 1});
+    for (const io::SnapshotInfo& s : restart->kept) xdmf_->addSnapshot(s.name, s.time, particles);
+  } else {
+    h5_ = std::make_unique<io::Hdf5Writer>(h5File, info);
+    if (info.dimension == 1) h5_->writeZeros(particles);
+  }
+}
+
+void RunOutput::write(io::SnapshotView view, const io::HistoryRow& row, const std::string& status,
+                      const std::string& reason) {
+  if (!h5_) return;
+  view.status = status;
+  view.reason = reason;
+  h5_->writeSnapshot(view);
+  h5_->appendHistory(row);
+  char name[16];
+  std::snprintf(name, sizeof name, "%06zu", h5_->snapshotCount() - 1);
+  xdmf_->addSnapshot(name, view.time, view.n);
+}
+
+void RunOutput::finish(const std::string& status, const std::string& reason) {
+  if (!h5_) return;
+  h5_->setStatus(status, reason);
+  h5_->close();
+}
+
+}  // namespace pecm

@@ -1,0 +1,43 @@
+#pragma once
+// The output files of a run (docs/output-format.md): the HDF5 file of snapshots, history and
+// errors, and its XDMF index. Opened before the first step (an output folder that cannot be
+// made or written is bad input, found before anything is written); a restart continues the
+// file it restarts from (a copy of it, unless it is that file). A run without output
+// (RunOptions::writeOutput = false) has an empty RunOutput whose writes do nothing.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/io/Hdf5Writer.hpp"
+#include "framework/io/OutputTypes.hpp"
+#include "framework/io/XdmfWriter.hpp"
+#include "framework/run/Restart.hpp"
+
+namespace pecm {
+
+class RunOutput {
+ public:
+  RunOutput() = default;
+  // Opens DIR/<stem>.h5 and .xdmf for a run of `particles` particles in `dimension`
+  // dimensions; with a restart, the files go on after its snapshot.
+  RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
+            const std::filesystem::path& xdmfFile, const io::RunInfo& info, std::size_t particles,
+            const RestartPoint* restart, const std::filesystem::path& restartFile);
+
+  bool writing() const { return h5_ != nullptr; }
+  // A snapshot (with its status and reason) and its history row.
+  void write(io::SnapshotView view, const io::HistoryRow& row, const std::string& status,
+             const std::string& reason);
+  void writeErrors(const io::ErrorRecord& errors) {
+    if (h5_) h5_->writeErrors(errors);
+  }
+  // Sets the file's status and closes it.
+  void finish(const std::string& status, const std::string& reason = {});
+
+ private:
+  std::unique_ptr<io::Hdf5Writer> h5_;
+  std::unique_ptr<io::XdmfWriter> xdmf_;
+};
+
+}  // namespace pecm
