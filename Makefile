@@ -41,9 +41,9 @@ test: build
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
 # fails its test), with clang at -O1 (GCC takes 3x as long on the method files with the
-# sanitizers, 2m54s against 57s for one). CI runs it after `make test` without the 1 mm sweep
-# of the paper scenes (ASAN_CTEST_FLAGS="-LE sweep"), which alone takes 31 min under the
-# sanitizers (docs/stability.md).
+# sanitizers, 2m54s against 57s for one). CI runs it after `make test` without the tests
+# labelled sweep (the 1 mm sweep of the paper scenes, 31 min alone under the sanitizers),
+# paraview and long (ASAN_CTEST_FLAGS="-LE 'sweep|paraview|long'"; tests/CMakeLists.txt).
 ASAN_BUILD ?= $(BUILD)-asan
 ASAN_CXXFLAGS ?= -O1 -DNDEBUG -gline-tables-only
 ASAN_CTEST_FLAGS ?=

@@ -1,5 +1,7 @@
 #include "physics/PhysicsBuiltins.hpp"
 
+#include "framework/catalog/EosModule.hpp"
+
 #include "physics/beam/BeamDeposition.hpp"
 #include "physics/boundaries/BufferBoundary.hpp"
 #include "physics/boundaries/MirrorBoundaries.hpp"
@@ -21,70 +23,59 @@ void registerBuiltinPhysics(Catalog& catalog) {
   auto sphFamily = [](const char* hydro) {
     return [hydro](const MethodRequirements& req) {
       std::vector<std::string> modules;
-      if (req.densitySummation) modules.push_back("density-summation");
-      modules.push_back("eos");
-      if (req.heatFlux) modules.push_back("velocity-divergence");
+      if (req.densitySummation) modules.push_back(DensitySummation<1>::kName);
+      modules.push_back(EosModule<1>::kName);
+      if (req.heatFlux) modules.push_back(VelocityDivergence<1>::kName);
       modules.push_back(hydro);
-      modules.push_back("kinematics");
+      modules.push_back(KinematicsModule<1>::kName);
       return modules;
     };
   };
   catalog.addMethod("sph", "standard SPH, the paper's eqs. (1)-(3), Monaghan viscosity, heat flux",
-                    sphFamily("sph-hydro"));
+                    sphFamily(PlainSphHydro<1>::kName));
   catalog.addMethod("rkpm",
                     "difference-form SPH equations with the reproducing-kernel gradient of order "
                     "n_c ([rkpm] order)",
-                    sphFamily("rkpm-hydro"));
+                    sphFamily(RkpmHydro<1>::kName));
   catalog.addMethod("cspm", "difference-form equations with CSPM's corrected first derivative",
-                    sphFamily("cspm-hydro"));
-  catalog.addModule("sph-hydro", "SPH mass, momentum and energy equations (paper eqs. 1-3)",
-                    ModuleFactory::of<PlainSphHydro>());
+                    sphFamily(CspmHydro<1>::kName));
+  catalog.addModule<PlainSphHydro>("SPH mass, momentum and energy equations (paper eqs. 1-3)");
   catalog.addMethod(
       "msph",
       "difference-form SPH equations with MSPH's gradient (simultaneous f, grad f, Hessian)",
-      sphFamily("msph-hydro"));
-  catalog.addModule("msph-hydro", "SPH equations with MSPH gradients",
-                    ModuleFactory::of<MsphHydro>());
+      sphFamily(MsphHydro<1>::kName));
+  catalog.addModule<MsphHydro>("SPH equations with MSPH gradients");
   catalog.addMethod("pecm",
                     "PECM as printed (Ma & Zhao 2017): mass-weighted momentum kernel, p_j, "
                     "modularizing factors Pi, H, Phi",
-                    sphFamily("pecm-hydro"));
+                    sphFamily(PecmHydro<1>::kName));
   catalog.addMethod("pecm-consistent",
                     "PECM with p_j - p_i in the momentum equation (keeps a pressure "
                     "equilibrium at rest)",
-                    sphFamily("pecm-hydro"));
+                    sphFamily(PecmHydro<1>::kName));
   catalog.addMethod("crksph", "conservative reproducing-kernel SPH (Frontiere, Raskin & Owen 2017)",
                     [](const MethodRequirements& req) {
                       std::vector<std::string> modules;
-                      if (req.densitySummation) modules.push_back("density-summation");
-                      modules.push_back("eos");
-                      modules.push_back("crksph-hydro");
-                      modules.push_back("kinematics");
+                      if (req.densitySummation) modules.push_back(DensitySummation<1>::kName);
+                      modules.push_back(EosModule<1>::kName);
+                      modules.push_back(CrkHydro<1>::kName);
+                      modules.push_back(KinematicsModule<1>::kName);
                       return modules;
                     });
-  catalog.addModule("crksph-hydro", "CRKSPH: linear RK kernel, antisymmetric pair forces",
-                    ModuleFactory::of<CrkHydro>());
-  catalog.addModule("pecm-hydro", "PECM mass, momentum and energy equations (paper section 3)",
-                    ModuleFactory::of<PecmHydro>());
-  catalog.addModule("rkpm-hydro", "SPH equations with reproducing-kernel gradients (RKPM)",
-                    ModuleFactory::of<RkpmHydro>());
-  catalog.addModule("cspm-hydro", "difference-form equations with CSPM gradients",
-                    ModuleFactory::of<CspmHydro>());
-  catalog.addModule("beam-deposition",
-                    "energy a ray-beam deposits, Beer-Lambert dI/ds = -kappa_m rho I along rays",
-                    ModuleFactory::of<BeamDeposition>());
-  catalog.addModule("program-burn",
-                    "an explosive's detonation: program burn at speed D, its particles moved to "
-                    "the products matter, the chemical energy released over the burn width",
-                    ModuleFactory::of<ProgramBurn>());
-  catalog.addModule("heat-conduction",
-                    "Fourier conduction, Cleary & Monaghan's SPH form; implicit (IMEX) or explicit "
-                    "([[module]] type = \"heat-conduction\")",
-                    ModuleFactory::of<HeatConduction>());
-  catalog.addModule("density-summation", "SPH density by summation, rho_i = sum_j m_j W_ij",
-                    ModuleFactory::of<DensitySummation>());
-  catalog.addModule("velocity-divergence", "SPH estimate of div v (for the heat flux)",
-                    ModuleFactory::of<VelocityDivergence>());
+  catalog.addModule<CrkHydro>("CRKSPH: linear RK kernel, antisymmetric pair forces");
+  catalog.addModule<PecmHydro>("PECM mass, momentum and energy equations (paper section 3)");
+  catalog.addModule<RkpmHydro>("SPH equations with reproducing-kernel gradients (RKPM)");
+  catalog.addModule<CspmHydro>("difference-form equations with CSPM gradients");
+  catalog.addModule<BeamDeposition>(
+      "energy a ray-beam deposits, Beer-Lambert dI/ds = -kappa_m rho I along rays");
+  catalog.addModule<ProgramBurn>(
+      "an explosive's detonation: program burn at speed D, its particles moved to "
+      "the products matter, the chemical energy released over the burn width");
+  catalog.addModule<HeatConduction>(
+      "Fourier conduction, Cleary & Monaghan's SPH form; implicit (IMEX) or explicit "
+      "([[module]] type = \"heat-conduction\")");
+  catalog.addModule<DensitySummation>("SPH density by summation, rho_i = sum_j m_j W_ij");
+  catalog.addModule<VelocityDivergence>("SPH estimate of div v (for the heat flux)");
   catalog.addBoundary("buffer", "particles continuing the end state beyond the face",
                       BoundaryFactory::of<BufferBoundary>());
   catalog.addBoundary("wall", "reflecting wall (mirror ghosts)",

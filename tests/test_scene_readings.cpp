@@ -2,8 +2,8 @@
 // method's default one (docs/multid.md, docs/methods.md): Sedov with PECM (viscous work on the
 // kernel gradient) and CRKSPH (the work split scaled by the colder energy), where under density
 // summation neither integrates a continuity rate; the detonation-driven plate with CSPM (the
-// acoustic Riemann state on every pair). Runs of 5-9 s: labelled with the sweep (not under the
-// sanitizers).
+// acoustic Riemann state on every pair). Runs of 4, 6 and 24 s (Release, one thread, while
+// the rest of the suite ran beside them): labelled with the sweep (not under the sanitizers).
 #include <gtest/gtest.h>
 
 #include <cmath>

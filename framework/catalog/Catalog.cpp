@@ -52,6 +52,11 @@ void Catalog::addModule(std::string name, std::string description, ModuleFactory
   note("module", name);
   modules_.add(std::move(name), std::move(description), std::move(f), origin_);
 }
+Field Catalog::addField(std::string name, std::string description) {
+  note("field", name);
+  return fields_.add(name, description);
+}
+
 void Catalog::addBoundary(std::string name, std::string description, BoundaryFactory f) {
   note("boundary", name);
   boundaries_.add(std::move(name), std::move(description), std::move(f), origin_);

@@ -71,6 +71,16 @@ class Catalog {
   void addMethod(std::string name, std::string description, MethodFactory f);
   void addModule(std::string name, std::string description, ModuleFactory f);
   void addBoundary(std::string name, std::string description, BoundaryFactory f);
+  // A module class template that names itself (static constexpr const char* kName): the name
+  // is declared once, in the class, and methods list it as Impl<1>::kName.
+  template <template <int> class Impl>
+  void addModule(std::string description) {
+    addModule(Impl<1>::kName, std::move(description), ModuleFactory::of<Impl>());
+  }
+  // A derived per-particle field (framework/module/Fields.hpp) that this run's modules may
+  // write and read, found by name through RunSetup::fields.
+  Field addField(std::string name, std::string description);
+  const FieldRegistry& fields() const { return fields_; }
 
   const Registry<MatterFactory>& matterClasses() const { return matters_; }
   const Registry<EosFactory>& eos() const { return eos_; }
@@ -103,6 +113,7 @@ class Catalog {
   Registry<MethodFactory> methods_{"method"};
   Registry<ModuleFactory> modules_{"module"};
   Registry<BoundaryFactory> boundaries_{"boundary"};
+  FieldRegistry fields_;
 };
 
 // Registers the framework's own modules (eos, kinematics); the boundaries are physics'

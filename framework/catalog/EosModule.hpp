@@ -13,7 +13,8 @@ template <int D>
 class EosModule final : public PhysicsModule<D> {
  public:
   explicit EosModule(const RunSetup<D>& setup) : matters_(setup.matters) {}
-  std::string name() const override { return "eos"; }
+  static constexpr const char* kName = "eos";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Density, Field::Energy}; }
   FieldSet writes() const override { return {Field::Pressure, Field::SoundSpeed}; }
   void evaluate(StageContext<D>& s) override;
@@ -27,7 +28,8 @@ template <int D>
 class KinematicsModule final : public PhysicsModule<D> {
  public:
   explicit KinematicsModule(const RunSetup<D>&) {}
-  std::string name() const override { return "kinematics"; }
+  static constexpr const char* kName = "kinematics";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Velocity}; }
   FieldSet writes() const override { return {Field::PositionRate}; }
   void evaluate(StageContext<D>& s) override {

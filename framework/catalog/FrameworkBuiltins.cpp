@@ -4,9 +4,8 @@
 namespace pecm {
 
 void registerFrameworkBuiltins(Catalog& catalog) {
-  catalog.addModule("eos", "pressure and sound speed from each matter's EOS; state guard",
-                    ModuleFactory::of<EosModule>());
-  catalog.addModule("kinematics", "dx/dt = v", ModuleFactory::of<KinematicsModule>());
+  catalog.addModule<EosModule>("pressure and sound speed from each matter's EOS; state guard");
+  catalog.addModule<KinematicsModule>("dx/dt = v");
 }
 
 }  // namespace pecm

@@ -34,21 +34,6 @@ template <class K, int D, class Body>
   }
 }
 
-// Calls f.template operator()<B1, ..., Bn>() with the run-time flags turned into compile-time
-// values: a module's sweep is instantiated per combination of its options and chosen once per
-// evaluation, so the pair body holds no branch on an option.
-template <bool... Fixed, class F>
-void withFlags(F&& f) {
-  f.template operator()<Fixed...>();
-}
-template <bool... Fixed, class F, class... Rest>
-void withFlags(F&& f, bool flag, Rest... rest) {
-  if (flag)
-    withFlags<Fixed..., true>(f, rest...);
-  else
-    withFlags<Fixed..., false>(f, rest...);
-}
-
 // grad_i W(r_ij, h_ij) of a pair.
 template <class K, int D>
 inline Vec<D> kernelGradient(const PairGeometry<D>& pair) {

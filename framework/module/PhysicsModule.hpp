@@ -2,6 +2,31 @@
 // A physics module (Spheral's Physics package interface): it declares the fields it reads and
 // writes, adds its contribution to the rates in evaluate(), and may limit the time step.
 // The scheduler calls each module once per stage (one virtual call per module, never per pair).
+//
+// The contract (after SUNDIALS' sundials_nvector.h), for built-in modules and plugins alike:
+// MUST
+//   - static constexpr const char* kName, returned by name(): the registered name, declared
+//     once (Catalog::addModule<Impl>), kebab-case, unique in the catalog;
+//   - a constructor from const RunSetup<D>& that reads and validates every option it uses
+//     (bad input is an InputError naming file, line and key: SceneNode::fail);
+//   - reads() and writes(): every field evaluate() reads beyond the state and every field
+//     or rate it writes. The scheduler orders modules by them (a writer before its readers)
+//     and allocates a derived field only when some module writes it;
+//   - evaluate(StageContext<D>&): only ADD to the rates (dx, dv, drho, de, dExternal; zeroed
+//     before the first module), and write only the derived fields it declares; the state
+//     (x, v, rho, e of the stage) is read-only, except the density under density summation,
+//     which its module writes through the ghost set;
+//   - hold no particle index from one stage to the next across a mass transfer or a restart
+//     (the cloud is regrouped; StageContext::id holds the stable ids).
+// OPTIONAL (defaults below)
+//   - stableTimeStep(): the largest stable step at Courant number 1 from the last evaluation;
+//   - timePart(): Implicit puts the module's rates into ARKODE's implicit part (IMEX);
+//   - transferMatter() and transfer(): moving particles to another matter at a step's end.
+// Threading: evaluate() is called from one thread; a module may run its loops on all threads
+// with parallelFor / parallelForLimit (framework/base/Parallel.hpp), each particle i written
+// by the one thread that owns it (no atomics on rates), and must give the same result on any
+// thread count (sums in a fixed order per particle). No call of the module's may allocate or
+// dispatch virtually per particle pair.
 #include <cstdint>
 #include <string>
 

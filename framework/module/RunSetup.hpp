@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "framework/kernels/Kernels.hpp"
+#include "framework/module/Fields.hpp"
 
 namespace pecm {
 
@@ -33,6 +34,8 @@ struct RunSetup {
   const Matter* source = nullptr;
   // The [[module]] table that names the module (its options), else null.
   const SceneNode* options = nullptr;
+  // The run's fields (the framework's and the registered ones), to look a field up by name.
+  const FieldRegistry* fields = nullptr;
   // The grid spacing of the scene's lattice (m).
   double dx = 0.0;
   // The initial positions, D per particle, indexed by particle id (a burn's lighting times).

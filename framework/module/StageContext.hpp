@@ -41,7 +41,7 @@ struct StageContext {
   double* p = nullptr;
   double* c = nullptr;
   // Derived scalar fields (null unless a module writes them), real then ghost.
-  std::array<double*, static_cast<int>(Field::Count)> derived{};
+  std::array<double*, kMaxFields> derived{};
 
   const NeighborList<D>* neighbors = nullptr;
   KernelVariant kernel;
@@ -67,7 +67,7 @@ struct StageContext {
   double energy(Index j) const { return ghosts->eAll()[static_cast<std::size_t>(j)]; }
   // V_j = m_j / rho_j (computed once per stage, and again after a density summation).
   double volume(Index j) const { return ghosts->volumeAll()[static_cast<std::size_t>(j)]; }
-  double* field(Field f) const { return derived[static_cast<int>(f)]; }
+  double* field(Field f) const { return derived[static_cast<std::size_t>(f.id())]; }
   // V_j = m_j / rho_j of every particle, real then ghost, read in place (the ghost set's,
   // valid for the whole stage).
   std::span<const double> volumes() const { return {ghosts->volumeAll(), nAll}; }

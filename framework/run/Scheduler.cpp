@@ -81,7 +81,7 @@ bool Scheduler<D>::hasImplicit() const {
 }
 
 template <int D>
-std::string Scheduler<D>::explain() const {
+std::string Scheduler<D>::explain(const FieldRegistry& fields) const {
   std::ostringstream s;
   s << "  " << std::left << std::setw(4) << "#" << std::setw(22) << "module" << std::setw(10)
     << "part"
@@ -95,8 +95,8 @@ std::string Scheduler<D>::explain() const {
       }
     }
     s << "  " << std::setw(4) << k + 1 << std::setw(22) << m.name() << std::setw(10)
-      << (m.timePart() == TimePart::Implicit ? "implicit" : "explicit") << m.reads().describe()
-      << " -> " << m.writes().describe();
+      << (m.timePart() == TimePart::Implicit ? "implicit" : "explicit")
+      << m.reads().describe(fields) << " -> " << m.writes().describe(fields);
     if (!after.empty()) s << "  (after " << after << ")";
     s << "\n";
     if (!m.transfer().empty()) s << "      mass transfer at step ends: " << m.transfer() << "\n";

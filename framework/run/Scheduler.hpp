@@ -40,7 +40,7 @@ class Scheduler {
   std::vector<std::string> moduleNames() const;
   // The module graph, one line per module in evaluation order: what it reads and writes and
   // which ARKODE part it is in (pecm run --explain).
-  std::string explain() const;
+  std::string explain(const FieldRegistry& fields) const;
 
  private:
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules_;

@@ -275,11 +275,25 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   s.matter = cloud_.matter.data();
   s.p = cloud_.p.data();
   s.c = cloud_.c.data();
-  for (int f = 0; f < static_cast<int>(Field::Count); ++f) {
-    s.derived[f] = derived_[f].empty() ? nullptr : derived_[f].data();
+  s.derived.fill(nullptr);
+  for (std::size_t f = 0; f < derived_.size(); ++f) {
+    if (!derived_[f].empty()) s.derived[f] = derived_[f].data();
   }
   s.neighbors = &neighbors_;
   s.kernel = kernel_;
+}
+
+template <int D>
+StageContext<D> Simulation<D>::stateView(double t, const double* y) const {
+  const auto& L = cloud_.layout;
+  StageContext<D> s;
+  s.t = t;
+  s.n = L.n;
+  s.x = L.x(y);
+  s.v = L.v(y);
+  s.rho = L.rho(y);
+  s.e = L.e(y);
+  return s;
 }
 
 template <int D>

@@ -139,6 +139,9 @@ class Simulation {
   // Sets each matter's range from the cloud's matter ids; false if they are not grouped.
   bool updateRanges();
   void prepareStage(double t, const double* y);
+  // The state y at t as a stage without its ghosts, neighbours and derived fields (the
+  // integrator's check of an accepted step reads x, v, rho and e only).
+  StageContext<D> stateView(double t, const double* y) const;
   // Zeroes ydot and points the stage's rates into it.
   void bindRates(double* ydot);
   void updateSmoothingLengths(const double* rho);

@@ -48,6 +48,7 @@ void Simulation<D>::buildModules() {
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");
   RunSetup<D> setup{scene_, matterView_, kernel_, req};
+  setup.fields = &catalog_.fields();
   setup.dx = scene_.dx;
   setup.initialX = initialX_.data();
   setup.particles = cloud_.size();
@@ -109,10 +110,13 @@ void Simulation<D>::buildModules() {
     cloud_.state.resize(cloud_.layout.size(), 0.0);
     scratchRates_.resize(cloud_.layout.size(), 0.0);
   }
-  derived_.assign(static_cast<int>(Field::Count), {});
+  const FieldRegistry& fields = catalog_.fields();
+  derived_.assign(static_cast<std::size_t>(fields.count()), {});
   const FieldSet written = scheduler_->written();
-  for (Field f : {Field::VelocityDivergence}) {
-    if (written.contains(f)) derived_[static_cast<int>(f)].resize(cloud_.size());
+  for (int k = 0; k < fields.count(); ++k) {
+    if (FieldRegistry::isDerived(Field(k)) && written.contains(Field(k))) {
+      derived_[static_cast<std::size_t>(k)].resize(cloud_.size());
+    }
   }
 }
 
@@ -120,7 +124,7 @@ template <int D>
 std::string Simulation<D>::explain() const {
   std::string s = "module graph of " + scene_.document->file().string() + " (method " +
                   scene_.method + ", D = " + std::to_string(D) + "), in evaluation order:\n" +
-                  scheduler_->explain();
+                  scheduler_->explain(catalog_.fields());
   s += "  integrated state per particle: position, velocity, density, energy";
   if (cloud_.layout.extra) s += "; and the external-energy account";
   s += "\n  time integration: ";

@@ -152,6 +152,9 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
   while (t < tEnd - tolerance) {
     const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
     t = advance(integrator, tOut);
+    // The accepted state's smoothing lengths (the guards read them); its stage is prepared
+    // once, by the next step's first right-hand side (or an output).
+    if (variableH_ && !densitySummation_) updateSmoothingLengths(cloud_.rho());
     run.guards->afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
                           describeStepLimit());
     bool wrapped = false;
@@ -163,7 +166,6 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
       integrator.reset();
     }
     updateSummedDensity(t);
-    prepareStage(t, cloud_.state.data());
     if (run.options.progress) {
       run.options.progress({t, tEnd, integrator.lastStep(), run.wall(), integrator.steps()});
     }
@@ -270,10 +272,7 @@ ArkodeIntegrator Simulation<D>::makeIntegrator(double t) {
       cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
       [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
       [this](double tt, const double* y) { return stableStep(tt, y); },
-      [this](double tt, const double* y) {
-        prepareStage(tt, y);
-        checkPhysicalState(stage_, matterView_);
-      },
+      [this](double tt, const double* y) { checkPhysicalState(stateView(tt, y), matterView_); },
       scheduler_->hasImplicit()
           ? ArkodeIntegrator::Rhs(
                 [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })

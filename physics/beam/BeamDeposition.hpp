@@ -29,7 +29,8 @@ template <int D>
 class BeamDeposition final : public PhysicsModule<D> {
  public:
   explicit BeamDeposition(const RunSetup<D>& setup);
-  std::string name() const override { return "beam-deposition"; }
+  static constexpr const char* kName = "beam-deposition";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Position}; }
   FieldSet writes() const override { return {Field::EnergyRate, Field::ExternalEnergy}; }
   void evaluate(StageContext<D>& s) override;

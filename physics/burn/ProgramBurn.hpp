@@ -27,7 +27,8 @@ template <int D>
 class ProgramBurn final : public PhysicsModule<D> {
  public:
   explicit ProgramBurn(const RunSetup<D>& setup);
-  std::string name() const override { return "program-burn"; }
+  static constexpr const char* kName = "program-burn";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {}; }
   FieldSet writes() const override { return {Field::EnergyRate, Field::ExternalEnergy}; }
   void evaluate(StageContext<D>& s) override;

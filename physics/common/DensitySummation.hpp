@@ -16,7 +16,8 @@ template <int D>
 class DensitySummation final : public PhysicsModule<D> {
  public:
   explicit DensitySummation(const RunSetup<D>&) {}
-  std::string name() const override { return "density-summation"; }
+  static constexpr const char* kName = "density-summation";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Position}; }
   FieldSet writes() const override { return {Field::Density}; }
   void evaluate(StageContext<D>& s) override;

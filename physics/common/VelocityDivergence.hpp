@@ -11,7 +11,8 @@ template <int D>
 class VelocityDivergence final : public PhysicsModule<D> {
  public:
   explicit VelocityDivergence(const RunSetup<D>&) {}
-  std::string name() const override { return "velocity-divergence"; }
+  static constexpr const char* kName = "velocity-divergence";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Position, Field::Velocity, Field::Density}; }
   FieldSet writes() const override { return {Field::VelocityDivergence}; }
   void evaluate(StageContext<D>& s) override;

@@ -41,7 +41,8 @@ class HeatConduction final : public PhysicsModule<D> {
  public:
   static constexpr double kStableFactor = 0.3;
   explicit HeatConduction(const RunSetup<D>& setup);
-  std::string name() const override { return "heat-conduction"; }
+  static constexpr const char* kName = "heat-conduction";
+  std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Position, Field::Density, Field::Energy}; }
   FieldSet writes() const override { return {Field::EnergyRate}; }
   void evaluate(StageContext<D>& s) override;

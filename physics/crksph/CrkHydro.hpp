@@ -47,7 +47,8 @@ template <int D>
 class CrkHydro final : public PhysicsModule<D> {
  public:
   explicit CrkHydro(const RunSetup<D>& setup);
-  std::string name() const override { return "crksph-hydro"; }
+  static constexpr const char* kName = "crksph-hydro";
+  std::string name() const override { return kName; }
   FieldSet reads() const override {
     return {Field::Position, Field::Velocity, Field::Density,
             Field::Energy,   Field::Pressure, Field::SoundSpeed};

@@ -80,9 +80,6 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                          const ReproducingKernel<D, Order>& massRk) {
   using Basis = RkBasis<D, Order>;
   const double* b = s.ghosts->volumeAll();  // b_j = m_j / rho_j
-  // The readings as coefficients of the gradients: grad W + k (grad W^RKPM - grad W).
-  const double kHeatRk = rkHeatGradient_ ? 1.0 : 0.0;
-  const double kViscousRk = kernelViscousWork_ ? 0.0 : 1.0;
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -125,11 +122,13 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       }
       drho += b[j] * q.u.dot(gradRk);
       acc -= (b[j] * q.pressure) * gradPecm;
-      double work =
-          pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(gradW + kViscousRk * (gradRk - gradW));
+      // The viscous work's and the heat flux's gradients (viscous_work, heat_gradient).
+      const Vec<D>& viscousGradient = kernelViscousWork_ ? gradW : gradRk;
+      const Vec<D>& heatGradient = rkHeatGradient_ ? gradRk : gradW;
+      double work = pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(viscousGradient);
       if (heat_) {
         work += pecmHeatFlux(0.5 * (zeta_[i] + zeta_[j]), rhoij, pair.r2, pair.hij, f.eta,
-                             xij.dot(gradW + kHeatRk * (gradRk - gradW)), ei, s.energy(pair.j));
+                             xij.dot(heatGradient), ei, s.energy(pair.j));
       }
       de += b[j] * work;
     });

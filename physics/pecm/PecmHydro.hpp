@@ -41,7 +41,8 @@ template <int D>
 class PecmHydro final : public PhysicsModule<D> {
  public:
   explicit PecmHydro(const RunSetup<D>& setup);
-  std::string name() const override { return "pecm-hydro"; }
+  static constexpr const char* kName = "pecm-hydro";
+  std::string name() const override { return kName; }
   FieldSet reads() const override;
   FieldSet writes() const override {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};

@@ -6,7 +6,7 @@
 // with W_ij = W(r_ij, h_ij), h_ij = (h_i + h_j)/2, Monaghan's viscosity Pi_ij and the artificial
 // heat flux (physics/common). The pair force is antisymmetric: momentum and total energy are
 // conserved by the semi-discrete equations. A viscosity or heat flux whose coefficients are
-// zero in every matter is not evaluated (the pair loop is instantiated without it).
+// zero in every matter is not evaluated (a branch on a member that the sweep does not change).
 // Option [sph] energy_form: "symmetric" (default, eq. 3 as printed) or "own-pressure":
 //   de_i/dt = sum_j m_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij + heat flux (Monaghan 1992),
 // which conserves total energy as well, and where a particle's energy changes by its own
@@ -54,7 +54,8 @@ template <int D, class Correction = NoCorrection<D>>
 class SphHydro final : public PhysicsModule<D> {
  public:
   explicit SphHydro(const RunSetup<D>& setup);
-  std::string name() const override { return Correction::kModuleName; }
+  static constexpr const char* kName = Correction::kModuleName;
+  std::string name() const override { return kName; }
   FieldSet reads() const override;
   FieldSet writes() const override {
     return {Field::Acceleration, Field::DensityRate, Field::EnergyRate};

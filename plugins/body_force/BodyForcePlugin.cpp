@@ -31,7 +31,8 @@ class BodyForce final : public pecm::PhysicsModule<D> {
     }
     for (int a = 0; a < D; ++a) g_[a] = g[a];
   }
-  std::string name() const override { return "body-force"; }
+  static constexpr const char* kName = "body-force";
+  std::string name() const override { return kName; }
   pecm::FieldSet reads() const override { return {pecm::Field::Velocity}; }
   pecm::FieldSet writes() const override {
     return {pecm::Field::Acceleration, pecm::Field::ExternalEnergy};
@@ -57,9 +58,8 @@ class BodyForce final : public pecm::PhysicsModule<D> {
 
 PECM_PLUGIN_ENTRY {
   if (api->abiVersion != pecm::kPluginAbiVersion) return 1;
-  api->catalog->addModule("body-force",
-                          "uniform body force dv/dt = g (plugin example: [[module]] type = "
-                          "\"body-force\", acceleration = [...])",
-                          pecm::ModuleFactory::of<BodyForce>());
+  api->catalog->addModule<BodyForce>(
+      "uniform body force dv/dt = g (plugin example: [[module]] type = \"body-force\", "
+      "acceleration = [...])");
   return 0;
 }
