@@ -3,9 +3,10 @@
 # (-Wl,--no-undefined) a call against the direction, and the pecm_layer_check step of the
 # build (cmake/LayerCheck.cmake) an #include of a layer the folder does not reach.
 #
-# pecm_layer(NAME [SOURCES ...] [DEPENDS layer ...] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# pecm_layer(NAME [SOURCES ...] [DEPENDS layer ...] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...]
+#            [PCH header ...])   PCH: headers precompiled for the layer's sources
 function(pecm_layer name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS;PCH")
   set(target pecm_${name})
   if(arg_SOURCES)
     add_library(${target} SHARED ${arg_SOURCES})
@@ -15,6 +16,9 @@ function(pecm_layer name)
     # do not link it), so only the plain builds check for undefined symbols.
     if(NOT PECM_SANITIZE AND NOT PECM_FUZZ)
       target_link_options(${target} PRIVATE -Wl,--no-undefined)
+    endif()
+    if(arg_PCH)
+      target_precompile_headers(${target} PRIVATE ${arg_PCH})
     endif()
   else()
     add_library(${target} INTERFACE)
@@ -31,6 +35,12 @@ function(pecm_layer name)
   set_property(GLOBAL APPEND PROPERTY PECM_LAYERS ${name})
 endfunction()
 
+# Headers parsed once per layer (precompiled) instead of in each of its sources: Eigen and the
+# scene layer's toml++ behind SceneNode are most of a source's compile time.
+set(pecm_scene_node ${PROJECT_SOURCE_DIR}/framework/scene/SceneNode.hpp)
+set(pecm_pch_core <Eigen/Dense> ${pecm_scene_node})
+set(pecm_pch_catalog ${pecm_pch_core} ${PROJECT_SOURCE_DIR}/framework/catalog/Catalog.hpp)
+
 set(pecm_openmp "")
 if(PECM_WITH_OPENMP)
   set(pecm_openmp OpenMP::OpenMP_CXX)
@@ -41,24 +51,26 @@ pecm_layer(kernels DEPENDS base SOURCES kernels/Kernels.cpp)
 pecm_layer(io DEPENDS base PUBLIC_LIBS HDF5::HDF5
   SOURCES io/Hdf5Reader.cpp io/Hdf5Writer.cpp io/XdmfWriter.cpp)
 pecm_layer(scene DEPENDS base kernels PUBLIC_LIBS tomlplusplus::tomlplusplus
+  PCH ${pecm_scene_node}
   SOURCES scene/Scene.cpp scene/SceneDocument.cpp scene/SceneNode.cpp scene/TomlSafety.cpp)
-pecm_layer(core DEPENDS base scene
+pecm_layer(core DEPENDS base scene PCH ${pecm_pch_core}
   SOURCES core/ModularizingFactors.cpp core/Shape.cpp core/SubstantialMatter.cpp)
-pecm_layer(exact DEPENDS core
+pecm_layer(exact DEPENDS core PCH ${pecm_pch_core}
   SOURCES exact/ChapmanJouguet.cpp exact/ExactRiemannSolver.cpp exact/Hugoniot.cpp
           exact/Isentrope.cpp exact/RadialProblem.cpp exact/RiemannProblem.cpp
           exact/SedovSolution.cpp)
 pecm_layer(neighbors DEPENDS base SOURCES neighbors/NeighborList.cpp)
-pecm_layer(diagnostics DEPENDS exact io neighbors
+pecm_layer(diagnostics DEPENDS exact io neighbors PCH ${pecm_pch_core}
   SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
-pecm_layer(time DEPENDS base scene
+pecm_layer(time DEPENDS base scene PCH ${pecm_pch_core}
   PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
   SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/ParallelVectorOps.cpp)
 pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
 pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
+  PCH ${pecm_pch_catalog}
   SOURCES catalog/Catalog.cpp catalog/EosModule.cpp catalog/FrameworkBuiltins.cpp)
 target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
-pecm_layer(run DEPENDS catalog diagnostics time
+pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_catalog}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
           run/SimulationRun.cpp)

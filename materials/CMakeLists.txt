@@ -8,3 +8,5 @@ add_library(pecm_materials SHARED
   RayBeam.cpp
 )
 target_link_libraries(pecm_materials PUBLIC pecm_framework PRIVATE pecm_warnings)
+target_precompile_headers(pecm_materials PRIVATE <Eigen/Dense>
+                          ${PROJECT_SOURCE_DIR}/framework/catalog/Catalog.hpp)

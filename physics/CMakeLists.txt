@@ -17,3 +17,6 @@ add_library(pecm_physics SHARED
   sph/SphHydro.cpp
 )
 target_link_libraries(pecm_physics PUBLIC pecm_materials PRIVATE pecm_warnings)
+target_precompile_headers(pecm_physics PRIVATE <Eigen/Dense>
+                          ${PROJECT_SOURCE_DIR}/framework/catalog/Catalog.hpp
+                          ${PROJECT_SOURCE_DIR}/framework/scene/Scene.hpp)

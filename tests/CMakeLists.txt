@@ -9,6 +9,17 @@ function(pecm_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE pecm_physics GTest::gtest_main HDF5::HDF5 pecm_warnings)
   target_compile_definitions(${name} PRIVATE PECM_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # One precompiled header for every test program (they share their flags): GoogleTest and
+  # the run's headers (Eigen, toml++, Boost.DLL behind them) are parsed once, not 40 times.
+  get_property(pch_origin GLOBAL PROPERTY PECM_TEST_PCH_ORIGIN)
+  if(pch_origin)
+    target_precompile_headers(${name} REUSE_FROM ${pch_origin})
+  else()
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>
+                              ${PROJECT_SOURCE_DIR}/framework/run/Simulation.hpp
+                              ${PROJECT_SOURCE_DIR}/physics/PhysicsBuiltins.hpp)
+    set_property(GLOBAL PROPERTY PECM_TEST_PCH_ORIGIN ${name})
+  endif()
   # One OpenMP thread per test: ctest runs tests side by side (-j), and spinning OpenMP teams
   # on shared cores slow each other threefold. tests/test_threads.cpp sets its own counts.
   set(properties ENVIRONMENT OMP_NUM_THREADS=1)

@@ -30,8 +30,9 @@ std::pair<std::vector<double>, double> ratesAtStart(Simulation<D>& sim) {
 // The uniform slab in D dimensions (front and back with kappa = 0.1: tau = 1 over x in [0, 1]),
 // the beam along +x.
 template <int D>
-void expectBeerLambert(std::vector<std::string> set) {
-  set.push_back("matter.beam.absorption={ front = 0.1, back = 0.1 }");
+void expectBeerLambert(const std::vector<std::string>& overrides) {
+  std::vector<std::string> set{"matter.beam.absorption={ front = 0.1, back = 0.1 }"};
+  set.insert(set.end(), overrides.begin(), overrides.end());
   SourceScene s("scenes/multiphysics/beam-slab.toml", set);
   Simulation<D> sim(s.scene, s.catalog);
   const auto [de, external] = ratesAtStart(sim);
