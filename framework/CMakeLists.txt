@@ -35,11 +35,12 @@ function(pecm_layer name)
   set_property(GLOBAL APPEND PROPERTY PECM_LAYERS ${name})
 endfunction()
 
-# Headers parsed once per layer (precompiled) instead of in each of its sources: Eigen and the
-# scene layer's toml++ behind SceneNode are most of a source's compile time.
-set(pecm_scene_node ${PROJECT_SOURCE_DIR}/framework/scene/SceneNode.hpp)
-set(pecm_pch_core <Eigen/Dense> ${pecm_scene_node})
-set(pecm_pch_catalog ${pecm_pch_core} ${PROJECT_SOURCE_DIR}/framework/catalog/Catalog.hpp)
+# Headers parsed once per layer (precompiled) instead of in each of its sources, in the layers
+# with enough sources to pay for the precompiled header (about 7 s to build): toml++ behind
+# SceneNode, Boost.DLL behind the catalog, Eigen.
+set(pecm_pch_exact ${PROJECT_SOURCE_DIR}/framework/core/SubstantialMatter.hpp
+    ${PROJECT_SOURCE_DIR}/framework/scene/SceneNode.hpp)
+set(pecm_pch_run <Eigen/Dense> ${PROJECT_SOURCE_DIR}/framework/run/Simulation.hpp)
 
 set(pecm_openmp "")
 if(PECM_WITH_OPENMP)
@@ -51,26 +52,24 @@ pecm_layer(kernels DEPENDS base SOURCES kernels/Kernels.cpp)
 pecm_layer(io DEPENDS base PUBLIC_LIBS HDF5::HDF5
   SOURCES io/Hdf5Reader.cpp io/Hdf5Writer.cpp io/XdmfWriter.cpp)
 pecm_layer(scene DEPENDS base kernels PUBLIC_LIBS tomlplusplus::tomlplusplus
-  PCH ${pecm_scene_node}
   SOURCES scene/Scene.cpp scene/SceneDocument.cpp scene/SceneNode.cpp scene/TomlSafety.cpp)
-pecm_layer(core DEPENDS base scene PCH ${pecm_pch_core}
+pecm_layer(core DEPENDS base scene
   SOURCES core/ModularizingFactors.cpp core/Shape.cpp core/SubstantialMatter.cpp)
-pecm_layer(exact DEPENDS core PCH ${pecm_pch_core}
+pecm_layer(exact DEPENDS core PCH ${pecm_pch_exact}
   SOURCES exact/ChapmanJouguet.cpp exact/ExactRiemannSolver.cpp exact/Hugoniot.cpp
           exact/Isentrope.cpp exact/RadialProblem.cpp exact/RiemannProblem.cpp
           exact/SedovSolution.cpp)
 pecm_layer(neighbors DEPENDS base SOURCES neighbors/NeighborList.cpp)
-pecm_layer(diagnostics DEPENDS exact io neighbors PCH ${pecm_pch_core}
+pecm_layer(diagnostics DEPENDS exact io neighbors
   SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
-pecm_layer(time DEPENDS base scene PCH ${pecm_pch_core}
+pecm_layer(time DEPENDS base scene
   PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
   SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/ParallelVectorOps.cpp)
 pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
 pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
-  PCH ${pecm_pch_catalog}
   SOURCES catalog/Catalog.cpp catalog/EosModule.cpp catalog/FrameworkBuiltins.cpp)
 target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
-pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_catalog}
+pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
           run/SimulationRun.cpp)

@@ -9,6 +9,9 @@ function(pecm_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE pecm_physics GTest::gtest_main HDF5::HDF5 pecm_warnings)
   target_compile_definitions(${name} PRIVATE PECM_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # The test programs' own code is checks around runs of the libraries (built -O3): -O1 is
+  # enough for it and takes a third less to compile (docs/architecture.md).
+  target_compile_options(${name} PRIVATE -O1)
   # One precompiled header for every test program (they share their flags): GoogleTest and
   # the run's headers (Eigen, toml++, Boost.DLL behind them) are parsed once, not 40 times.
   get_property(pch_origin GLOBAL PROPERTY PECM_TEST_PCH_ORIGIN)

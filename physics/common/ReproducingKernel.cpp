@@ -9,20 +9,19 @@
   PECM_RK_COMPUTE(D, ORDER, CubicSplineKernel, N) \
   PECM_RK_COMPUTE(D, ORDER, WendlandC2Kernel, N)  \
   PECM_RK_COMPUTE(D, ORDER, QuinticSplineKernel, N)
-#define PECM_RK(D, ORDER)      \
-  PECM_RK_KERNELS(D, ORDER, 1) \
-  PECM_RK_KERNELS(D, ORDER, 2)
+// N = 1: one correction (rkpm of every order, crksph); N = 2: PECM's volume- and mass-weighted
+// pair (orders 1 and 2).
+#define PECM_RK(D)         \
+  PECM_RK_KERNELS(D, 0, 1) \
+  PECM_RK_KERNELS(D, 1, 1) \
+  PECM_RK_KERNELS(D, 2, 1) \
+  PECM_RK_KERNELS(D, 1, 2) \
+  PECM_RK_KERNELS(D, 2, 2)
 
 namespace pecm {
 
-PECM_RK(1, 0)
-PECM_RK(1, 1)
-PECM_RK(1, 2)
-PECM_RK(2, 0)
-PECM_RK(2, 1)
-PECM_RK(2, 2)
-PECM_RK(3, 0)
-PECM_RK(3, 1)
-PECM_RK(3, 2)
+PECM_RK(1)
+PECM_RK(2)
+PECM_RK(3)
 
 }  // namespace pecm

@@ -75,6 +75,13 @@ template <int D, class Correction>
 template <class K, class Gradient>
 void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient) {
   const double* V = s.ghosts->volumeAll();
+  const double* mA = mA_.data();
+  const double* Vp = Vp_.data();
+  const double* zeta = zeta_.data();
+  // The options as locals: the compiler keeps them in registers through the pair loop.
+  const SphPairForms forms = forms_;
+  const PairState pairState = pairState_;
+  const bool viscosity = viscosity_, heat = heat_, factors = viscosity_ || heat_;
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -88,45 +95,45 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
       const std::size_t j = static_cast<std::size_t>(pair.j);
       const Vec<D> g =
           gradient.template pair<K>(i, pair.xij, pair.r, pair.hij, kernelGradient<K>(pair));
-      const SphNeighbour nb{s.m[j], V[j], mA_[j], Vp_[j]};
+      const SphNeighbour nb{s.m[j], V[j], mA[j], Vp[j]};
       const std::int32_t matterJ = s.matter[j];
+      // The pair's factors and mean density, once (the viscosity and the heat flux use them).
+      const ModularizingFactors* f = factors ? &factors_.pair(matterI, matterJ) : nullptr;
+      const double rhoij = factors ? 0.5 * (rhoi + s.density(pair.j)) : 0.0;
       SphPairRates<D> rates;
-      if (usesRiemann(pairState_, matterI, matterJ)) {
+      if (usesRiemann(pairState, matterI, matterJ)) {
         const RiemannPairState<D> star =
             acousticPairState<D>(pair.xij, pair.r, vi, s.velocity(pair.j), owner.p, s.p[j],
                                  rhoi * ci, s.density(pair.j) * s.c[j]);
-        rates = sphRiemannPair(forms_, owner, nb, vi, star, g);
+        rates = sphRiemannPair(forms, owner, nb, vi, star, g);
       } else {
         const Vec<D> vij = vi - s.velocity(pair.j);
         double Pi = 0.0;
-        if (viscosity_) {
-          const ModularizingFactors& f = factors_.pair(matterI, matterJ);
+        if (viscosity) {
           const ViscosityTerm q =
-              monaghanViscosity(vij.dot(pair.xij), pair.r2, pair.hij, 0.5 * (ci + s.c[j]),
-                                0.5 * (rhoi + s.density(pair.j)), f.alpha, f.beta, f.eps);
+              monaghanViscosity(vij.dot(pair.xij), pair.r2, pair.hij, 0.5 * (ci + s.c[j]), rhoij,
+                                f->alpha, f->beta, f->eps);
           Pi = q.pi;
           muMax = std::max(muMax, std::abs(q.mu));
         }
-        rates = sphMeanPair(forms_, owner, nb, vij, g, Pi);
+        rates = sphMeanPair(forms, owner, nb, vij, g, Pi);
       }
       r.drho += rates.drho;
       r.dv += rates.dv;
       r.de += rates.de;
-      if (heat_) {
-        const ModularizingFactors& f = factors_.pair(matterI, matterJ);
-        r.de +=
-            nb.m * heatFluxTerm(0.5 * (zeta_[i] + zeta_[j]), 0.5 * (rhoi + s.density(pair.j)),
-                                pair.r2, pair.hij, f.eta, pair.xij.dot(g), ei, s.energy(pair.j));
+      if (heat) {
+        r.de += nb.m * heatFluxTerm(0.5 * (zeta[i] + zeta[j]), rhoij, pair.r2, pair.hij, f->eta,
+                                    pair.xij.dot(g), ei, s.energy(pair.j));
       }
     });
     if constexpr (Gradient::kSelfTerm) {
       // The corrected gradient's self term: only the symmetric momentum form sees it
       // (v_ii = 0, x_ii = 0, p_i - p_i = 0 elsewhere).
-      if (!forms_.differenceMomentum) {
+      if (!forms.differenceMomentum) {
         r.dv -= (s.m[i] * 2.0 * owner.A) * gradient.template self<K>(i, hi);
       }
     }
-    if (forms_.volumeContinuity) r.drho *= rhoi;
+    if (forms.volumeContinuity) r.drho *= rhoi;
     const ModularizingFactors& own = factors_.own(matterI);
     r.signal = monaghanSignalSpeed(ci, own.alpha, own.beta, muMax);
     return r;
