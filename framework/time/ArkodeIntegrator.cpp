@@ -23,8 +23,8 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
       stableStep_(std::move(stableStep)),
       validate_(std::move(validate)),
       t_(t0) {
-  checkButcherTable(settings_.table, settings_.tableWhere);
   table_ = makeButcherTable(settings_.table);
+  if (!table_) checkButcherTable(settings_.table, settings_.tableWhere);  // throws: unknown name
   order_ = table_->q;
   if (settings_.step == "adaptive" && table_->d == nullptr) {
     ARKodeButcherTable_Free(table_);
