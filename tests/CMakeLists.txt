@@ -125,5 +125,7 @@ add_test(NAME Layers.CycleIsRefused
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_upward
                  -DLAYERS=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_upward/cycle-layers.txt
                  -P ${layer_check})
+# CMake wraps a message's paragraph at a width that depends on the path's length: the pattern
+# takes any white space between the words.
 set_tests_properties(Layers.CycleIsRefused PROPERTIES PASS_REGULAR_EXPRESSION
-  "layer core depends on")
+  "layer[ \n]+core[ \n]+depends[ \n]+on[ \n]+'run',[ \n]+not[ \n]+listed[ \n]+below[ \n]+it")
