@@ -38,6 +38,11 @@ add_library(pecm_warnings INTERFACE)
 target_compile_options(pecm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-array-bounds
                        -Wno-stringop-overflow -Wno-stringop-overread>)
+# No errno from the math library (nothing here reads it): std::sqrt is then one instruction,
+# without a call for negative arguments that the pair loops would have to assume may write
+# any memory, which kept the sweeps' options and array pointers from staying in registers
+# (docs/architecture.md). The results are the same bits.
+target_compile_options(pecm_warnings INTERFACE -fno-math-errno)
 if(PECM_WERROR)
   target_compile_options(pecm_warnings INTERFACE -Werror)
 endif()

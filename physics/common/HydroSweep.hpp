@@ -23,20 +23,29 @@ struct OwnerRates {
   double signal = 0.0;         // v_sig,i (monaghanSignalSpeed), 0: no signal limit
 };
 
+// One owner of the sweep, flattened: the owner function, its pair loop and the pair body become
+// one function, so that the sums and the sweep's constants stay in registers (a pair loop left
+// as a call reads them through its closure at every pair: +30 % per pair in 1D,
+// docs/benchmarks.md).
+template <int D, class Owner>
+[[gnu::flatten]] inline void sweepOwner(StageContext<D>& s, bool summation, Owner& owner,
+                                        std::size_t i, StepLimit& limit) {
+  const Index ii = static_cast<Index>(i);
+  const OwnerRates<D> r = owner(i);
+  if (!summation) s.drho[i] += r.drho;
+  s.de[i] += r.de;
+  for (int d = 0; d < D; ++d) s.dv[D * i + d] += r.dv[d];
+  limit.offer(changeLimitedStep(s.rho[i], summation ? 0.0 : r.drho), ii, "density change");
+  if (r.signal > 0.0) limit.offer(s.h[i] / r.signal, ii, "signal speed");
+  const double a = r.dv.norm();
+  if (a > 0.0) limit.offer(std::sqrt(s.h[i] / a), ii, "acceleration");
+}
+
 // owner(i) -> OwnerRates<D> for i in [0, s.n).
 template <int D, class Owner>
 StepLimit hydroSweep(StageContext<D>& s, bool summation, Owner&& owner) {
-  return parallelForLimit(s.n, [&](std::size_t i, StepLimit& limit) {
-    const Index ii = static_cast<Index>(i);
-    const OwnerRates<D> r = owner(i);
-    if (!summation) s.drho[i] += r.drho;
-    s.de[i] += r.de;
-    for (int d = 0; d < D; ++d) s.dv[D * i + d] += r.dv[d];
-    limit.offer(changeLimitedStep(s.rho[i], summation ? 0.0 : r.drho), ii, "density change");
-    if (r.signal > 0.0) limit.offer(s.h[i] / r.signal, ii, "signal speed");
-    const double a = r.dv.norm();
-    if (a > 0.0) limit.offer(std::sqrt(s.h[i] / a), ii, "acceleration");
-  });
+  return parallelForLimit(
+      s.n, [&](std::size_t i, StepLimit& limit) { sweepOwner<D>(s, summation, owner, i, limit); });
 }
 
 }  // namespace pecm

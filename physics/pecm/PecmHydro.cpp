@@ -81,6 +81,10 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
   using Basis = RkBasis<D, Order>;
   const double* b = s.ghosts->volumeAll();  // b_j = m_j / rho_j
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
+    // The readings as the owner's locals: kept in registers through the pair loop.
+    const bool fullGradient = fullGradient_, rkHeatGradient = rkHeatGradient_,
+               kernelViscousWork = kernelViscousWork_, heat = heat_, adjust = adjust_;
+    const PairState pairState = pairState_;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
@@ -92,9 +96,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
     // The self term j = i of the momentum sum (v_ii = 0, x_ii = 0 elsewhere).
     if (!differencePressure_) {
       const double Wii = kernelValue<K, D>(0.0, hi);
-      const Vec<D> g = fullGradient_
-                           ? massRk.selfGradient(i, Wii)
-                           : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
+      const Vec<D> g = fullGradient ? massRk.selfGradient(i, Wii)
+                                    : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
       acc -= b[i] * pi * g;
     }
     forEachPair<K>(s, i, xi, hi, [&](const PairGeometry<D>& pair) {
@@ -106,27 +109,27 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const typename Basis::Jacobian dP = Basis::gradients(xij, hi);
       const Vec<D> gradRk = volumeRk.gradient(i, P, dP, W, gradW);
       Vec<D> gradPecm = massRk.kernelGradient(i, P, dP, W, gradW);
-      if (fullGradient_) gradPecm += W * massRk.coefficientGradient(i, P);
+      if (fullGradient) gradPecm += W * massRk.coefficientGradient(i, P);
       const std::int32_t matterJ = s.matter[j];
       const ModularizingFactors& f = factors_.pair(matterI, matterJ);
       const double rhoij = 0.5 * (rhoi + s.density(pair.j));
       PecmPairState<D> q;
-      if (usesRiemann(pairState_, matterI, matterJ)) {
+      if (usesRiemann(pairState, matterI, matterJ)) {
         const RiemannPairState<D> star = acousticPairState<D>(
             xij, pair.r, vi, s.velocity(pair.j), pi, s.p[j], rhoi * ci, s.density(pair.j) * s.c[j]);
         q = pecmRiemannPair<D>(vi, pi, star, shift);
       } else {
         q = pecmMeanPair<D>(vi - s.velocity(pair.j), xij, pair.r2, pair.hij, pi, s.p[j],
-                            0.5 * (ci + s.c[j]), rhoij, f, shift, adjust_);
+                            0.5 * (ci + s.c[j]), rhoij, f, shift, adjust);
         muMax = std::max(muMax, std::abs(q.mu));
       }
       drho += b[j] * q.u.dot(gradRk);
       acc -= (b[j] * q.pressure) * gradPecm;
       // The viscous work's and the heat flux's gradients (viscous_work, heat_gradient).
-      const Vec<D>& viscousGradient = kernelViscousWork_ ? gradW : gradRk;
-      const Vec<D>& heatGradient = rkHeatGradient_ ? gradRk : gradW;
+      const Vec<D>& viscousGradient = kernelViscousWork ? gradW : gradRk;
+      const Vec<D>& heatGradient = rkHeatGradient ? gradRk : gradW;
       double work = pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(viscousGradient);
-      if (heat_) {
+      if (heat) {
         work += pecmHeatFlux(0.5 * (zeta_[i] + zeta_[j]), rhoij, pair.r2, pair.hij, f.eta,
                              xij.dot(heatGradient), ei, s.energy(pair.j));
       }

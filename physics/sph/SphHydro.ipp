@@ -78,11 +78,12 @@ void SphHydro<D, Correction>::sweep(StageContext<D>& s, const Gradient& gradient
   const double* mA = mA_.data();
   const double* Vp = Vp_.data();
   const double* zeta = zeta_.data();
-  // The options as locals: the compiler keeps them in registers through the pair loop.
-  const SphPairForms forms = forms_;
-  const PairState pairState = pairState_;
-  const bool viscosity = viscosity_, heat = heat_, factors = viscosity_ || heat_;
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
+    // The options as the owner's locals: the compiler keeps them in registers through the pair
+    // loop (read through the closure, they are loaded again at every pair: +10 % in 1D).
+    const SphPairForms forms = forms_;
+    const PairState pairState = pairState_;
+    const bool viscosity = viscosity_, heat = heat_, factors = viscosity_ || heat_;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
