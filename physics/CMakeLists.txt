@@ -10,6 +10,8 @@ add_library(pecm_physics SHARED
   common/VelocityDivergence.cpp
   crksph/CrkHydro.cpp
   cspm/CspmHydro.cpp
+  gradh/GradhDensity.cpp
+  gradh/GradhHydro.cpp
   msph/MsphCorrection.cpp
   msph/MsphHydro.cpp
   pecm/PecmHydro.cpp

@@ -11,6 +11,8 @@
 #include "physics/conduction/HeatConduction.hpp"
 #include "physics/crksph/CrkHydro.hpp"
 #include "physics/cspm/CspmHydro.hpp"
+#include "physics/gradh/GradhDensity.hpp"
+#include "physics/gradh/GradhHydro.hpp"
 #include "physics/msph/MsphHydro.hpp"
 #include "physics/pecm/PecmHydro.hpp"
 #include "physics/rkpm/RkpmHydro.hpp"
@@ -63,6 +65,21 @@ void registerBuiltinPhysics(Catalog& catalog) {
                       return modules;
                     });
   catalog.addModule<CrkHydro>("CRKSPH: linear RK kernel, antisymmetric pair forces");
+  catalog.addField(GradhDensity<1>::kOmegaField,
+                   "grad-h factor Omega_i = 1 - (dh/drho) sum_j m_j dW_ij/dh (sph-gradh)");
+  catalog.addField(GradhDensity<1>::kCurlField, "|curl v| with each particle's own h (sph-gradh)");
+  catalog.addMethod(
+      "sph-gradh",
+      "grad-h SPH (Springel & Hernquist 2002, Price 2012): h solved with the summed density, "
+      "signal-velocity viscosity, Balsara switch",
+      [](const MethodRequirements&) {
+        return std::vector<std::string>{GradhDensity<1>::kName, EosModule<1>::kName,
+                                        GradhHydro<1>::kName, KinematicsModule<1>::kName};
+      },
+      MethodNeeds{.densitySummation = true, .variableH = true});
+  catalog.addModule<GradhDensity>(
+      "grad-h SPH density: rho_i h_i^D = m_i eta^D solved with rho_i = sum_j m_j W(r_ij, h_i)");
+  catalog.addModule<GradhHydro>("grad-h SPH momentum and energy equations (sph-gradh)");
   catalog.addModule<PecmHydro>("PECM mass, momentum and energy equations (paper section 3)");
   catalog.addModule<RkpmHydro>("SPH equations with reproducing-kernel gradients (RKPM)");
   catalog.addModule<CspmHydro>("difference-form equations with CSPM gradients");

@@ -44,9 +44,16 @@ void Catalog::addEos(std::string name, std::string description, EosFactory f) {
   note("EOS", name);
   eos_.add(std::move(name), std::move(description), std::move(f), origin_);
 }
-void Catalog::addMethod(std::string name, std::string description, MethodFactory f) {
+void Catalog::addMethod(std::string name, std::string description, MethodFactory f,
+                        MethodNeeds needs) {
   note("method", name);
+  const std::string key = name;
   methods_.add(std::move(name), std::move(description), std::move(f), origin_);
+  methodNeeds_[key] = needs;  // after add: a duplicate name throws there
+}
+MethodNeeds Catalog::methodNeeds(const std::string& method) const {
+  const auto it = methodNeeds_.find(method);
+  return it == methodNeeds_.end() ? MethodNeeds{} : it->second;
 }
 void Catalog::addModule(std::string name, std::string description, ModuleFactory f) {
   note("module", name);

@@ -5,6 +5,7 @@
 // pecm_plugin_register (see PluginApi.hpp).
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,7 +69,8 @@ class Catalog {
 
   void addMatterClass(std::string name, std::string description, MatterFactory f);
   void addEos(std::string name, std::string description, EosFactory f);
-  void addMethod(std::string name, std::string description, MethodFactory f);
+  void addMethod(std::string name, std::string description, MethodFactory f,
+                 MethodNeeds needs = {});
   void addModule(std::string name, std::string description, ModuleFactory f);
   void addBoundary(std::string name, std::string description, BoundaryFactory f);
   // A module class template that names itself (static constexpr const char* kName): the name
@@ -85,6 +87,8 @@ class Catalog {
   const Registry<MatterFactory>& matterClasses() const { return matters_; }
   const Registry<EosFactory>& eos() const { return eos_; }
   const Registry<MethodFactory>& methods() const { return methods_; }
+  // What the method presupposes (an unknown name: nothing; the registry reports it).
+  MethodNeeds methodNeeds(const std::string& method) const;
   const Registry<ModuleFactory>& modules() const { return modules_; }
   const Registry<BoundaryFactory>& boundaries() const { return boundaries_; }
 
@@ -111,6 +115,7 @@ class Catalog {
   Registry<MatterFactory> matters_{"matter class"};
   Registry<EosFactory> eos_{"EOS"};
   Registry<MethodFactory> methods_{"method"};
+  std::map<std::string, MethodNeeds> methodNeeds_;
   Registry<ModuleFactory> modules_{"module"};
   Registry<BoundaryFactory> boundaries_{"boundary"};
   FieldRegistry fields_;

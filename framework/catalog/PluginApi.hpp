@@ -23,7 +23,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 6;
+inline constexpr int kPluginAbiVersion = 7;
 
 struct PluginApi {
   int abiVersion;

@@ -19,6 +19,13 @@ struct MethodRequirements {
   bool densitySummation = false;
 };
 
+// What a method's equations presuppose of the discretization, which the run then sets (a
+// scene that sets it otherwise is bad input): grad-h SPH solves each h with its summed density.
+struct MethodNeeds {
+  bool densitySummation = false;  // discretization.density = "summation"
+  bool variableH = false;         // discretization.smoothing = "density"
+};
+
 class Matter;
 class SceneNode;
 class SubstantialMatter;

@@ -33,6 +33,11 @@ class NeighborList {
                     std::span<const double> radius) const;
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, double range) const;
 
+  // E_i of owner i at the last build: with d the largest displacement of an owner since then
+  // (largestDisplacement), every point closer to i than E_i - 2 d is in i's list.
+  double extendedRadius(std::size_t i) const { return extended_[i]; }
+  double largestDisplacement(std::span<const double> x, std::size_t nOwners) const;
+
   std::span<const Index> neighbors(std::size_t i) const {
     return {neighbors_.data() + offsets_[i], neighbors_.data() + offsets_[i + 1]};
   }

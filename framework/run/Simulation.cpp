@@ -381,6 +381,29 @@ void Simulation<D>::updateSummedDensity(double t) {
   prepareStage(t, cloud_.state.data());
   scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
   summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
+  // A summation that solves h with the density (grad-h SPH) leaves its h with the state: the
+  // snapshot's h is the one its density was summed with.
+  if (stage_.h != cloud_.h.data()) std::copy(stage_.h, stage_.h + cloud_.size(), cloud_.h.begin());
+}
+
+template <int D>
+void Simulation<D>::startFromPressure() {
+  for (const auto* m : matterView_) {
+    for (Index k = m->begin(); k < m->end(); ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      const double p0 = m->eos().pressure(cloud_.rho()[i], cloud_.e()[i]);
+      const double e = m->eos().energyFromPressure(summedRho_[i], p0);
+      if (!(e >= 0.0 && std::isfinite(e))) {
+        std::ostringstream s;
+        s << "discretization.summation_start = \"pressure\": particle " << cloud_.id[i]
+          << " of matter '" << m->name() << "' has no non-negative energy for p = " << p0
+          << " Pa at its summed density " << summedRho_[i] << " kg/m^3 (e = " << e
+          << "); use summation_start = \"energy\"";
+        throw InputError(s.str());
+      }
+      cloud_.e()[i] = e;
+    }
+  }
 }
 
 template <int D>

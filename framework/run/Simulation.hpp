@@ -150,6 +150,9 @@ class Simulation {
   // modified: under summation the state's rho has rate zero and is not used. Leaves stage_
   // pointing at the summation; callers prepare the stage again before reading it.
   void updateSummedDensity(double t);
+  // summation_start = "pressure": each particle's e from its initial pressure and its summed
+  // density (a run's start, after the first summation).
+  void startFromPressure();
   // Before each step: with summation and density-scaled h, h_i = h_over_dx (m_i / rho_i)^(1/D)
   // from the summed density, kept through the step's stages (so a snapshot's rho is the kernel
   // sum with the snapshot's h).
@@ -210,6 +213,7 @@ class Simulation {
   bool variableH_ = false;
   double hCap_ = kInfinity;  // discretization.max_h_over_dx times dx
   bool densitySummation_ = false;
+  bool pressureStart_ = false;  // discretization.summation_start = "pressure"
   std::vector<double> summedRho_;
   ParticleCloud<D> cloud_;
   NeighborList<D> neighbors_;

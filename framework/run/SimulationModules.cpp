@@ -41,9 +41,24 @@ void Simulation<D>::buildModules() {
     req.velocityAdjustment |= m->factors().velocityAdjustmentOn();
   }
   const SceneNode disc = scene_.root.table("discretization");
-  req.densitySummation =
-      disc.choice("density", "continuity", {"continuity", "summation"}) == "summation";
+  const MethodNeeds needs = catalog_.methodNeeds(scene_.method);
+  req.densitySummation = disc.choice("density", needs.densitySummation ? "summation" : "continuity",
+                                     {"continuity", "summation"}) == "summation";
+  if (needs.densitySummation && !req.densitySummation) {
+    disc.fail("density", "method '" + scene_.method +
+                             "' sums the density with each particle's own h: it takes "
+                             "\"summation\" (or the key left out)");
+  }
   densitySummation_ = req.densitySummation;
+  // Under summation the initial state keeps the scene's specific energy ("energy") or its
+  // pressure ("pressure": e_i from p and the summed density, so that the first pressure field
+  // is the scene's; grad-h SPH's default).
+  const std::string start = disc.choice(
+      "summation_start", needs.densitySummation ? "pressure" : "energy", {"energy", "pressure"});
+  if (disc.has("summation_start") && !densitySummation_) {
+    disc.fail("summation_start", "applies to density = \"summation\" only");
+  }
+  pressureStart_ = densitySummation_ && start == "pressure";
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");

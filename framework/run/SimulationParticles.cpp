@@ -35,7 +35,14 @@ void Simulation<D>::buildParticles() {
       disc.choice("spacing", "equal-volume", {"equal-volume", "equal-mass"}) == "equal-mass";
   // Smoothing length: "fixed" (the paper's h0 = h_over_dx dx per particle) or "density":
   // h_i = h_over_dx (m_i / rho_i)^(1/D), the particle's own spacing scaled, at every stage.
-  variableH_ = disc.choice("smoothing", "fixed", {"fixed", "density"}) == "density";
+  const MethodNeeds needs = catalog_.methodNeeds(scene_.method);
+  variableH_ = disc.choice("smoothing", needs.variableH ? "density" : "fixed",
+                           {"fixed", "density"}) == "density";
+  if (needs.variableH && !variableH_) {
+    disc.fail("smoothing", "method '" + scene_.method +
+                               "' solves each smoothing length with its density: it takes "
+                               "\"density\" (or the key left out)");
+  }
   // A cap on the density-scaled h, in lattice spacings: where the density falls towards vacuum
   // (Sedov's core) h grows without bound, and with h_ij = (h_i + h_j)/2 such a particle reaches
   // (and pushes) gas far ahead of the shock. No cap by default.

@@ -11,6 +11,11 @@
 //                    max_particles = 100000000   # a scene that would make more is bad input
 //                    smoothing = "fixed"     # or "density": h_i = h_over_dx (m_i/rho_i)^(1/D)
 //                    max_h_over_dx = 6.0     # caps that h at 6 dx (no cap by default)
+//                    density = "continuity"  # or "summation": rho_i = sum_j m_j W_ij
+//                    summation_start = "energy"  # or "pressure": under summation, e_i from
+//                                            # the scene's p and the summed initial density
+//                    (a method may presuppose some of these: sph-gradh takes "summation",
+//                    "density" and "pressure" as its defaults and refuses others)
 //                    lattice = "cubic"       # or "hexagonal" (2D triangular, 3D fcc)
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)

@@ -1,0 +1,159 @@
+#include "physics/gradh/GradhDensity.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "framework/base/Errors.hpp"
+#include "framework/base/Parallel.hpp"
+#include "framework/scene/Scene.hpp"
+
+namespace pecm {
+
+namespace {
+
+// A particle's kernel sums at a trial h: rho(h) and d rho / dh (j = i included).
+struct DensitySums {
+  double rho = 0.0;
+  double drhodh = 0.0;
+};
+
+// dW(r, h)/dh = -(D W + r dW/dr) / h, for W = h^-D w(r/h).
+template <class K, int D>
+double kernelDh(double r, double h, double w) {
+  return -(D * w + r * kernelDerivative<K, D>(r, h)) / h;
+}
+
+double power(double x, int D) {
+  return D == 1 ? x : D == 2 ? x * x : x * x * x;
+}
+
+}  // namespace
+
+template <int D>
+GradhDensity<D>::GradhDensity(const RunSetup<D>& setup) : eta_(setup.scene.hOverDx) {
+  const SceneNode disc = setup.scene.root.table("discretization");
+  hCap_ = disc.positive("max_h_over_dx", kInfinity) * setup.scene.dx;
+  omega_ = setup.fields->at(kOmegaField, kName);
+  curl_ = setup.fields->at(kCurlField, kName);
+}
+
+template <int D>
+void GradhDensity<D>::evaluate(StageContext<D>& s) {
+  std::visit([&](auto k) { solve<decltype(k)>(s); }, s.kernel);
+}
+
+template <int D>
+template <class K>
+void GradhDensity<D>::solve(StageContext<D>& s) {
+  const std::size_t n = s.n;
+  h_.resize(s.nAll);
+  rho_.resize(n);
+  double* omega = s.field(omega_);
+  double* curl = s.field(curl_);
+  double* divv = s.field(Field::VelocityDivergence);
+  const double etaD = power(eta_, D);
+  // Pairs closer than E_i - 2 d are listed (NeighborList.hpp).
+  const double drift = 2.0 * s.neighbors->largestDisplacement({s.x, D * n}, n);
+  constexpr double support = K::kSupport;
+  constexpr int kMaxIterations = 100;
+  long bounded = 0, iterations = 0;
+  std::size_t failed = n;
+  parallelFor(n, [&](std::size_t i) {
+    const Index ii = static_cast<Index>(i);
+    const Vec<D> xi = s.position(ii);
+    const double mi = s.m[i];
+    const double target = mi * etaD;  // rho h^D at the solution
+    const auto neighbours = s.neighbors->neighbors(i);
+    auto sums = [&](double h) {
+      const double w0 = kernelValue<K, D>(0.0, h);
+      DensitySums r{mi * w0, mi * kernelDh<K, D>(0.0, h, w0)};
+      const double reach2 = support * support * h * h;
+      for (Index j : neighbours) {
+        const double r2 = (xi - s.position(j)).squaredNorm();
+        if (r2 >= reach2) continue;
+        const double rj = std::sqrt(r2);
+        const double w = kernelValue<K, D>(rj, h);
+        const double mj = s.m[static_cast<std::size_t>(j)];
+        r.rho += mj * w;
+        r.drhodh += mj * kernelDh<K, D>(rj, h, w);
+      }
+      return r;
+    };
+    const double bound = std::min(hCap_, (s.neighbors->extendedRadius(i) - drift) / support);
+    double lo = 0.0, hi = bound, h = std::min(s.h[i], bound);
+    bool bracketed = false;  // f(hi) >= 0 seen
+    DensitySums S;
+    int it = 0;
+    for (; it < kMaxIterations; ++it) {
+      S = sums(h);
+      const double hD = power(h, D);
+      const double f = S.rho - target / hD;
+      if (std::abs(f) <= kTolerance * S.rho) break;
+      if (f < 0.0) {
+        lo = h;
+        if (h >= bound) {  // no root inside the listed reach (or the cap): keep the bound
+#pragma omp atomic
+          ++bounded;
+          break;
+        }
+      } else {
+        hi = h;
+        bracketed = true;
+      }
+      const double slope = S.drhodh + D * target / (hD * h);
+      double next = h - f / slope;
+      const bool inside = slope > 0.0 && next > lo && (bracketed ? next < hi : next <= bound);
+      if (!inside) next = bracketed ? 0.5 * (lo + hi) : std::min(bound, 2.0 * h);
+      h = next;
+    }
+#pragma omp atomic
+    iterations += it + 1;
+    if (it == kMaxIterations || !(S.rho > 0.0)) {
+#pragma omp critical(pecm_gradh_failure)
+      failed = std::min(failed, i);
+      return;
+    }
+    h_[i] = h;
+    rho_[i] = S.rho;
+    omega[i] = 1.0 + h / (D * S.rho) * S.drhodh;
+    // The velocity divergence and curl with the solved kernel.
+    const Vec<D> vi = s.velocity(ii);
+    double div = 0.0;
+    Eigen::Matrix<double, 3, 1> rot = Eigen::Matrix<double, 3, 1>::Zero();
+    const double reach2 = support * support * h * h;
+    for (Index j : neighbours) {
+      const Vec<D> xij = xi - s.position(j);
+      const double r2 = xij.squaredNorm();
+      if (r2 >= reach2 || r2 == 0.0) continue;
+      const double r = std::sqrt(r2);
+      const Vec<D> g = (kernelDerivative<K, D>(r, h) / r) * xij;
+      const Vec<D> vji = s.velocity(j) - vi;
+      const double mj = s.m[static_cast<std::size_t>(j)];
+      div += mj * vji.dot(g);
+      if constexpr (D == 2) rot[2] += mj * (vji[0] * g[1] - vji[1] * g[0]);
+      if constexpr (D == 3) rot += mj * vji.cross(g);
+    }
+    divv[i] = div / S.rho;
+    curl[i] = rot.norm() / S.rho;
+  });
+  if (failed < n) {
+    std::ostringstream msg;
+    msg << "gradh-density: the smoothing length of particle " << s.id[failed]
+        << " at x = " << s.position(static_cast<Index>(failed)).transpose()
+        << " did not converge (rho h^D = m eta^D has no root with a positive density)";
+    throw UnstableError(msg.str());
+  }
+  bounded_ += bounded;
+  iterations_ += iterations;
+  s.ghosts->copyToGhosts(h_.data(), n);
+  for (double* f : {omega, curl, divv}) s.ghosts->copyToGhosts(f, n);
+  s.h = h_.data();
+  s.rho = rho_.data();
+  s.ghosts->setDensity(rho_.data(), n, s.m);
+}
+
+template class GradhDensity<1>;
+template class GradhDensity<2>;
+template class GradhDensity<3>;
+
+}  // namespace pecm

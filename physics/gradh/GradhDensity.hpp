@@ -1,0 +1,57 @@
+#pragma once
+// Module "gradh-density": the density and smoothing length of grad-h SPH (Springel &
+// Hernquist 2002, section 2; Price 2012, section 3.2), solved together for each particle i:
+//   rho_i = sum_j m_j W(r_ij, h_i)  (j = i included),   rho_i h_i^D = m_i eta^D,
+// with eta = discretization.h_over_dx, by Newton-Raphson on f(h) = rho(h) - m_i (eta / h)^D
+// inside a bisection bracket (a step that leaves the bracket bisects it), to
+// |f| <= 1e-12 rho. From the converged sums it writes the grad-h factor
+//   Omega_i = 1 - (dh_i/drho_i) sum_j m_j dW(r_ij, h_i)/dh,  dh/drho = -h / (D rho),
+// and the velocity divergence and curl magnitude with the same kernel,
+//   div v_i = (1/rho_i) sum_j m_j (v_j - v_i) . grad_i W(r_ij, h_i),
+//   |curl v_i| = |(1/rho_i) sum_j m_j (v_i - v_j) x grad_i W(r_ij, h_i)|  (0 in 1D),
+// which the Balsara switch reads. Later modules see the solved h (the stage's h points to it,
+// ghosts copy their source's) and the summed density, as under density summation.
+// The solve reads the neighbour lists built for the step's h, which are complete for
+// r < E_i - 2 d (E_i the listed radius, d the largest displacement since the build): h_i is
+// bounded there, and by discretization.max_h_over_dx; a bounded particle is counted
+// (boundedCount) and keeps the bound, and the next step's lists are built for it.
+#include <vector>
+
+#include "framework/module/PhysicsModule.hpp"
+#include "framework/module/RunSetup.hpp"
+
+namespace pecm {
+
+template <int D>
+class GradhDensity final : public PhysicsModule<D> {
+ public:
+  explicit GradhDensity(const RunSetup<D>& setup);
+  static constexpr const char* kName = "gradh-density";
+  // The registered fields this module writes (Catalog: registerBuiltinPhysics).
+  static constexpr const char* kOmegaField = "gradh-omega";
+  static constexpr const char* kCurlField = "velocity-curl";
+  std::string name() const override { return kName; }
+  FieldSet reads() const override { return {Field::Position, Field::Velocity}; }
+  FieldSet writes() const override {
+    return {Field::Density, Field::VelocityDivergence, omega_, curl_};
+  }
+  void evaluate(StageContext<D>& s) override;
+  long boundedCount() const { return bounded_; }
+  long iterationCount() const { return iterations_; }
+
+  // The relative tolerance of the solve on f(h) (the 1e-10 with margin).
+  static constexpr double kTolerance = 1e-12;
+
+ private:
+  template <class K>
+  void solve(StageContext<D>& s);
+
+  double eta_ = 1.5;
+  double hCap_ = 0.0;  // max_h_over_dx times dx (infinite: no cap)
+  Field omega_, curl_;
+  std::vector<double> h_, rho_;  // real then ghost (h), real (rho)
+  long bounded_ = 0;
+  long iterations_ = 0;
+};
+
+}  // namespace pecm
