@@ -165,6 +165,22 @@ TEST(Gradh, SmoothingLengthsSolveTheirEquationOnAnIrregularLattice) {
   Simulation<1> sim(g.scene, g.catalog);
   test::runWithoutOutput(sim);
   EXPECT_LT(worstResidual(sim, 1.2), 1e-10);
+  // The kernel sum with each particle's h, by brute force over the periodic box [0, 1], is
+  // the density the solve gives, and h solves its equation with it.
+  const auto& c = sim.cloud();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      for (double shift : {-1.0, 0.0, 1.0}) {
+        const double r = std::abs(c.x()[i] - c.x()[j] + shift);
+        sum += c.m[j] * kernelValue<CubicSplineKernel, 1>(r, c.h[i]);
+      }
+    }
+    worst = std::max(worst, std::abs(sum * c.h[i] - c.m[i] * 1.2) / (c.m[i] * 1.2));
+    EXPECT_NEAR(sim.density()[i] / sum, 1.0, 1e-10) << i;
+  }
+  EXPECT_LT(worst, 1e-10);
   // The h of an irregular lattice differs from particle to particle.
   const auto [lo, hi] = std::minmax_element(sim.cloud().h.begin(), sim.cloud().h.end());
   EXPECT_GT(*hi / *lo, 1.05);

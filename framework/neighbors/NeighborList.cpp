@@ -151,15 +151,7 @@ bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwner
 
 template <int D>
 double NeighborList<D>::largestDisplacement(std::span<const double> x, std::size_t nOwners) const {
-  const double d2 = parallelMax(nOwners, 0.0, [&](std::size_t i) {
-    double r2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      const double dx = x[D * i + d] - builtPositions_[D * i + d];
-      r2 += dx * dx;
-    }
-    return r2;
-  });
-  return std::sqrt(d2);
+  return parallelMax(nOwners, 0.0, [&](std::size_t i) { return displacement(x, i); });
 }
 
 template <int D>

@@ -7,6 +7,7 @@
 // rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
 // Lists are in compressed-row form: for each owner i (the real particles), the indices j != i
 // (real or ghost) of its neighbours, sorted.
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -33,9 +34,18 @@ class NeighborList {
                     std::span<const double> radius) const;
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, double range) const;
 
-  // E_i of owner i at the last build: with d the largest displacement of an owner since then
-  // (largestDisplacement), every point closer to i than E_i - 2 d is in i's list.
+  // E_i of owner i at the last build: with d_i owner i's displacement since then
+  // (displacement) and d the largest (largestDisplacement), every point closer to i than
+  // E_i - d_i - d is in i's list.
   double extendedRadius(std::size_t i) const { return extended_[i]; }
+  double displacement(std::span<const double> x, std::size_t i) const {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      const double dx = x[D * i + d] - builtPositions_[D * i + d];
+      r2 += dx * dx;
+    }
+    return std::sqrt(r2);
+  }
   double largestDisplacement(std::span<const double> x, std::size_t nOwners) const;
 
   std::span<const Index> neighbors(std::size_t i) const {

@@ -387,6 +387,23 @@ void Simulation<D>::updateSummedDensity(double t) {
 }
 
 template <int D>
+void Simulation<D>::settleSmoothingLengths(double t) {
+  if (!densitySummation_ || stage_.h == cloud_.h.data()) return;  // h not solved by the sum
+  std::vector<double> last;
+  for (int pass = 0; pass < 20; ++pass) {
+    last = cloud_.h;
+    range_ = support_ * *std::max_element(last.begin(), last.end());
+    neighbors_.invalidate();
+    updateSummedDensity(t);
+    double change = 0.0;
+    for (std::size_t i = 0; i < last.size(); ++i) {
+      change = std::max(change, std::abs(cloud_.h[i] - last[i]) / last[i]);
+    }
+    if (change < 1e-12) return;
+  }
+}
+
+template <int D>
 void Simulation<D>::startFromPressure() {
   for (const auto* m : matterView_) {
     for (Index k = m->begin(); k < m->end(); ++k) {

@@ -150,6 +150,10 @@ class Simulation {
   // modified: under summation the state's rho has rate zero and is not used. Leaves stage_
   // pointing at the summation; callers prepare the stage again before reading it.
   void updateSummedDensity(double t);
+  // When the summation solves h (grad-h SPH): repeats it with neighbour lists built for the h
+  // it found until h changes by less than 1e-12 (at most 20 times), so that the first state's
+  // h is the solution, not bounded by lists built for the lattice's h.
+  void settleSmoothingLengths(double t);
   // summation_start = "pressure": each particle's e from its initial pressure and its summed
   // density (a run's start, after the first summation).
   void startFromPressure();

@@ -230,6 +230,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     summary.report.gaps = restart->gaps;
   } else {
     updateSummedDensity(t);
+    settleSmoothingLengths(t);
     if (pressureStart_) startFromPressure();
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
     scale0 = momentumScale(cloud_);

@@ -11,10 +11,13 @@ namespace pecm {
 
 namespace {
 
-// A particle's kernel sums at a trial h: rho(h) and d rho / dh (j = i included).
+// A particle's kernel sums at a trial h: rho(h) and d rho / dh (j = i included), and the
+// velocity's divergence and curl sums.
 struct DensitySums {
   double rho = 0.0;
   double drhodh = 0.0;
+  double div = 0.0;                                                       // sum_j m_j v_ji . grad W
+  Eigen::Matrix<double, 3, 1> rot = Eigen::Matrix<double, 3, 1>::Zero();  // sum_j m_j v_ji x grad W
 };
 
 // dW(r, h)/dh = -(D W + r dW/dr) / h, for W = h^-D w(r/h).
@@ -52,8 +55,9 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   double* curl = s.field(curl_);
   double* divv = s.field(Field::VelocityDivergence);
   const double etaD = power(eta_, D);
-  // Pairs closer than E_i - 2 d are listed (NeighborList.hpp).
-  const double drift = 2.0 * s.neighbors->largestDisplacement({s.x, D * n}, n);
+  // Pairs closer than E_i - d_i - d are listed (NeighborList.hpp).
+  const std::span<const double> x{s.x, D * n};
+  const double drift = s.neighbors->largestDisplacement(x, n);
   constexpr double support = K::kSupport;
   constexpr int kMaxIterations = 100;
   long bounded = 0, iterations = 0;
@@ -64,24 +68,35 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
     const double mi = s.m[i];
     const double target = mi * etaD;  // rho h^D at the solution
     const auto neighbours = s.neighbors->neighbors(i);
+    const Vec<D> vi = s.velocity(ii);
+    // The sums at a trial h; div v and curl v come with them (the last trial's are kept).
     auto sums = [&](double h) {
       const double w0 = kernelValue<K, D>(0.0, h);
       DensitySums r{mi * w0, mi * kernelDh<K, D>(0.0, h, w0)};
       const double reach2 = support * support * h * h;
       for (Index j : neighbours) {
-        const double r2 = (xi - s.position(j)).squaredNorm();
-        if (r2 >= reach2) continue;
+        const Vec<D> xij = xi - s.position(j);
+        const double r2 = xij.squaredNorm();
+        if (r2 >= reach2 || r2 == 0.0) continue;
         const double rj = std::sqrt(r2);
         const double w = kernelValue<K, D>(rj, h);
+        const double dw = kernelDerivative<K, D>(rj, h);
         const double mj = s.m[static_cast<std::size_t>(j)];
         r.rho += mj * w;
-        r.drhodh += mj * kernelDh<K, D>(rj, h, w);
+        r.drhodh -= mj * (D * w + rj * dw) / h;
+        const Vec<D> g = (dw / rj) * xij;
+        const Vec<D> vji = s.velocity(j) - vi;
+        r.div += mj * vji.dot(g);
+        if constexpr (D == 2) r.rot[2] += mj * (vji[0] * g[1] - vji[1] * g[0]);
+        if constexpr (D == 3) r.rot += mj * vji.cross(g);
       }
       return r;
     };
-    const double bound = std::min(hCap_, (s.neighbors->extendedRadius(i) - drift) / support);
+    const double listed = s.neighbors->extendedRadius(i) - s.neighbors->displacement(x, i) - drift;
+    const double bound = std::min(hCap_, listed / support);
     double lo = 0.0, hi = bound, h = std::min(s.h[i], bound);
     bool bracketed = false;  // f(hi) >= 0 seen
+    bool lastStep = false;   // h is a Newton step too small to need its sums again
     DensitySums S;
     int it = 0;
     for (; it < kMaxIterations; ++it) {
@@ -104,7 +119,11 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
       double next = h - f / slope;
       const bool inside = slope > 0.0 && next > lo && (bracketed ? next < hi : next <= bound);
       if (!inside) next = bracketed ? 0.5 * (lo + hi) : std::min(bound, 2.0 * h);
+      // Newton converges quadratically: after a step of less than kLastStep h the residual
+      // is of order kLastStep^2, below the tolerance, and rho is m eta^D / h^D itself.
+      lastStep = inside && std::abs(next - h) <= kLastStep * h;
       h = next;
+      if (lastStep) break;
     }
 #pragma omp atomic
     iterations += it + 1;
@@ -113,28 +132,14 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
       failed = std::min(failed, i);
       return;
     }
+    const double rho = lastStep ? target / power(h, D) : S.rho;
     h_[i] = h;
-    rho_[i] = S.rho;
+    rho_[i] = rho;
     omega[i] = 1.0 + h / (D * S.rho) * S.drhodh;
-    // The velocity divergence and curl with the solved kernel.
-    const Vec<D> vi = s.velocity(ii);
-    double div = 0.0;
-    Eigen::Matrix<double, 3, 1> rot = Eigen::Matrix<double, 3, 1>::Zero();
-    const double reach2 = support * support * h * h;
-    for (Index j : neighbours) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
-      if (r2 >= reach2 || r2 == 0.0) continue;
-      const double r = std::sqrt(r2);
-      const Vec<D> g = (kernelDerivative<K, D>(r, h) / r) * xij;
-      const Vec<D> vji = s.velocity(j) - vi;
-      const double mj = s.m[static_cast<std::size_t>(j)];
-      div += mj * vji.dot(g);
-      if constexpr (D == 2) rot[2] += mj * (vji[0] * g[1] - vji[1] * g[0]);
-      if constexpr (D == 3) rot += mj * vji.cross(g);
-    }
-    divv[i] = div / S.rho;
-    curl[i] = rot.norm() / S.rho;
+    const double div = S.div;
+    const Eigen::Matrix<double, 3, 1> rot = S.rot;
+    divv[i] = div / rho;
+    curl[i] = rot.norm() / rho;
   });
   if (failed < n) {
     std::ostringstream msg;

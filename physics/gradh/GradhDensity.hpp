@@ -4,7 +4,8 @@
 //   rho_i = sum_j m_j W(r_ij, h_i)  (j = i included),   rho_i h_i^D = m_i eta^D,
 // with eta = discretization.h_over_dx, by Newton-Raphson on f(h) = rho(h) - m_i (eta / h)^D
 // inside a bisection bracket (a step that leaves the bracket bisects it), to
-// |f| <= 1e-12 rho. From the converged sums it writes the grad-h factor
+// |f| <= 1e-12 rho, or until a Newton step is below 1e-7 h (its residual is then of order
+// 1e-14 and rho_i = m_i eta^D / h_i^D). From the last sums it writes the grad-h factor
 //   Omega_i = 1 - (dh_i/drho_i) sum_j m_j dW(r_ij, h_i)/dh,  dh/drho = -h / (D rho),
 // and the velocity divergence and curl magnitude with the same kernel,
 //   div v_i = (1/rho_i) sum_j m_j (v_j - v_i) . grad_i W(r_ij, h_i),
@@ -12,9 +13,11 @@
 // which the Balsara switch reads. Later modules see the solved h (the stage's h points to it,
 // ghosts copy their source's) and the summed density, as under density summation.
 // The solve reads the neighbour lists built for the step's h, which are complete for
-// r < E_i - 2 d (E_i the listed radius, d the largest displacement since the build): h_i is
-// bounded there, and by discretization.max_h_over_dx; a bounded particle is counted
-// (boundedCount) and keeps the bound, and the next step's lists are built for it.
+// r < E_i - d_i - d (E_i the listed radius, d_i the particle's displacement since the build
+// and d the largest): h_i is bounded there, and by discretization.max_h_over_dx; a bounded
+// particle is counted (boundedCount) and keeps the bound, and the next step's lists are built
+// for it. Before the first step the run repeats the solve with lists built for its h until h
+// settles (Simulation::settleSmoothingLengths).
 #include <vector>
 
 #include "framework/module/PhysicsModule.hpp"
@@ -41,6 +44,8 @@ class GradhDensity final : public PhysicsModule<D> {
 
   // The relative tolerance of the solve on f(h) (the 1e-10 with margin).
   static constexpr double kTolerance = 1e-12;
+  // A Newton step of less than this fraction of h ends the solve without the sums at the new h.
+  static constexpr double kLastStep = 1e-7;
 
  private:
   template <class K>
