@@ -215,7 +215,7 @@ TEST_P(Restart, ContinuesBitwise) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("sph", "pecm", "crksph"));
+INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("sph", "pecm", "crksph", "sph-gradh"));
 
 // A burn regroups the cloud whenever particles change matter: the restart takes the snapshot's
 // particle order and matters, and goes on bit for bit.

@@ -383,12 +383,13 @@ void Simulation<D>::updateSummedDensity(double t) {
   summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
   // A summation that solves h with the density (grad-h SPH) leaves its h with the state: the
   // snapshot's h is the one its density was summed with.
-  if (stage_.h != cloud_.h.data()) std::copy(stage_.h, stage_.h + cloud_.size(), cloud_.h.begin());
+  summationSolvesH_ = stage_.h != cloud_.h.data();
+  if (summationSolvesH_) std::copy(stage_.h, stage_.h + cloud_.size(), cloud_.h.begin());
 }
 
 template <int D>
 void Simulation<D>::settleSmoothingLengths(double t) {
-  if (!densitySummation_ || stage_.h == cloud_.h.data()) return;  // h not solved by the sum
+  if (!summationSolvesH_) return;
   std::vector<double> last;
   for (int pass = 0; pass < 20; ++pass) {
     last = cloud_.h;
@@ -401,6 +402,12 @@ void Simulation<D>::settleSmoothingLengths(double t) {
     }
     if (change < 1e-12) return;
   }
+}
+
+template <int D>
+void Simulation<D>::resumeSolvedH(double t) {
+  range_ = support_ * *std::max_element(cloud_.h.begin(), cloud_.h.end());
+  updateSummedDensity(t);
 }
 
 template <int D>

@@ -154,6 +154,10 @@ class Simulation {
   // it found until h changes by less than 1e-12 (at most 20 times), so that the first state's
   // h is the solution, not bounded by lists built for the lattice's h.
   void settleSmoothingLengths(double t);
+  // After a snapshot, when the summation solves h: the solve again at the snapshot's state from
+  // the snapshot's h, with lists built for it, as restoreState and a restart's first summation
+  // do (so that a restart continues the run bitwise).
+  void resumeSolvedH(double t);
   // summation_start = "pressure": each particle's e from its initial pressure and its summed
   // density (a run's start, after the first summation).
   void startFromPressure();
@@ -217,7 +221,8 @@ class Simulation {
   bool variableH_ = false;
   double hCap_ = kInfinity;  // discretization.max_h_over_dx times dx
   bool densitySummation_ = false;
-  bool pressureStart_ = false;  // discretization.summation_start = "pressure"
+  bool pressureStart_ = false;     // discretization.summation_start = "pressure"
+  bool summationSolvesH_ = false;  // the density writer solves h too (grad-h SPH)
   std::vector<double> summedRho_;
   ParticleCloud<D> cloud_;
   NeighborList<D> neighbors_;

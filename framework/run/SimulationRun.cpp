@@ -178,6 +178,8 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
       neighbors_.invalidate();
       haveRates_ = false;
       integrator.reset();
+      // A summation that solves h starts again from the snapshot's h, as a restart does.
+      if (summationSolvesH_) resumeSolvedH(t);
     }
     if (run.options.interrupt && *run.options.interrupt) {
       interrupt(run, t, t < tOut - tolerance);
