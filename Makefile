@@ -174,6 +174,9 @@ bench-sod:
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods crksph --integrators ssprk3-cfl --tag plain-Q \
 	  --set crksph.reconstruction='"none"' --ladder discretization.n_left=$(BENCH_SOD_PLAIN_LADDER) \
 	  --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh --integrators ssprk3-cfl --tag eta-1 \
+	  --set discretization.h_over_dx=1.0 --set integrator.cfl=1.0 \
+	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph \
 	  --integrators heun-euler-adaptive,bogacki-shampine-adaptive --ladder discretization.n_left=800 \
 	  --repeat 1 --append --out results/bench
