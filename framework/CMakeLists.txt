@@ -72,7 +72,7 @@ target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
 pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
-          run/SimulationRun.cpp)
+          run/SimulationRun.cpp run/SimulationSummation.cpp)
 
 # The whole framework, for materials, physics, plugins and tests.
 add_library(pecm_framework INTERFACE)

@@ -1,0 +1,82 @@
+// The density summation of a Simulation: the summed density of the accepted state, the
+// smoothing lengths a summation that solves h leaves (grad-h SPH) and their settling at the
+// start and after a snapshot, and the start from the scene's pressure (summation_start).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/base/Errors.hpp"
+#include "framework/run/Simulation.hpp"
+
+namespace pecm {
+
+template <int D>
+void Simulation<D>::updateSummedDensity(double t) {
+  if (!densitySummation_) return;
+  prepareStage(t, cloud_.state.data());
+  scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
+  summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
+  // A summation that solves h with the density (grad-h SPH) leaves its h with the state: the
+  // snapshot's h is the one its density was summed with.
+  summationSolvesH_ = stage_.h != cloud_.h.data();
+  if (summationSolvesH_) std::copy(stage_.h, stage_.h + cloud_.size(), cloud_.h.begin());
+}
+
+template <int D>
+void Simulation<D>::settleSmoothingLengths(double t) {
+  if (!summationSolvesH_) return;
+  std::vector<double> last;
+  for (int pass = 0; pass < 20; ++pass) {
+    last = cloud_.h;
+    range_ = support_ * *std::max_element(last.begin(), last.end());
+    neighbors_.invalidate();
+    updateSummedDensity(t);
+    double change = 0.0;
+    for (std::size_t i = 0; i < last.size(); ++i) {
+      change = std::max(change, std::abs(cloud_.h[i] - last[i]) / last[i]);
+    }
+    if (change < 1e-12) return;
+  }
+}
+
+template <int D>
+void Simulation<D>::resumeSolvedH(double t) {
+  range_ = support_ * *std::max_element(cloud_.h.begin(), cloud_.h.end());
+  updateSummedDensity(t);
+}
+
+template <int D>
+void Simulation<D>::startFromPressure() {
+  for (const auto* m : matterView_) {
+    for (Index k = m->begin(); k < m->end(); ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      const double p0 = m->eos().pressure(cloud_.rho()[i], cloud_.e()[i]);
+      const double e = m->eos().energyFromPressure(summedRho_[i], p0);
+      if (!(e >= 0.0 && std::isfinite(e))) {
+        std::ostringstream s;
+        s << "discretization.summation_start = \"pressure\": particle " << cloud_.id[i]
+          << " of matter '" << m->name() << "' has no non-negative energy for p = " << p0
+          << " Pa at its summed density " << summedRho_[i] << " kg/m^3 (e = " << e
+          << "); use summation_start = \"energy\"";
+        throw InputError(s.str());
+      }
+      cloud_.e()[i] = e;
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::beginStep() {
+  if (variableH_ && densitySummation_) updateSmoothingLengths(summedRho_.data());
+}
+
+template <int D>
+const double* Simulation<D>::density() const {
+  return densitySummation_ ? summedRho_.data() : cloud_.rho();
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace pecm
