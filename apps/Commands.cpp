@@ -157,6 +157,7 @@ int commandRun(const CommandOptions& options) {
   if (!r.haveExact && !s.exactFailure.empty()) {
     std::printf("  no exact solution: %s\n", s.exactFailure.c_str());
   }
+  for (const std::string& line : s.moduleReports) std::printf("  module %s\n", line.c_str());
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }

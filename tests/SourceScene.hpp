@@ -20,6 +20,17 @@ struct SourceScene {
   }
 };
 
+// A scene given as text ("test.toml" in its messages) with --set style overrides, parsed, with
+// the built-in catalog.
+struct TextScene {
+  Catalog catalog;
+  Scene scene;
+  explicit TextScene(const std::string& text, std::vector<std::string> overrides = {})
+      : scene(Scene::parse(SceneDocument::fromString(text, "test.toml", overrides))) {
+    registerBuiltins(catalog);
+  }
+};
+
 template <int D>
 RunSummary runWithoutOutput(Simulation<D>& simulation) {
   RunOptions options;

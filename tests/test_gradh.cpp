@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "framework/kernels/Kernels.hpp"
@@ -139,15 +140,6 @@ eos = { type = "ideal-gas", gamma = 1.4 }
 )";
 }
 
-struct GasRun {
-  Catalog catalog;
-  Scene scene;
-  explicit GasRun(const std::string& text)
-      : scene(Scene::parse(SceneDocument::fromString(text, "gas.toml"))) {
-    registerBuiltins(catalog);
-  }
-};
-
 // max_i |rho_i h_i^D - m_i eta^D| / (m_i eta^D) after a run.
 double worstResidual(const Simulation<1>& sim, double eta) {
   double worst = 0.0;
@@ -161,7 +153,7 @@ double worstResidual(const Simulation<1>& sim, double eta) {
 }  // namespace
 
 TEST(Gradh, SmoothingLengthsSolveTheirEquationOnAnIrregularLattice) {
-  GasRun g(uniformGas(0.3));
+  test::TextScene g(uniformGas(0.3));
   Simulation<1> sim(g.scene, g.catalog);
   test::runWithoutOutput(sim);
   EXPECT_LT(worstResidual(sim, 1.2), 1e-10);
@@ -187,7 +179,7 @@ TEST(Gradh, SmoothingLengthsSolveTheirEquationOnAnIrregularLattice) {
 }
 
 TEST(Gradh, PerturbedSmoothingLengthsComeBackToTheLattice) {
-  GasRun a(uniformGas(0.0)), b(uniformGas(0.0));
+  test::TextScene a(uniformGas(0.0)), b(uniformGas(0.0));
   Simulation<1> reference(a.scene, a.catalog), perturbed(b.scene, b.catalog);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> factor(0.9, 1.3);
@@ -216,6 +208,21 @@ TEST(Gradh, PeriodicSodConservesMomentumAndEnergy) {
   // The integrator's error: measured -6.8e-5 at n_left = 200, halving with each doubling.
   EXPECT_LT(std::abs(r.report.dERel), 2e-4);
   EXPECT_GT(std::abs(r.report.dERel), 0.0);
+  // The solve's counts at the end of the run (printed as "module gradh-density: ...").
+  ASSERT_EQ(r.moduleReports.size(), 1u);
+  long solves = 0, bounded = -1;
+  double sums = 0.0;
+  ASSERT_EQ(std::sscanf(r.moduleReports[0].c_str(),
+                        "gradh-density: %ld solves, %ld bounded by their lists' reach or the cap, "
+                        "%lf kernel sums per solve",
+                        &solves, &bounded, &sums),
+            3)
+      << r.moduleReports[0];
+  // One solve per particle and evaluation: three stages and the step-end summation per step.
+  EXPECT_GE(solves, static_cast<long>(sim.cloud().size()) * 4 * r.steps);
+  EXPECT_LT(bounded, solves / 10000);
+  EXPECT_GT(sums, 1.0);  // measured 1.74: Newton from the step's h
+  EXPECT_LT(sums, 4.0);
 }
 
 TEST(Gradh, ConvergesOnSod) {

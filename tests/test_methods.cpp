@@ -8,6 +8,7 @@
 #include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
 
@@ -32,14 +33,7 @@ p = 1.0
 eos = { type = "ideal-gas", gamma = 1.4 }
 )";
 
-struct SceneSetup {
-  Catalog catalog;
-  Scene scene;
-  SceneSetup(const std::string& text, std::vector<std::string> overrides)
-      : scene(Scene::parse(SceneDocument::fromString(text, "test.toml", overrides))) {
-    registerBuiltins(catalog);
-  }
-};
+using SceneSetup = test::TextScene;
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "framework/run/Conservation.hpp"
 #include "framework/run/Simulation.hpp"
 #include "physics/PhysicsBuiltins.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
 
@@ -43,14 +44,7 @@ p = 0.1
 eos = { type = "ideal-gas", gamma = 1.4 }
 )";
 
-struct SceneSetup {
-  Catalog catalog;
-  Scene scene;
-  explicit SceneSetup(const std::string& text, std::vector<std::string> overrides = {})
-      : scene(Scene::parse(SceneDocument::fromString(text, "test.toml", overrides))) {
-    registerBuiltins(catalog);
-  }
-};
+using SceneSetup = test::TextScene;
 
 }  // namespace
 

@@ -21,7 +21,9 @@
 // OPTIONAL (defaults below)
 //   - stableTimeStep(): the largest stable step at Courant number 1 from the last evaluation;
 //   - timePart(): Implicit puts the module's rates into ARKODE's implicit part (IMEX);
-//   - transferMatter() and transfer(): moving particles to another matter at a step's end.
+//   - transferMatter() and transfer(): moving particles to another matter at a step's end;
+//   - report(): one line about the whole run, printed at its end (counts a user should see,
+//     such as solves that hit a bound).
 // Threading: evaluate() is called from one thread; a module may run its loops on all threads
 // with parallelFor / parallelForLimit (framework/base/Parallel.hpp), each particle i written
 // by the one thread that owns it (no atomics on rates), and must give the same result on any
@@ -61,6 +63,8 @@ class PhysicsModule {
   }
   // What transferMatter moves, for the module graph (empty: nothing).
   virtual std::string transfer() const { return {}; }
+  // A line about the run so far (empty: nothing to say).
+  virtual std::string report() const { return {}; }
 };
 
 }  // namespace pecm

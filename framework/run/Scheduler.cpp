@@ -111,6 +111,16 @@ std::vector<std::string> Scheduler<D>::moduleNames() const {
   return names;
 }
 
+template <int D>
+std::vector<std::string> Scheduler<D>::reports() const {
+  std::vector<std::string> lines;
+  for (const auto& m : modules_) {
+    const std::string r = m->report();
+    if (!r.empty()) lines.push_back(m->name() + ": " + r);
+  }
+  return lines;
+}
+
 template class Scheduler<1>;
 template class Scheduler<2>;
 template class Scheduler<3>;

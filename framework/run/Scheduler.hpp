@@ -38,6 +38,8 @@ class Scheduler {
   // Union of the fields written by the modules.
   FieldSet written() const;
   std::vector<std::string> moduleNames() const;
+  // "name: report" of each module with something to report (PhysicsModule::report).
+  std::vector<std::string> reports() const;
   // The module graph, one line per module in evaluation order: what it reads and writes and
   // which ARKODE part it is in (pecm run --explain).
   std::string explain(const FieldRegistry& fields) const;

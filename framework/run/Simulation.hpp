@@ -62,9 +62,10 @@ struct RunSummary {
   double momentumScale = 0.0;  // sum m |v| at the end (or start, if larger)
   std::filesystem::path h5File, xdmfFile;
   std::vector<std::string> modules;
-  std::string integrator;        // ArkodeIntegrator::describe()
-  long implicitEvaluations = 0;  // of the implicit part (IMEX runs)
-  long linearIterations = 0;     // GMRES iterations (IMEX runs)
+  std::vector<std::string> moduleReports;  // Scheduler::reports at the end
+  std::string integrator;                  // ArkodeIntegrator::describe()
+  long implicitEvaluations = 0;            // of the implicit part (IMEX runs)
+  long linearIterations = 0;               // GMRES iterations (IMEX runs)
   ErrorReport report;  // drifts; errors against the exact solution where the scene has one
   std::string exactFailure;
 };

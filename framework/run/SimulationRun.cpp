@@ -263,6 +263,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.endTime = t;
   summary.orderInversionSteps = guards.inversionSteps();
   summary.deepestInversion = guards.deepestInversion();
+  summary.moduleReports = scheduler_->reports();
   finishReport(summary);
   out.writeErrors(errorRecord(summary.report));
   out.finish("complete");

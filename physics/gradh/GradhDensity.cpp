@@ -148,6 +148,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
         << " did not converge (rho h^D = m eta^D has no root with a positive density)";
     throw UnstableError(msg.str());
   }
+  solves_ += static_cast<long>(n);
   bounded_ += bounded;
   iterations_ += iterations;
   s.ghosts->copyToGhosts(h_.data(), n);
@@ -155,6 +156,16 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   s.h = h_.data();
   s.rho = rho_.data();
   s.ghosts->setDensity(rho_.data(), n, s.m);
+}
+
+template <int D>
+std::string GradhDensity<D>::report() const {
+  std::ostringstream s;
+  s.precision(3);
+  s << solves_ << " solves, " << bounded_ << " bounded by their lists' reach or the cap, "
+    << (solves_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(solves_) : 0.0)
+    << " kernel sums per solve";
+  return s.str();
 }
 
 template class GradhDensity<1>;

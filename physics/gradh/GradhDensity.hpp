@@ -15,9 +15,9 @@
 // The solve reads the neighbour lists built for the step's h, which are complete for
 // r < E_i - d_i - d (E_i the listed radius, d_i the particle's displacement since the build
 // and d the largest): h_i is bounded there, and by discretization.max_h_over_dx; a bounded
-// particle is counted (boundedCount) and keeps the bound, and the next step's lists are built
-// for it. Before the first step the run repeats the solve with lists built for its h until h
-// settles (Simulation::settleSmoothingLengths).
+// particle is counted (report(), printed at the run's end) and keeps the bound, and the next step's
+// lists are built for it. Before the first step the run repeats the solve with lists built for its
+// h until h settles (Simulation::settleSmoothingLengths).
 #include <vector>
 
 #include "framework/module/PhysicsModule.hpp"
@@ -39,8 +39,8 @@ class GradhDensity final : public PhysicsModule<D> {
     return {Field::Density, Field::VelocityDivergence, omega_, curl_};
   }
   void evaluate(StageContext<D>& s) override;
-  long boundedCount() const { return bounded_; }
-  long iterationCount() const { return iterations_; }
+  // "S solves, B bounded by their lists' reach or the cap, K kernel sums per solve".
+  std::string report() const override;
 
   // The relative tolerance of the solve on f(h) (the 1e-10 with margin).
   static constexpr double kTolerance = 1e-12;
@@ -55,6 +55,7 @@ class GradhDensity final : public PhysicsModule<D> {
   double hCap_ = 0.0;  // max_h_over_dx times dx (infinite: no cap)
   Field omega_, curl_;
   std::vector<double> h_, rho_;  // real then ghost (h), real (rho)
+  long solves_ = 0;
   long bounded_ = 0;
   long iterations_ = 0;
 };
