@@ -150,7 +150,7 @@ stress: build
 BENCH_REPEAT ?= 3
 BENCH_SOD_LADDER ?= 400,800,1600,3200,6400,12800
 BENCH_SOD_PLAIN_LADDER ?= 400,800,1600,3200,6400
-BENCH_EX4_METHODS ?= sph,pecm
+BENCH_EX4_METHODS ?= sph,pecm,gsph
 BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4,2.5e-4,1.25e-4
 PECM_BENCH = OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench
 EX4_OFF = ex4:
@@ -174,7 +174,7 @@ bench-sod:
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods crksph --integrators ssprk3-cfl --tag plain-Q \
 	  --set crksph.reconstruction='"none"' --ladder discretization.n_left=$(BENCH_SOD_PLAIN_LADDER) \
 	  --repeat 1 --append --out results/bench
-	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh --integrators ssprk3-cfl --tag eta-1 \
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh,gsph --integrators ssprk3-cfl --tag eta-1 \
 	  --set discretization.h_over_dx=1.0 --set integrator.cfl=1.0 \
 	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph \

@@ -12,6 +12,7 @@ add_library(pecm_physics SHARED
   cspm/CspmHydro.cpp
   gradh/GradhDensity.cpp
   gradh/GradhHydro.cpp
+  gsph/GsphHydro.cpp
   msph/MsphCorrection.cpp
   msph/MsphHydro.cpp
   pecm/PecmHydro.cpp

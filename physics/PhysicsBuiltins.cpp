@@ -13,6 +13,7 @@
 #include "physics/cspm/CspmHydro.hpp"
 #include "physics/gradh/GradhDensity.hpp"
 #include "physics/gradh/GradhHydro.hpp"
+#include "physics/gsph/GsphHydro.hpp"
 #include "physics/msph/MsphHydro.hpp"
 #include "physics/pecm/PecmHydro.hpp"
 #include "physics/rkpm/RkpmHydro.hpp"
@@ -80,6 +81,30 @@ void registerBuiltinPhysics(Catalog& catalog) {
   catalog.addModule<GradhDensity>(
       "grad-h SPH density: rho_i h_i^D = m_i eta^D solved with rho_i = sum_j m_j W(r_ij, h_i)");
   catalog.addModule<GradhHydro>("grad-h SPH momentum and energy equations (sph-gradh)");
+  catalog.addMethod(
+      "gsph",
+      "Godunov SPH (Inutsuka 2002, Cha & Whitworth 2003): a Riemann problem per pair on "
+      "slope-limited states, number-density volumes, no artificial viscosity",
+      [](const MethodRequirements&) {
+        return std::vector<std::string>{GradhDensity<1>::kNumberName, EosModule<1>::kName,
+                                        GsphHydro<1>::kName, KinematicsModule<1>::kName};
+      },
+      MethodNeeds{.densitySummation = true, .variableH = true, .summationStart = "mass"});
+  using Weights = GradhDensity<1>::Weights;
+  catalog.addModule(
+      GradhDensity<1>::kNumberName,
+      "number density n_i = sum_j W(r_ij, h_i) with n_i h_i^D = eta^D solved, rho_i = m_i n_i "
+      "(gsph)",
+      ModuleFactory{[](const RunSetup<1>& a) {
+                      return std::make_unique<GradhDensity<1>>(a, Weights::Number);
+                    },
+                    [](const RunSetup<2>& a) {
+                      return std::make_unique<GradhDensity<2>>(a, GradhDensity<2>::Weights::Number);
+                    },
+                    [](const RunSetup<3>& a) {
+                      return std::make_unique<GradhDensity<3>>(a, GradhDensity<3>::Weights::Number);
+                    }});
+  catalog.addModule<GsphHydro>("Godunov SPH momentum and energy equations (gsph)");
   catalog.addModule<PecmHydro>("PECM mass, momentum and energy equations (paper section 3)");
   catalog.addModule<RkpmHydro>("SPH equations with reproducing-kernel gradients (RKPM)");
   catalog.addModule<CspmHydro>("difference-form equations with CSPM gradients");

@@ -61,6 +61,7 @@ pecm_test(test_paper_regression test_paper_regression.cpp LONG "*PaperRegression
 pecm_test(test_contact_riemann test_contact_riemann.cpp)
 pecm_test(test_pair_physics test_pair_physics.cpp)
 pecm_test(test_gradh test_gradh.cpp)
+pecm_test(test_gsph test_gsph.cpp)
 pecm_test(test_scheduler test_scheduler.cpp)
 pecm_test(test_fields test_fields.cpp)
 # The sweep of every method over every paper scene at 1 mm (49 runs): 137 test-seconds of the

@@ -226,15 +226,8 @@ TEST(Gradh, PeriodicSodConservesMomentumAndEnergy) {
 }
 
 TEST(Gradh, ConvergesOnSod) {
-  auto meanRho = [](int nLeft) {
-    test::SourceScene s(
-        "scenes/bench/sod-1d.toml",
-        {"run.method=\"sph-gradh\"", "discretization.n_left=" + std::to_string(nLeft),
-         "discretization.h_over_dx=1.0", "integrator.cfl=1.0"});
-    Simulation<1> sim(s.scene, s.catalog);
-    return test::runWithoutOutput(sim).report.errors.meanAbsRho;
-  };
-  const double e400 = meanRho(400), e1600 = meanRho(1600);
+  const double e400 = test::sodMeanRho("sph-gradh", 400),
+               e1600 = test::sodMeanRho("sph-gradh", 1600);
   // Measured 5.08e-3 and 1.27e-3 (order 1.00; docs/benchmarks.md).
   EXPECT_LT(e1600, 1.4e-3);
   EXPECT_GE(std::log2(e400 / e1600) / 2.0, 0.8);

@@ -215,7 +215,8 @@ TEST_P(Restart, ContinuesBitwise) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("sph", "pecm", "crksph", "sph-gradh"));
+INSTANTIATE_TEST_SUITE_P(Methods, Restart,
+                         ::testing::Values("sph", "pecm", "crksph", "sph-gradh", "gsph"));
 
 // A burn regroups the cloud whenever particles change matter: the restart takes the snapshot's
 // particle order and matters, and goes on bit for bit.

@@ -23,7 +23,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 7;
+inline constexpr int kPluginAbiVersion = 8;
 
 struct PluginApi {
   int abiVersion;

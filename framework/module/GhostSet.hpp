@@ -81,6 +81,32 @@ class GhostSet {
     for (std::size_t k = 0; k < images_.size(); ++k) a[n + k] = a[images_[k].source];
   }
 
+  // Fills the ghost part of a per-particle D-vector field (stride D) that transforms as a
+  // gradient of a scalar: a mirror image flips its component along the mirror's axis.
+  void copyGradientToGhosts(double* a, std::size_t n) const {
+    for (std::size_t k = 0; k < images_.size(); ++k) {
+      const GhostImage& im = images_[k];
+      double* t = a + D * (n + k);
+      const double* s = a + D * static_cast<std::size_t>(im.source);
+      for (int d = 0; d < D; ++d) t[d] = s[d];
+      t[im.axis] *= im.scale;
+    }
+  }
+  // The same for a D x D tensor field (stride D * D, G_ab = d v_a / d x_b): a mirror flips
+  // the elements with one index along its axis (both: unchanged).
+  void copyTensorToGhosts(double* a, std::size_t n) const {
+    for (std::size_t k = 0; k < images_.size(); ++k) {
+      const GhostImage& im = images_[k];
+      double* t = a + D * D * (n + k);
+      const double* s = a + D * D * static_cast<std::size_t>(im.source);
+      for (int r = 0; r < D; ++r) {
+        for (int c = 0; c < D; ++c) {
+          const double flip = (r == im.axis ? im.scale : 1.0) * (c == im.axis ? im.scale : 1.0);
+          t[D * r + c] = flip * s[D * r + c];
+        }
+      }
+    }
+  }
   // The ghosts' values (image k at [k]).
   const double* x() const { return x_.data() + D * n_; }
   // Real then ghost, as of the last update: the pair loops' view of every particle j.

@@ -24,6 +24,8 @@ struct MethodRequirements {
 struct MethodNeeds {
   bool densitySummation = false;  // discretization.density = "summation"
   bool variableH = false;         // discretization.smoothing = "density"
+  // The default of discretization.summation_start under summation ("pressure" or "mass").
+  const char* summationStart = "pressure";
 };
 
 class Matter;

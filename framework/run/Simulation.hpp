@@ -162,6 +162,12 @@ class Simulation {
   // summation_start = "pressure": each particle's e from its initial pressure and its summed
   // density (a run's start, after the first summation).
   void startFromPressure();
+  // summation_start = "mass": each particle's mass scaled by its scene density over its summed
+  // density, with the smoothing lengths settled again, until the two agree to 1e-12 (one pass
+  // when the sums weigh particles by number, rho_i = m_i n_i; a fixed-point iteration of at
+  // most 50 passes under mass weights), so that the first density and pressure fields are the
+  // scene's and e keeps the scene's value.
+  void startFromMass(double t);
   // Before each step: with summation and density-scaled h, h_i = h_over_dx (m_i / rho_i)^(1/D)
   // from the summed density, kept through the step's stages (so a snapshot's rho is the kernel
   // sum with the snapshot's h).
@@ -223,6 +229,7 @@ class Simulation {
   double hCap_ = kInfinity;  // discretization.max_h_over_dx times dx
   bool densitySummation_ = false;
   bool pressureStart_ = false;     // discretization.summation_start = "pressure"
+  bool massStart_ = false;         // discretization.summation_start = "mass"
   bool summationSolvesH_ = false;  // the density writer solves h too (grad-h SPH)
   std::vector<double> summedRho_;
   ParticleCloud<D> cloud_;

@@ -50,15 +50,18 @@ void Simulation<D>::buildModules() {
                              "\"summation\" (or the key left out)");
   }
   densitySummation_ = req.densitySummation;
-  // Under summation the initial state keeps the scene's specific energy ("energy") or its
+  // Under summation the initial state keeps the scene's specific energy ("energy"), or its
   // pressure ("pressure": e_i from p and the summed density, so that the first pressure field
-  // is the scene's; grad-h SPH's default).
-  const std::string start = disc.choice(
-      "summation_start", needs.densitySummation ? "pressure" : "energy", {"energy", "pressure"});
+  // is the scene's; grad-h SPH's default), or its density and energy ("mass": each mass scaled
+  // so that the summed density is the scene's; gsph's default).
+  const std::string start =
+      disc.choice("summation_start", needs.densitySummation ? needs.summationStart : "energy",
+                  {"energy", "pressure", "mass"});
   if (disc.has("summation_start") && !densitySummation_) {
     disc.fail("summation_start", "applies to density = \"summation\" only");
   }
   pressureStart_ = densitySummation_ && start == "pressure";
+  massStart_ = densitySummation_ && start == "mass";
   const SceneNode run = scene_.root.table("run");
   const auto& method =
       catalog_.methods().at(scene_.method, run.location("method") + ": run.method");

@@ -50,6 +50,8 @@ void Simulation<D>::restoreState(const io::SnapshotData& s) {
   std::copy(s.e.begin(), s.e.end(), cloud_.e());
   // Under summation the state's rho is not used (its rate is zero) and keeps its initial value.
   if (!densitySummation_) std::copy(s.rho.begin(), s.rho.end(), cloud_.rho());
+  // The masses too: a run may have set them at its start (summation_start = "mass").
+  std::copy(s.m.begin(), s.m.begin() + static_cast<std::ptrdiff_t>(n), cloud_.m.begin());
   std::copy(s.h.begin(), s.h.begin() + static_cast<std::ptrdiff_t>(n), cloud_.h.begin());
   double hMax = 0.0;
   for (std::size_t i = 0; i < n; ++i) hMax = std::max(hMax, cloud_.h[i]);
@@ -234,6 +236,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     updateSummedDensity(t);
     settleSmoothingLengths(t);
     if (pressureStart_) startFromPressure();
+    if (massStart_) startFromMass(t);
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
     scale0 = momentumScale(cloud_);
   }

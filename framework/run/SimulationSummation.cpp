@@ -66,6 +66,31 @@ void Simulation<D>::startFromPressure() {
 }
 
 template <int D>
+void Simulation<D>::startFromMass(double t) {
+  const std::size_t n = cloud_.size();
+  const double* rho0 = cloud_.rho();  // under summation the state's rho keeps the scene's
+  constexpr int kPasses = 50;
+  double deviation = 0.0;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    deviation = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      deviation = std::max(deviation, std::abs(summedRho_[i] / rho0[i] - 1.0));
+    }
+    if (deviation <= 1e-12) return;
+    for (std::size_t i = 0; i < n; ++i) cloud_.m[i] *= rho0[i] / summedRho_[i];
+    neighbors_.invalidate();  // the ghosts take the new masses
+    updateSummedDensity(t);
+    settleSmoothingLengths(t);
+  }
+  std::ostringstream s;
+  s << "discretization.summation_start = \"mass\": the summed density did not reach the scene's "
+       "after "
+    << kPasses << " passes (largest relative difference " << deviation
+    << "); use summation_start = \"pressure\" or \"energy\"";
+  throw InputError(s.str());
+}
+
+template <int D>
 void Simulation<D>::beginStep() {
   if (variableH_ && densitySummation_) updateSmoothingLengths(summedRho_.data());
 }

@@ -13,9 +13,11 @@
 //                    max_h_over_dx = 6.0     # caps that h at 6 dx (no cap by default)
 //                    density = "continuity"  # or "summation": rho_i = sum_j m_j W_ij
 //                    summation_start = "energy"  # or "pressure": under summation, e_i from
-//                                            # the scene's p and the summed initial density
+//                                            # the scene's p and the summed initial density;
+//                                            # or "mass": m_i scaled to the scene's density
 //                    (a method may presuppose some of these: sph-gradh takes "summation",
-//                    "density" and "pressure" as its defaults and refuses others)
+//                    "density" and "pressure" as its defaults and refuses others; gsph
+//                    "summation", "density" and "mass")
 //                    lattice = "cubic"       # or "hexagonal" (2D triangular, 3D fcc)
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)

@@ -33,7 +33,8 @@ double power(double x, int D) {
 }  // namespace
 
 template <int D>
-GradhDensity<D>::GradhDensity(const RunSetup<D>& setup) : eta_(setup.scene.hOverDx) {
+GradhDensity<D>::GradhDensity(const RunSetup<D>& setup, Weights weights)
+    : weights_(weights), eta_(setup.scene.hOverDx) {
   const SceneNode disc = setup.scene.root.table("discretization");
   hCap_ = disc.positive("max_h_over_dx", kInfinity) * setup.scene.dx;
   omega_ = setup.fields->at(kOmegaField, kName);
@@ -55,6 +56,9 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   double* curl = s.field(curl_);
   double* divv = s.field(Field::VelocityDivergence);
   const double etaD = power(eta_, D);
+  // The sums' weights: the masses, or one per particle (the number density).
+  if (weights_ == Weights::Number) ones_.assign(s.nAll, 1.0);
+  const double* weight = weights_ == Weights::Number ? ones_.data() : s.m;
   // Pairs closer than E_i - d_i - d are listed (NeighborList.hpp).
   const std::span<const double> x{s.x, D * n};
   const double drift = s.neighbors->largestDisplacement(x, n);
@@ -65,8 +69,8 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   parallelFor(n, [&](std::size_t i) {
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
-    const double mi = s.m[i];
-    const double target = mi * etaD;  // rho h^D at the solution
+    const double mi = weight[i];
+    const double target = mi * etaD;  // (weighted) rho h^D at the solution
     const auto neighbours = s.neighbors->neighbors(i);
     const Vec<D> vi = s.velocity(ii);
     // The sums at a trial h; div v and curl v come with them (the last trial's are kept).
@@ -81,7 +85,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
         const double rj = std::sqrt(r2);
         const double w = kernelValue<K, D>(rj, h);
         const double dw = kernelDerivative<K, D>(rj, h);
-        const double mj = s.m[static_cast<std::size_t>(j)];
+        const double mj = weight[static_cast<std::size_t>(j)];
         r.rho += mj * w;
         r.drhodh -= mj * (D * w + rj * dw) / h;
         const Vec<D> g = (dw / rj) * xij;
@@ -132,9 +136,9 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
       failed = std::min(failed, i);
       return;
     }
-    const double rho = lastStep ? target / power(h, D) : S.rho;
+    const double rho = lastStep ? target / power(h, D) : S.rho;  // the weighted sum
     h_[i] = h;
-    rho_[i] = rho;
+    rho_[i] = weights_ == Weights::Number ? s.m[i] * rho : rho;
     omega[i] = 1.0 + h / (D * S.rho) * S.drhodh;
     const double div = S.div;
     const Eigen::Matrix<double, 3, 1> rot = S.rot;

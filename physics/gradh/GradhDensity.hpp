@@ -18,6 +18,12 @@
 // particle is counted (report(), printed at the run's end) and keeps the bound, and the next step's
 // lists are built for it. Before the first step the run repeats the solve with lists built for its
 // h until h settles (Simulation::settleSmoothingLengths).
+// Registered twice: "gradh-density" weighs the sums by the masses (as above), "gsph-density"
+// by one per particle, the number density of Hopkins (2013) and Saitoh & Makino (2013),
+//   n_i = sum_j W(r_ij, h_i),  n_i h_i^D = eta^D,  rho_i = m_i n_i,  V_i = 1 / n_i,
+// which keeps a density jump between particles of different masses on one lattice sharp
+// (each particle's density is its own mass over its volume); Omega_i, div v and curl v are
+// then those of n (div v_i = (1/n_i) sum_j (v_j - v_i) . grad_i W(r_ij, h_i)).
 #include <vector>
 
 #include "framework/module/PhysicsModule.hpp"
@@ -28,12 +34,15 @@ namespace pecm {
 template <int D>
 class GradhDensity final : public PhysicsModule<D> {
  public:
-  explicit GradhDensity(const RunSetup<D>& setup);
+  // How the kernel sums weigh each neighbour.
+  enum class Weights { Mass, Number };
+  explicit GradhDensity(const RunSetup<D>& setup, Weights weights = Weights::Mass);
   static constexpr const char* kName = "gradh-density";
+  static constexpr const char* kNumberName = "gsph-density";
   // The registered fields this module writes (Catalog: registerBuiltinPhysics).
   static constexpr const char* kOmegaField = "gradh-omega";
   static constexpr const char* kCurlField = "velocity-curl";
-  std::string name() const override { return kName; }
+  std::string name() const override { return weights_ == Weights::Mass ? kName : kNumberName; }
   FieldSet reads() const override { return {Field::Position, Field::Velocity}; }
   FieldSet writes() const override {
     return {Field::Density, Field::VelocityDivergence, omega_, curl_};
@@ -51,10 +60,12 @@ class GradhDensity final : public PhysicsModule<D> {
   template <class K>
   void solve(StageContext<D>& s);
 
+  Weights weights_;
   double eta_ = 1.5;
   double hCap_ = 0.0;  // max_h_over_dx times dx (infinite: no cap)
   Field omega_, curl_;
   std::vector<double> h_, rho_;  // real then ghost (h), real (rho)
+  std::vector<double> ones_;     // the Number weights, real then ghost
   long solves_ = 0;
   long bounded_ = 0;
   long iterations_ = 0;
