@@ -58,10 +58,10 @@ inline RunSummary runWithoutOutput(const std::string& file, std::vector<std::str
 // mean_rho of a method on scenes/bench/sod-1d.toml at n_left, with the settings the bench
 // gives the grad-h members (h_over_dx 1.0, cfl 1.0).
 inline double sodMeanRho(const std::string& method, int nLeft) {
-  return runWithoutOutput("scenes/bench/sod-1d.toml",
-                          {"run.method=\"" + method + "\"",
-                           "discretization.n_left=" + std::to_string(nLeft),
-                           "discretization.h_over_dx=1.0", "integrator.cfl=1.0"})
+  return runWithoutOutput(
+             "scenes/bench/sod-1d.toml",
+             {"run.method=\"" + method + "\"", "discretization.n_left=" + std::to_string(nLeft),
+              "discretization.h_over_dx=1.0", "integrator.cfl=1.0"})
       .report.errors.meanAbsRho;
 }
 
