@@ -21,6 +21,16 @@
 
 namespace pecm {
 
+namespace {
+
+// The grad-h solve weighted by number (gsph-density).
+template <int D>
+std::unique_ptr<PhysicsModule<D>> numberDensity(const RunSetup<D>& setup) {
+  return std::make_unique<GradhDensity<D>>(setup, GradhDensity<D>::Weights::Number);
+}
+
+}  // namespace
+
 void registerBuiltinPhysics(Catalog& catalog) {
   // The SPH family: the same module list around each method's hydro module.
   auto sphFamily = [](const char* hydro) {
@@ -90,20 +100,10 @@ void registerBuiltinPhysics(Catalog& catalog) {
                                         GsphHydro<1>::kName, KinematicsModule<1>::kName};
       },
       MethodNeeds{.densitySummation = true, .variableH = true, .summationStart = "mass"});
-  using Weights = GradhDensity<1>::Weights;
-  catalog.addModule(
-      GradhDensity<1>::kNumberName,
-      "number density n_i = sum_j W(r_ij, h_i) with n_i h_i^D = eta^D solved, rho_i = m_i n_i "
-      "(gsph)",
-      ModuleFactory{[](const RunSetup<1>& a) {
-                      return std::make_unique<GradhDensity<1>>(a, Weights::Number);
-                    },
-                    [](const RunSetup<2>& a) {
-                      return std::make_unique<GradhDensity<2>>(a, GradhDensity<2>::Weights::Number);
-                    },
-                    [](const RunSetup<3>& a) {
-                      return std::make_unique<GradhDensity<3>>(a, GradhDensity<3>::Weights::Number);
-                    }});
+  catalog.addModule(GradhDensity<1>::kNumberName,
+                    "number density n_i = sum_j W(r_ij, h_i) with n_i h_i^D = eta^D solved, "
+                    "rho_i = m_i n_i (gsph)",
+                    ModuleFactory{numberDensity<1>, numberDensity<2>, numberDensity<3>});
   catalog.addModule<GsphHydro>("Godunov SPH momentum and energy equations (gsph)");
   catalog.addModule<PecmHydro>("PECM mass, momentum and energy equations (paper section 3)");
   catalog.addModule<RkpmHydro>("SPH equations with reproducing-kernel gradients (RKPM)");

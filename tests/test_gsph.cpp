@@ -218,7 +218,7 @@ TEST(Gsph, RunsThePapersTwoEosContactToTheEnd) {
   const RunSummary r = test::runWithoutOutput("scenes/paper/ex4.toml",
                                               {"run.method=\"gsph\"", "discretization.dx=2e-3"});
   EXPECT_NEAR(r.report.time, 5e-5, 1e-12);
-  // Measured 10.2 (sph 48.7, crksph 53.6 at this dx) and 1.19 (docs/methods.md).
+  // Measured 10.3 (sph 48.7, crksph 53.6 at this dx) and 1.27.
   EXPECT_LT(r.report.errors.l1[0], 15.0);
   EXPECT_LT(r.report.gapMax, 1.3);
 }

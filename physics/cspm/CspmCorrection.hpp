@@ -14,6 +14,17 @@
 
 namespace pecm {
 
+// The inverse of a correction matrix A (fixed-size closed form), or false when A is singular:
+// |det A| < 1e-12 |A|^D, |A| its largest element (an isolated particle).
+template <int D>
+inline bool invertCorrection(const Eigen::Matrix<double, D, D>& A,
+                             Eigen::Matrix<double, D, D>& inv) {
+  bool invertible = false;
+  const double scale = std::pow(A.cwiseAbs().maxCoeff(), D);
+  A.computeInverseWithCheck(inv, invertible, 1e-12 * scale);
+  return invertible && scale > 0.0 && inv.allFinite();
+}
+
 template <int D>
 struct CspmGradient {
   static constexpr bool kSelfTerm = false;
@@ -48,12 +59,8 @@ class CspmCorrection {
         A -= volumes[static_cast<std::size_t>(pair.j)] * kernelGradient<K>(pair) *
              pair.xij.transpose();
       });
-      // Fixed-size closed-form inverse; singular when |det A| < 1e-12 |A|^D.
       Matrix inv = Matrix::Zero();
-      bool invertible = false;
-      const double scale = std::pow(A.cwiseAbs().maxCoeff(), D);
-      A.computeInverseWithCheck(inv, invertible, 1e-12 * scale);
-      if (invertible && scale > 0.0 && inv.allFinite()) {
+      if (invertCorrection<D>(A, inv)) {
         inverse_[i] = inv;
       } else {
         inverse_[i].setIdentity();

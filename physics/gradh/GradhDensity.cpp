@@ -57,7 +57,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   double* divv = s.field(Field::VelocityDivergence);
   const double etaD = power(eta_, D);
   // The sums' weights: the masses, or one per particle (the number density).
-  if (weights_ == Weights::Number) ones_.assign(s.nAll, 1.0);
+  if (weights_ == Weights::Number && ones_.size() < s.nAll) ones_.assign(s.nAll, 1.0);
   const double* weight = weights_ == Weights::Number ? ones_.data() : s.m;
   // Pairs closer than E_i - d_i - d are listed (NeighborList.hpp).
   const std::span<const double> x{s.x, D * n};

@@ -9,6 +9,7 @@
 #include "framework/scene/Scene.hpp"
 #include "physics/common/HydroSweep.hpp"
 #include "physics/crksph/CrkPairPhysics.hpp"
+#include "physics/cspm/CspmCorrection.hpp"
 #include "physics/gradh/GradhDensity.hpp"
 
 namespace pecm {
@@ -80,10 +81,7 @@ void GsphHydro<D>::gradients(const StageContext<D>& s) {
       Bv += g * (s.velocity(j) - vi).transpose();
     }
     Matrix inv = Matrix::Zero();
-    bool invertible = false;
-    const double scale = std::pow(A.cwiseAbs().maxCoeff(), D);
-    A.computeInverseWithCheck(inv, invertible, 1e-12 * scale);
-    if (!(invertible && scale > 0.0 && inv.allFinite())) {
+    if (!invertCorrection<D>(A, inv)) {
 #pragma omp atomic
       ++singular;
       return;  // zero gradients: first order
@@ -112,9 +110,8 @@ void GsphHydro<D>::sweep(StageContext<D>& s) {
   // from i to j: u = v . s. p and u only: rho and c stay the particle's own (they weigh the
   // waves; a density reconstructed across a contact of ratio 1000 set off the contact's
   // round-off, |v| from 1e-15 to 0.19 within 30 steps, docs/methods.md).
-  auto side = [&](std::size_t k, const Vec<D>& axis, const Vec<D>& d, double uk,
+  auto side = [&](const RiemannInput& q, std::size_t k, const Vec<D>& axis, const Vec<D>& d,
                   const RiemannInput& other) {
-    RiemannInput q{s.density(static_cast<Index>(k)), uk, s.p[k], s.c[k]};
     if (!reconstruct) return q;
     const Eigen::Map<const Vec<D>> gP(gradP_.data() + D * k);
     const Eigen::Map<const Eigen::Matrix<double, D, D, Eigen::RowMajor>> G(gradV_.data() +
@@ -129,8 +126,9 @@ void GsphHydro<D>::sweep(StageContext<D>& s) {
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
     const double hi = s.h[i], mi = s.m[i], Bi = B_[i];
+    const double rhoI = s.density(ii), pI = s.p[i], cI = s.c[i], eI = s.energy(ii);
     OwnerRates<D> r;
-    r.signal = 2.0 * s.c[i];
+    r.signal = 2.0 * cI;
     for (Index j : s.neighbors->neighbors(i)) {
       const Vec<D> xij = xi - s.position(j);
       const double r2 = xij.squaredNorm();
@@ -145,23 +143,23 @@ void GsphHydro<D>::sweep(StageContext<D>& s) {
       const Vec<D> axis = -rhat;  // from i to j
       const Vec<D> vj = s.velocity(j);
       const double ui = vi.dot(axis), uj = vj.dot(axis);
-      const RiemannInput own{s.density(ii), ui, s.p[i], s.c[i]};
+      const RiemannInput own{rhoI, ui, pI, cI};
       const RiemannInput other{s.density(j), uj, s.p[k], s.c[k]};
       const Vec<D> d = 0.5 * rij * axis;
       const RiemannStar star =
-          orientedStar(solver, side(i, axis, d, ui, other), side(k, axis, Vec<D>(-d), uj, own),
+          orientedStar(solver, side(own, i, axis, d, other), side(other, k, axis, Vec<D>(-d), own),
                        positiveOrientation<D>(axis));
       const double G = gsphGeometry(Bi, Fi, B_[k], Fj);
       const GsphPairRates<D> q = gsphPair<D>(star, G, mi, ui, rhat);
+      const double w = (vi - vj).dot(rhat);
       r.dv += q.dv;
       if (energyWeighted) {
-        const double work = star.p * G * (vi - vj).dot(rhat);
-        r.de += crkWorkShare(mi, s.m[k], s.energy(ii), s.energy(j), work, kSplitWidth, true) *
-                work / mi;
+        const double work = star.p * G * w;
+        r.de += crkWorkShare(mi, s.m[k], eI, s.energy(j), work, kSplitWidth, true) * work / mi;
       } else {
         r.de += q.de;
       }
-      r.signal = std::max(r.signal, own.c + other.c - std::min((vi - vj).dot(rhat), 0.0));
+      r.signal = std::max(r.signal, cI + other.c - std::min(w, 0.0));
     }
     return r;
   });
