@@ -2,32 +2,42 @@
 // converges at its order with fixed CFL steps, and the adaptive mode meets its tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "framework/base/Errors.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
+#include "framework/time/ButcherTables.hpp"
 
 using namespace pecm;
 
 namespace {
 
-// Error at t = 1 of y' = -y, y(0) = 1, with steps dt (stable step dt / cfl at cfl = 0.5).
+// Error at t = 1 of y' = -y^2, y(0) = 1 (y = 1 / (1 + t)), with steps dt (stable step dt / cfl
+// at cfl = 0.5). Nonlinear, so that a stage reused where it should be recomputed lowers the
+// accuracy. Also checks that every step takes one right-hand side per stage.
 double errorWithStep(const std::string& table, double dt) {
   std::vector<double> y{1.0, 2.0};
   IntegratorSettings s;
   s.table = table;
   s.cfl = 0.5;
+  long calls = 0;
   ArkodeIntegrator integ(
       y.data(), y.size(), 0.0, s,
-      [](double, const double* u, double* du) {
-        du[0] = -u[0];
+      [&calls](double, const double* u, double* du) {
+        ++calls;
+        du[0] = -u[0] * u[0];
         du[1] = -u[1];
       },
       [dt](double, const double*) { return dt / 0.5; });
   while (integ.time() < 1.0 - 1e-14) integ.step(1.0);
   EXPECT_NEAR(integ.time(), 1.0, 1e-14);
   EXPECT_NEAR(integ.lastStep(), dt, 1e-12);  // the stop time falls on a step boundary
-  return std::abs(y[0] - std::exp(-1.0));
+  ARKodeButcherTable t = makeButcherTable(table);
+  const bool fsal = table == "ARKODE_BOGACKI_SHAMPINE_4_2_3";  // the last stage is the next first
+  EXPECT_EQ(calls, integ.steps() * (t->stages - (fsal ? 1 : 0)) + 1) << table;
+  ARKodeButcherTable_Free(t);
+  return std::abs(y[0] - 0.5);
 }
 
 }  // namespace
@@ -37,12 +47,61 @@ TEST(ArkodeIntegrator, TablesConvergeAtTheirOrder) {
        std::vector<std::pair<std::string, int>>{{"forward-euler", 1},
                                                 {"ssprk2", 2},
                                                 {"ssprk3", 3},
+                                                {"ssprk43", 3},
+                                                {"ssprk104", 4},
+                                                {"rk4", 4},
+                                                {"ARKODE_HEUN_EULER_2_1_2", 2},
                                                 {"ARKODE_BOGACKI_SHAMPINE_4_2_3", 3}}) {
     const double e1 = errorWithStep(table, 1.0 / 16);
     const double e2 = errorWithStep(table, 1.0 / 32);
     const double observed = std::log2(e1 / e2);
     EXPECT_NEAR(observed, order, 0.15) << table << ": errors " << e1 << ", " << e2;
   }
+}
+
+namespace {
+
+// Upwind advection of a step on a periodic line, u_i' = -(u_i - u_{i-1}) / dx at speed 1:
+// forward Euler keeps it within [0, 1] up to dt = dx, so a table with SSP coefficient C does
+// up to dt = C dx. Returns the largest excursion beyond [0, 1] over 40 steps.
+double overshootOfUpwindStep(const std::string& table, double cfl) {
+  const int n = 64;
+  const double dx = 1.0 / n;
+  std::vector<double> u(n);
+  for (int i = 0; i < n; ++i) u[i] = (i >= n / 4 && i < n / 2) ? 1.0 : 0.0;
+  IntegratorSettings s;
+  s.table = table;
+  s.cfl = cfl;
+  ArkodeIntegrator integ(
+      u.data(), n, 0.0, s,
+      [n, dx](double, const double* v, double* dv) {
+        for (int i = 0; i < n; ++i) dv[i] = -(v[i] - v[(i + n - 1) % n]) / dx;
+      },
+      [dx](double, const double*) { return dx; });
+  double excursion = 0.0;
+  for (int step = 0; step < 40; ++step) {
+    integ.step(1e9);
+    for (double v : u) excursion = std::max({excursion, v - 1.0, -v});
+  }
+  return excursion;
+}
+
+}  // namespace
+
+// Each SSP table at its coefficient keeps the step monotone (to round-off). On this linear
+// problem the bound is tight for ssprk3 and ssprk43 (their linear threshold equals C), so a
+// wrong coefficient in either table leaves [0, 1]; ssprk104 run by ERKStep of SUNDIALS 6.4
+// (its last stage reused as the next first one) leaves it by 7e4 at cfl 6 and by 91 at 5.8.
+TEST(ArkodeIntegrator, SspTablesAreMonotoneUpToTheirCoefficient) {
+  EXPECT_LT(overshootOfUpwindStep("ssprk3", 1.0), 1e-14);
+  EXPECT_LT(overshootOfUpwindStep("ssprk43", 2.0), 1e-14);
+  EXPECT_LT(overshootOfUpwindStep("ssprk104", 6.0), 1e-14);
+  EXPECT_DOUBLE_EQ(sspCoefficient("ssprk3"), 1.0);
+  EXPECT_DOUBLE_EQ(sspCoefficient("ssprk43"), 2.0);
+  EXPECT_DOUBLE_EQ(sspCoefficient("ssprk104"), 6.0);
+  EXPECT_THROW(checkCfl("ssprk3", 1.5, "integrator.cfl"), InputError);
+  EXPECT_THROW(checkCfl("ssprk104", 6.5, "integrator.cfl"), InputError);
+  EXPECT_NO_THROW(checkCfl("ssprk104", 6.0, "integrator.cfl"));
 }
 
 TEST(ArkodeIntegrator, AdaptiveMeetsTolerance) {

@@ -155,6 +155,61 @@ TEST(Guards, EnergyBelowTheEosBoundIsNamed) {
     EXPECT_NE(what.find("below the bound of its EOS (ideal-gas: e >= 0"), std::string::npos)
         << what;
   }
+  // Within the round-off band below the bound (1e-12 of |e| + v^2/2: 5e-13 at v = 1) the state
+  // passes.
+  std::vector<double> v(cloud.v(), cloud.v() + cloud.size());
+  v[2] = 1.0;
+  stage.v = v.data();
+  e[2] = -1e-20;
+  EXPECT_NO_THROW(checkPhysicalState(stage, sim.matters()));
+  e[2] = -1e-6;
+  EXPECT_THROW(checkPhysicalState(stage, sim.matters()), NonPhysicalStateError);
+}
+
+// A cold gas (e = 0) against a wall, with a free far end: a planar Noh problem (rho 4 behind a
+// shock at x = t / 3). The free-end particle stays at e = 0 with a round-off rate (-2.6e-70
+// W/kg on crksph, -1.3e-317 on rkpm), which set the positivity step to 0 before the round-off
+// band (docs/decisions.md): crksph stopped at t = 0.620, rkpm at 0.552. Both now run to t_end,
+// with the shocked gas at Noh's density (measured 3.96 and 3.80 over x in (0.05, 0.2)).
+TEST(Guards, ColdGasWithRoundOffRatesRunsToTheEnd) {
+  const std::string scene = R"(
+[run]
+t_end = 0.8
+method = "sph"
+dimension = 1
+[discretization]
+dx = 0.01
+[output]
+every = 0.4
+[boundary]
+x = ["wall", "free"]
+[[matter]]
+name = "gas"
+class = "fluid"
+region = { x = [0.0, 1.0] }
+rho = 1.0
+e = 0.0
+v = -1.0
+eos = { type = "ideal-gas", gamma = 1.6666666666666667 }
+)";
+  for (const std::string method : {"crksph", "rkpm"}) {
+    test::TextScene s(scene, {"run.method=\"" + method + "\""});
+    Simulation<1> sim(s.scene, s.catalog);
+    const RunSummary r = test::runWithoutOutput(sim);
+    EXPECT_NEAR(r.endTime, 0.8, 1e-12) << method;
+    const auto& cloud = sim.cloud();
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const double x = cloud.x()[i];
+      if (x > 0.05 && x < 0.2) {
+        sum += cloud.rho()[i];
+        ++count;
+      }
+    }
+    ASSERT_GT(count, 5) << method;
+    EXPECT_NEAR(sum / count, 4.0, 0.2) << method;
+  }
 }
 
 // SIGTERM and SIGINT finish the step, write a last snapshot marked interrupted and exit 143/130.

@@ -28,18 +28,21 @@ bool checkParticle(const StageContext<D>& s, const SubstantialMatter& m, std::si
   const double e = s.e[i];
   const bool densityOk = rho > 0.0 && std::isfinite(rho);
   const double eMin = densityOk ? m.eos().minimumEnergy(rho) : 0.0;
-  bool ok = densityOk && std::isfinite(e) && e >= eMin;
+  double v2 = 0.0;
+  for (int d = 0; d < D; ++d) v2 += s.v[D * i + d] * s.v[D * i + d];
+  bool ok = densityOk && std::isfinite(e) && e >= eMin - energyRoundOffBand(e, eMin, v2);
   for (int d = 0; d < D; ++d) {
     ok = ok && std::isfinite(s.x[D * i + d]) && std::isfinite(s.v[D * i + d]);
   }
   if (ok || !report) return ok;
   if (!densityOk) unphysical(s.t, i, m, "a non-positive or non-finite density", rho, e);
   if (!std::isfinite(e)) unphysical(s.t, i, m, "a non-finite specific energy", rho, e);
-  if (e < eMin) {
+  if (std::isfinite(v2) && e < eMin) {
     std::ostringstream what;
     what.precision(6);
     what << "a specific energy below the bound of its EOS (" << m.eos().typeName()
-         << ": e >= " << eMin << " J/kg at this density)";
+         << ": e >= " << eMin << " J/kg at this density, less a round-off band of "
+         << energyRoundOffBand(e, eMin, v2) << ")";
     unphysical(s.t, i, m, what.str(), rho, e);
   }
   unphysical(s.t, i, m, "a non-finite position or velocity", rho, e);
@@ -72,15 +75,24 @@ void EosModule<D>::evaluate(StageContext<D>& s) {
       const std::size_t i = b + k0, count = k1 - k0;
       m->updateState({s.rho + i, count}, {s.e + i, count}, {s.p + i, count}, {s.c + i, count});
     });
-    const std::size_t bad = firstWhere(len, [&](std::size_t k) {
-      return !std::isfinite(s.p[b + k]) || !std::isfinite(s.c[b + k]);
-    });
-    if (bad < len) {
+    // A non-finite p or c: an energy in the round-off band below the bound (which the check
+    // above let through) is evaluated at the bound; anything else stops the step.
+    for (std::size_t from = 0; from < len;) {
+      const std::size_t bad =
+          from + firstWhere(len - from, [&](std::size_t k) {
+            return !std::isfinite(s.p[b + from + k]) || !std::isfinite(s.c[b + from + k]);
+          });
+      if (bad >= len) break;
       const std::size_t i = b + bad;
+      double eBound = m->eos().minimumEnergy(s.rho[i]);
+      if (s.e[i] < eBound) m->updateState({s.rho + i, 1}, {&eBound, 1}, {s.p + i, 1}, {s.c + i, 1});
       if (!std::isfinite(s.p[i])) unphysical(s.t, i, *m, "a non-finite pressure", s.rho[i], s.e[i]);
-      unphysical(s.t, i, *m,
-                 "no real sound speed (c^2 < 0: the EOS is not hyperbolic in this state)", s.rho[i],
-                 s.e[i]);
+      if (!std::isfinite(s.c[i])) {
+        unphysical(s.t, i, *m,
+                   "no real sound speed (c^2 < 0: the EOS is not hyperbolic in this state)",
+                   s.rho[i], s.e[i]);
+      }
+      from = bad + 1;
     }
   }
   s.ghosts->copyToGhosts(s.p, s.n);

@@ -69,4 +69,15 @@ class Eos {
   }
 };
 
+// The round-off band below an EOS's energy bound (docs/stability.md, "cold gas"): an energy
+// e in [eMin - band, eMin) is taken as at the bound, where its EOS is evaluated, so that a
+// cold particle (e = eMin) whose rate is round-off (de/dt = -1e-70 W/kg where every term of
+// the sum is zero) neither sets the positivity step to 0 nor stops the run. The band is
+// kEnergyRoundOff of the particle's energy scale, |e| + |eMin| + v^2 / 2: physically nothing,
+// and far above what round-off makes of a sum of zeros.
+inline constexpr double kEnergyRoundOff = 1e-12;
+inline double energyRoundOffBand(double e, double eMin, double v2) {
+  return kEnergyRoundOff * (std::abs(e) + std::abs(eMin) + 0.5 * v2);
+}
+
 }  // namespace pecm

@@ -16,6 +16,7 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     : scene_(scene), catalog_(catalog) {
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   checkButcherTable(scene.integrator.table, scene.integrator.tableWhere);
+  checkCfl(scene.integrator.table, scene.integrator.cfl, scene.integrator.cflWhere);
   makeKernel(scene.kernel, kernel_);
   buildMatters();
   if (emptyMatter_) {
@@ -343,6 +344,7 @@ template <int D>
 StepLimit Simulation<D>::energyLimitedStep(const double* y) const {
   const auto& L = cloud_.layout;
   const double* e = L.e(y);
+  const double* v = L.v(y);
   const double* rho = densitySummation_ ? summedRho_.data() : L.rho(y);
   StepLimit limit;
   for (const auto* m : matterView_) {
@@ -353,7 +355,11 @@ StepLimit Simulation<D>::energyLimitedStep(const double* y) const {
           const Index i = b + static_cast<Index>(k);
           const double de = stage_.de[i];
           if (de < 0.0) {
-            const double margin = std::max(0.0, e[i] - eos.minimumEnergy(rho[i]));
+            // At the bound (cold gas), the round-off band below it is the margin.
+            const double eMin = eos.minimumEnergy(rho[i]);
+            double v2 = 0.0;
+            for (int d = 0; d < D; ++d) v2 += v[D * i + d] * v[D * i + d];
+            const double margin = std::max(e[i] - eMin, energyRoundOffBand(e[i], eMin, v2));
             local.offer(0.5 * margin / -de, i, "energy positivity");
           }
         }));

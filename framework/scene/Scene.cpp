@@ -73,7 +73,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     // The name is checked by the time layer (checkButcherTable) when the run is built.
     i.tableWhere = integ->location("table") + ": " + integ->keyPath("table");
     i.cfl = integ->positive("cfl", i.cfl);
-    if (i.cfl > 1.0) integ->fail("cfl", "must be in (0, 1] (got " + std::to_string(i.cfl) + ")");
+    // Its bound (the table's SSP coefficient) is checked by the time layer (checkCfl).
+    i.cflWhere = integ->location("cfl") + ": " + integ->keyPath("cfl");
     i.step = integ->choice("step", "cfl", {"cfl", "adaptive"});
     i.rtol = integ->positive("rtol", i.rtol);
     i.atol = integ->positive("atol", i.atol);

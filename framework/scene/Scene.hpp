@@ -47,6 +47,7 @@ struct IntegratorSettings {
   std::string table = "ssprk3";
   std::string tableWhere = "integrator.table";  // file:line:column: key, for its errors
   double cfl = 0.5;                             // tau of the paper: fraction of the stable step
+  std::string cflWhere = "integrator.cfl";      // its bound depends on the table (checkCfl)
   std::string step = "cfl";                     // "cfl": fixed step cfl * stable step; "adaptive"
   double rtol = 1e-4;
   double atol = 1e-8;

@@ -14,6 +14,15 @@
 
 namespace pecm {
 
+bool erkStepTakesForFsal(ARKodeButcherTable table) {
+  const int s = table->stages;
+  if (s < 2 || std::abs(table->c[s - 1] - 1.0) > 1e-10) return false;
+  for (int j = 0; j < s; ++j) {
+    if (std::abs(table->b[j] - table->A[s - 1][j]) > 1e-10) return true;  // not FSAL
+  }
+  return false;
+}
+
 ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
                                    const IntegratorSettings& settings, Rhs rhs,
                                    StableStep stableStep, Validate validate, Rhs implicitRhs)
@@ -25,6 +34,7 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
       t_(t0) {
   table_ = makeButcherTable(settings_.table);
   if (!table_) checkButcherTable(settings_.table, settings_.tableWhere);  // throws: unknown name
+  checkCfl(settings_.table, settings_.cfl, settings_.cflWhere);
   order_ = table_->q;
   if (settings_.step == "adaptive" && table_->d == nullptr) {
     ARKodeButcherTable_Free(table_);
@@ -38,6 +48,7 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
   installParallelVectorOps(y_);  // before any clone: clones copy the operations
   start_ = N_VClone(y_);
   if (!start_) throw std::runtime_error("N_VClone failed");
+  arkStep_ = imex() || erkStepTakesForFsal(table_);
   if (imex()) {
     memory_ = ARKStepCreate(&ArkodeIntegrator::rhsTrampoline, &ArkodeIntegrator::implicitTrampoline,
                             t0, y_, context_);
@@ -61,6 +72,23 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
     }
     return;
   }
+  if (arkStep_) {
+    // ARKStep with the explicit table only: its end-of-step right-hand side is recomputed
+    // unless the table really is first-same-as-last.
+    memory_ = ARKStepCreate(&ArkodeIntegrator::rhsTrampoline, nullptr, t0, y_, context_);
+    if (!memory_) throw std::runtime_error("ARKStepCreate failed");
+    check(ARKStepSetUserData(memory_, this), "ARKStepSetUserData");
+    check(ARKStepSetTables(memory_, table_->q, table_->p, nullptr, table_), "ARKStepSetTables");
+    check(ARKStepSetMaxNumSteps(memory_, settings_.maxSteps), "ARKStepSetMaxNumSteps");
+    check(ARKStepSetErrFile(memory_, nullptr), "ARKStepSetErrFile");
+    if (settings_.step == "adaptive") {
+      check(ARKStepSStolerances(memory_, settings_.rtol, settings_.atol), "ARKStepSStolerances");
+      check(ARKStepSetStabilityFn(memory_, &ArkodeIntegrator::stabilityTrampoline, this),
+            "ARKStepSetStabilityFn");
+      check(ARKStepSetCFLFraction(memory_, settings_.cfl), "ARKStepSetCFLFraction");
+    }
+    return;
+  }
   memory_ = ERKStepCreate(&ArkodeIntegrator::rhsTrampoline, t0, y_, context_);
   if (!memory_) throw std::runtime_error("ERKStepCreate failed");
   check(ERKStepSetUserData(memory_, this), "ERKStepSetUserData");
@@ -76,20 +104,20 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
 }
 
 int ArkodeIntegrator::setFixedStep(double dt) {
-  return imex() ? ARKStepSetFixedStep(memory_, dt) : ERKStepSetFixedStep(memory_, dt);
+  return arkStep_ ? ARKStepSetFixedStep(memory_, dt) : ERKStepSetFixedStep(memory_, dt);
 }
 
 int ArkodeIntegrator::evolve(double tout, double* t) {
-  return imex() ? ARKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP)
-                : ERKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP);
+  return arkStep_ ? ARKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP)
+                  : ERKStepEvolve(memory_, tout, y_, t, ARK_ONE_STEP);
 }
 
 int ArkodeIntegrator::resetTo(double t) {
-  return imex() ? ARKStepReset(memory_, t, y_) : ERKStepReset(memory_, t, y_);
+  return arkStep_ ? ARKStepReset(memory_, t, y_) : ERKStepReset(memory_, t, y_);
 }
 
 const char* ArkodeIntegrator::flagName(int flag) const {
-  return imex() ? ARKStepGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
+  return arkStep_ ? ARKStepGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
 }
 
 std::string ArkodeIntegrator::describe() const {
@@ -98,12 +126,17 @@ std::string ArkodeIntegrator::describe() const {
            "matrix-free GMRES (Krylov dimension " +
            std::to_string(kKrylovDimension) + ")";
   }
+  if (arkStep_) {
+    return "ARKStep (explicit), table " + settings_.table + " (order " + std::to_string(order_) +
+           "; ERKStep would reuse its last stage as the next step's first, see "
+           "erkStepTakesForFsal)";
+  }
   return "ERKStep, table " + settings_.table + " (order " + std::to_string(order_) + ")";
 }
 
 ArkodeIntegrator::~ArkodeIntegrator() {
   if (memory_) {
-    if (imex())
+    if (arkStep_)
       ARKStepFree(&memory_);
     else
       ERKStepFree(&memory_);
@@ -185,7 +218,7 @@ double ArkodeIntegrator::step(double tStop) {
       dt *= 0.5;
     }
   } else {
-    check(imex() ? ARKStepSetStopTime(memory_, tStop) : ERKStepSetStopTime(memory_, tStop),
+    check(arkStep_ ? ARKStepSetStopTime(memory_, tStop) : ERKStepSetStopTime(memory_, tStop),
           "ARKODE SetStopTime");
     double t = t_;
     const int flag = evolve(tStop, &t);
@@ -198,8 +231,9 @@ double ArkodeIntegrator::step(double tStop) {
     if (validate_) validate_(t, N_VGetArrayPointer(y_));
     t_ = t;
   }
-  check(imex() ? ARKStepGetLastStep(memory_, &lastStep_) : ERKStepGetLastStep(memory_, &lastStep_),
-        "ARKODE GetLastStep");
+  check(
+      arkStep_ ? ARKStepGetLastStep(memory_, &lastStep_) : ERKStepGetLastStep(memory_, &lastStep_),
+      "ARKODE GetLastStep");
   ++steps_;
   return t_;
 }
@@ -244,7 +278,7 @@ void ArkodeIntegrator::reset() {
 
 long ArkodeIntegrator::workspaceReals() const {
   long reals = 0, integers = 0;
-  if (imex())
+  if (arkStep_)
     ARKStepGetWorkSpace(memory_, &reals, &integers);
   else
     ERKStepGetWorkSpace(memory_, &reals, &integers);
@@ -253,7 +287,7 @@ long ArkodeIntegrator::workspaceReals() const {
 
 long ArkodeIntegrator::rhsEvaluations() const {
   long n = 0, implicit = 0;
-  if (imex())
+  if (arkStep_)
     ARKStepGetNumRhsEvals(memory_, &n, &implicit);
   else
     ERKStepGetNumRhsEvals(memory_, &n);

@@ -14,6 +14,11 @@
 // throw NonPhysicalStateError) is undone and retried with half the step, at most kMaxHalvings
 // times; the state memory then holds the step's start again.
 // Exceptions thrown by the callbacks are carried across ARKODE's C code and rethrown.
+// SUNDIALS 6.4's ERKStep takes every table whose last node is c_s = 1 for first-same-as-last
+// and reuses its last stage's right-hand side as the next step's first, which is wrong unless
+// the last row of A is b (measured: ssprk2 and ARKODE_HEUN_EULER_2_1_2 take one right-hand side
+// per step, ssprk104 nine; docs/decisions.md). Such tables run on ARKStep with the explicit
+// table alone, which recomputes it; every other table runs on ERKStep.
 #include <exception>
 #include <functional>
 #include <string>
@@ -28,6 +33,10 @@
 #include "framework/scene/Scene.hpp"
 
 namespace pecm {
+
+// True for a table that ERKStep of SUNDIALS 6.4 would misread as first-same-as-last: c_s = 1
+// while the last row of A is not b.
+bool erkStepTakesForFsal(ARKodeButcherTable table);
 
 class ArkodeIntegrator {
  public:
@@ -93,6 +102,7 @@ class ArkodeIntegrator {
   SUNContext context_ = nullptr;
   N_Vector y_ = nullptr;
   void* memory_ = nullptr;
+  bool arkStep_ = false;  // ARKStep (IMEX, or an explicit table ERKStep misreads), else ERKStep
   ARKodeButcherTable table_ = nullptr;
   std::exception_ptr callbackError_;
   double t_ = 0.0;

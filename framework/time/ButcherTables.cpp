@@ -4,6 +4,8 @@
 
 #include <arkode/arkode_butcher_erk.h>
 
+#include <sstream>
+
 namespace pecm {
 
 namespace {
@@ -21,10 +23,23 @@ ARKodeButcherTable explicitTable(int s, int q, std::vector<double> c, std::vecto
   return ARKodeButcherTable_Create(s, q, 0, c.data(), A.data(), b.data(), nullptr);
 }
 
+// Ketcheson's SSPRK(10,4) from its low-storage Shu-Osher form (Ketcheson 2008, SIAM J. Sci.
+// Comput. 30, eq. 6.1): stages 2-5 add dt/6 per earlier stage; stages 6-10 take dt/15 of each
+// of the first five and dt/6 of each later one; b = 1/10 each.
+ARKodeButcherTable ssprk104() {
+  constexpr int s = 10;
+  std::vector<double> c(s), A(s * s, 0.0), b(s, 0.1);
+  for (int i = 1; i < s; ++i) {
+    for (int j = 0; j < i; ++j) A[i * s + j] = (i >= 5 && j < 5) ? 1.0 / 15.0 : 1.0 / 6.0;
+    for (int j = 0; j < i; ++j) c[i] += A[i * s + j];
+  }
+  return explicitTable(s, 4, c, A, b);
+}
+
 }  // namespace
 
 std::vector<std::string> butcherTableNames() {
-  std::vector<std::string> names{"forward-euler", "ssprk2", "ssprk3"};
+  std::vector<std::string> names{"forward-euler", "ssprk2", "ssprk3", "ssprk43", "ssprk104", "rk4"};
   for (const char* n : kArkodeTables) names.emplace_back(n);
   return names;
 }
@@ -35,6 +50,20 @@ ARKodeButcherTable makeButcherTable(const std::string& name) {
   if (name == "ssprk3") {
     return explicitTable(3, 3, {0.0, 1.0, 0.5}, {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.25, 0.25, 0.0},
                          {1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0});
+  }
+  if (name == "ssprk43") {
+    const double s6 = 1.0 / 6.0;
+    return explicitTable(
+        4, 3, {0.0, 0.5, 1.0, 0.5},
+        {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.5, 0.5, 0.0, 0.0, s6, s6, s6, 0.0},
+        {s6, s6, s6, 0.5});
+  }
+  if (name == "ssprk104") return ssprk104();
+  if (name == "rk4") {
+    return explicitTable(
+        4, 4, {0.0, 0.5, 0.5, 1.0},
+        {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+        {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0});
   }
   for (const char* n : kArkodeTables) {
     if (name == n) return ARKodeButcherTable_LoadERKByName(n);
@@ -50,6 +79,25 @@ void checkButcherTable(const std::string& name, const std::string& where) {
   std::string list;
   for (const auto& n : butcherTableNames()) list += (list.empty() ? "" : ", ") + n;
   throw InputError(where + ": unknown Butcher table '" + name + "'. Valid tables: " + list);
+}
+
+}  // namespace pecm
+
+namespace pecm {
+
+double sspCoefficient(const std::string& name) {
+  if (name == "ssprk43") return 2.0;
+  if (name == "ssprk104") return 6.0;
+  return 1.0;
+}
+
+void checkCfl(const std::string& table, double cfl, const std::string& where) {
+  const double bound = sspCoefficient(table);
+  if (cfl > 0.0 && cfl <= bound) return;
+  std::ostringstream s;
+  s << where << ": must be in (0, " << bound << "] for table '" << table << "' (got " << cfl
+    << "); the SSP tables allow more: ssprk43 up to 2, ssprk104 up to 6";
+  throw InputError(s.str());
 }
 
 }  // namespace pecm
