@@ -141,8 +141,9 @@ stress: build
 
 # Work-precision benchmarks (docs/benchmarks.md), one thread per run, two runs at a time:
 #  - sod-1d (scenes/bench/sod-1d.toml): SSP-RK3 ladders of N_left, sph median of BENCH_REPEAT,
-#    crksph (the scene's limited Q, and plain Q as crksph/plain-Q) one run per rung; the
-#    adaptive integrators at N_left = 800;
+#    crksph (the scene's limited Q, and plain Q as crksph/plain-Q) one run per rung; sph-gradh
+#    and gsph at eta 1; cspm, rkpm and msph up to N_left = 3200; the adaptive integrators at
+#    N_left = 800;
 #  - ex4 (sph, pecm): a ladder of dx down to 0.125 mm; ex4 with each optional part switched off
 #    (results/bench/optional/); peak memory at N = 1e6 in 1D and 3D (results/bench/memory/).
 # Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}, and the tables and figures of
@@ -150,6 +151,7 @@ stress: build
 BENCH_REPEAT ?= 3
 BENCH_SOD_LADDER ?= 400,800,1600,3200,6400,12800
 BENCH_SOD_PLAIN_LADDER ?= 400,800,1600,3200,6400
+BENCH_SOD_CORRECTED_LADDER ?= 400,800,1600,3200
 BENCH_EX4_METHODS ?= sph,pecm,gsph
 BENCH_EX4_LADDER ?= 2e-3,1e-3,5e-4,2.5e-4,1.25e-4
 PECM_BENCH = OMP_NUM_THREADS=1 $(BUILD)/bin/pecm bench
@@ -177,6 +179,8 @@ bench-sod:
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh,gsph --integrators ssprk3-cfl --tag eta-1 \
 	  --set discretization.h_over_dx=1.0 --set integrator.cfl=1.0 \
 	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods cspm,rkpm,msph --integrators ssprk3-cfl \
+	  --ladder discretization.n_left=$(BENCH_SOD_CORRECTED_LADDER) --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph,crksph \
 	  --integrators heun-euler-adaptive,bogacki-shampine-adaptive --ladder discretization.n_left=800 \
 	  --repeat 1 --append --out results/bench

@@ -55,6 +55,33 @@ TEST(BenchScene, EqualMassPeriodicSodMeasuredOverItsWindow) {
   EXPECT_LT(r.integratorReals, 12 * state + 200);
 }
 
+// The corrected-kernel members run the scene with the acoustic Riemann state between its two
+// matters: with the mean pair state cspm's contact particles passed each other at step 586 on
+// every rung (t = 0.143 at n_left 400). Measured at 400: cspm 8.36e-3, rkpm 7.85e-3, msph
+// 9.59e-3 (docs/benchmarks.md); and cspm converges (4.75e-3 at 800).
+TEST(BenchScene, CorrectedKernelMembersRunWithTheRiemannStateAtTheContact) {
+  for (const std::string method : {"cspm", "rkpm", "msph"}) {
+    const RunSummary r = pecm::test::runWithoutOutput(
+        kScene, {"run.method=\"" + method + "\"", "discretization.n_left=400"});
+    EXPECT_NEAR(r.endTime, 0.2, 1e-12) << method;
+    EXPECT_LT(r.report.errors.meanAbsRho, 1.0e-2) << method;
+  }
+  const double at800 =
+      pecm::test::runWithoutOutput(kScene, {"run.method=\"cspm\"", "discretization.n_left=800"})
+          .report.errors.meanAbsRho;
+  EXPECT_LT(at800, 5.0e-3);
+  const std::string reason = [] {
+    try {
+      pecm::test::runWithoutOutput(
+          kScene, {"run.method=\"cspm\"", "discretization.n_left=400", "cspm.pair_state=\"mean\""});
+    } catch (const UnstableError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no stop");
+  }();
+  EXPECT_NE(reason.find("particles passed each other"), std::string::npos) << reason;
+}
+
 TEST(BenchScene, BadResolutionAndWindowAreInputErrors) {
   auto message = [](std::vector<std::string> set) {
     return pecm::test::inputError(kScene, std::move(set));
