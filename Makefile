@@ -142,8 +142,8 @@ stress: build
 # Work-precision benchmarks (docs/benchmarks.md), one thread per run, two runs at a time:
 #  - sod-1d (scenes/bench/sod-1d.toml): SSP-RK3 ladders of N_left, sph median of BENCH_REPEAT,
 #    crksph (the scene's limited Q, and plain Q as crksph/plain-Q) one run per rung; sph-gradh
-#    and gsph at eta 1; cspm, rkpm and msph up to N_left = 3200; the adaptive integrators at
-#    N_left = 800;
+#    and gsph at eta 1 with the leapfrog (to 12800) and SSP-RK3 (to 3200); cspm, rkpm and msph
+#    up to N_left = 3200; the adaptive integrators at N_left = 800;
 #  - ex4 (sph, pecm): a ladder of dx down to 0.125 mm; ex4 with each optional part switched off
 #    (results/bench/optional/); peak memory at N = 1e6 in 1D and 3D (results/bench/memory/).
 # Tables and figures: results/bench/**/<scene>-bench.{csv,md,png}, and the tables and figures of
@@ -178,6 +178,12 @@ bench-sod:
 	  --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh,gsph --integrators ssprk3-cfl --tag eta-1 \
 	  --set discretization.h_over_dx=1.0 --set integrator.cfl=1.0 \
+	  --ladder discretization.n_left=$(BENCH_SOD_CORRECTED_LADDER) --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods sph-gradh --integrators leapfrog --tag eta-1 \
+	  --set discretization.h_over_dx=1.0 --set integrator.cfl=0.9 --set discretization.skin=0.5 \
+	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
+	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods gsph --integrators leapfrog --tag eta-1 \
+	  --set discretization.h_over_dx=1.0 --set integrator.cfl=0.8 --set discretization.skin=0.5 \
 	  --ladder discretization.n_left=$(BENCH_SOD_LADDER) --repeat 1 --append --out results/bench
 	$(PECM_BENCH) scenes/bench/sod-1d.toml --methods cspm,rkpm,msph --integrators ssprk3-cfl \
 	  --ladder discretization.n_left=$(BENCH_SOD_CORRECTED_LADDER) --repeat 1 --append --out results/bench

@@ -36,6 +36,7 @@ struct IntegratorPreset {
 const std::vector<IntegratorPreset> kIntegrators = {
     {"scene", {}},
     {"ssprk3-cfl", {"integrator.table=\"ssprk3\"", "integrator.step=\"cfl\""}},
+    {"leapfrog", {"integrator.type=\"leapfrog\"", "integrator.step=\"cfl\""}},
     {"heun-euler-adaptive",
      {"integrator.table=\"ARKODE_HEUN_EULER_2_1_2\"", "integrator.step=\"adaptive\""}},
     {"bogacki-shampine-adaptive",

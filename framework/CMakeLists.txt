@@ -64,7 +64,8 @@ pecm_layer(diagnostics DEPENDS exact io neighbors
   SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
 pecm_layer(time DEPENDS base scene
   PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-  SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/ParallelVectorOps.cpp)
+  SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/LeapfrogIntegrator.cpp
+          time/ParallelVectorOps.cpp)
 pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
 pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
   SOURCES catalog/Catalog.cpp catalog/EosModule.cpp catalog/FrameworkBuiltins.cpp)

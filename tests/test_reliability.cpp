@@ -238,8 +238,13 @@ TEST(Signals, TermAndIntStopWithAFinalSnapshot) {
 class Restart : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Restart, ContinuesBitwise) {
-  const std::string method = GetParam();
-  const std::string common = " --method " + method +
+  const std::string method = GetParam();  // "NAME" or "NAME+leapfrog"
+  const std::size_t plus = method.find('+');
+  const std::string integrator =
+      plus == std::string::npos
+          ? ""
+          : " --set integrator.type=\\\"leapfrog\\\" --set integrator.cfl=0.5";
+  const std::string common = " --method " + method.substr(0, plus) + integrator +
                              " --set output.every=0.02 --set boundary.x=\\\"wall\\\" --set "
                              "discretization.dx=5e-3";
   const fs::path full = freshDir(method + "-full"), half = freshDir(method + "-half"),
@@ -271,7 +276,8 @@ TEST_P(Restart, ContinuesBitwise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Restart,
-                         ::testing::Values("sph", "pecm", "crksph", "sph-gradh", "gsph"));
+                         ::testing::Values("sph", "pecm", "crksph", "sph-gradh", "gsph",
+                                           "sph+leapfrog", "sph-gradh+leapfrog"));
 
 // A burn regroups the cloud whenever particles change matter: the restart takes the snapshot's
 // particle order and matters, and goes on bit for bit.

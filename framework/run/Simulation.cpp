@@ -16,7 +16,9 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     : scene_(scene), catalog_(catalog) {
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   checkButcherTable(scene.integrator.table, scene.integrator.tableWhere);
-  checkCfl(scene.integrator.table, scene.integrator.cfl, scene.integrator.cflWhere);
+  // The leapfrog's bound is the stable step itself (ARKODE's tables: their SSP coefficient).
+  checkCfl(scene.integrator.type == "leapfrog" ? "leapfrog" : scene.integrator.table,
+           scene.integrator.cfl, scene.integrator.cflWhere);
   makeKernel(scene.kernel, kernel_);
   buildMatters();
   if (emptyMatter_) {
@@ -52,6 +54,11 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
         InterfaceGapTracker(cloud_.x(), cloud_.matter.data(), cloud_.size(), D, scene_.dx);
   }
   buildModules();
+  if (scene.integrator.type == "leapfrog" && scheduler_->hasImplicit()) {
+    throw InputError(scene.integrator.typeWhere +
+                     ": \"leapfrog\" is explicit and this scene has an implicit module (heat "
+                     "conduction); use type = \"arkode_erk\", which solves it by IMEX");
+  }
   scene.document->checkUnknownKeys();
 }
 

@@ -26,7 +26,7 @@
 
 namespace pecm {
 
-class ArkodeIntegrator;
+class TimeIntegrator;
 class RunOutput;
 template <int D>
 class RunGuards;
@@ -63,7 +63,7 @@ struct RunSummary {
   std::filesystem::path h5File, xdmfFile;
   std::vector<std::string> modules;
   std::vector<std::string> moduleReports;  // Scheduler::reports at the end
-  std::string integrator;                  // ArkodeIntegrator::describe()
+  std::string integrator;                  // TimeIntegrator::describe()
   long implicitEvaluations = 0;            // of the implicit part (IMEX runs)
   long linearIterations = 0;               // GMRES iterations (IMEX runs)
   ErrorReport report;  // drifts; errors against the exact solution where the scene has one
@@ -73,7 +73,7 @@ struct RunSummary {
 // The /errors group of the output file for a report.
 io::ErrorRecord errorRecord(const ErrorReport& report);
 
-class ArkodeIntegrator;
+class TimeIntegrator;
 
 template <int D>
 class Simulation {
@@ -184,7 +184,7 @@ class Simulation {
     const RunOptions& options;
     RunSummary& summary;
     RunOutput* out;
-    ArkodeIntegrator* integrator;
+    TimeIntegrator* integrator;
     RunGuards<D>* guards;
     std::chrono::steady_clock::time_point start;
     double wall() const {
@@ -199,9 +199,9 @@ class Simulation {
                              const std::string& status, const std::string& reason);
   void stopOutput(RunOutput& out, ErrorReport& report, double t, long step,
                   const std::string& status, const std::string& reason);
-  ArkodeIntegrator makeIntegrator(double t);
+  std::unique_ptr<TimeIntegrator> makeIntegrator(double t);
   // One step to at most tOut, a failure turned into an UnstableError that says why.
-  double advance(ArkodeIntegrator& integrator, double tOut);
+  double advance(TimeIntegrator& integrator, double tOut);
   // Steps from t to t_end (t follows the run, also when it throws).
   void stepLoop(RunContext& run, double& t);
   [[noreturn]] void interrupt(RunContext& run, double t, bool betweenOutputs);

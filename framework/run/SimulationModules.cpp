@@ -146,7 +146,9 @@ std::string Simulation<D>::explain() const {
   s += "  integrated state per particle: position, velocity, density, energy";
   if (cloud_.layout.extra) s += "; and the external-energy account";
   s += "\n  time integration: ";
-  if (scheduler_->hasImplicit()) {
+  if (scene_.integrator.type == "leapfrog") {
+    s += "leapfrog (kick-drift-kick, one right-hand side per step)\n";
+  } else if (scheduler_->hasImplicit()) {
     s += "ARKStep IMEX, ARK3(2)4L[2]SA: the explicit modules in the explicit part, the implicit "
          "ones solved by Newton with matrix-free GMRES\n";
   } else {

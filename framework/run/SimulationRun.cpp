@@ -20,6 +20,7 @@
 
 #include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
+#include "framework/time/LeapfrogIntegrator.hpp"
 
 namespace pecm {
 
@@ -128,7 +129,7 @@ void Simulation<D>::stopOutput(RunOutput& out, ErrorReport& report, double t, lo
 }
 
 template <int D>
-double Simulation<D>::advance(ArkodeIntegrator& integrator, double tOut) {
+double Simulation<D>::advance(TimeIntegrator& integrator, double tOut) {
   beginStep();
   try {
     return integrator.step(tOut);
@@ -137,7 +138,7 @@ double Simulation<D>::advance(ArkodeIntegrator& integrator, double tOut) {
   } catch (const NonPhysicalStateError& e) {
     std::ostringstream s;
     s << e.what() << "; at step " << integrator.steps() + 1 << " no step down to 2^-"
-      << ArkodeIntegrator::kMaxHalvings << " of the stable one keeps the state physical"
+      << TimeIntegrator::kMaxHalvings << " of the stable one keeps the state physical"
       << "; likely cause: " << RunGuards<D>::likelyCause(scene_.integrator.cfl);
     throw UnstableError(s.str());
   }
@@ -145,7 +146,7 @@ double Simulation<D>::advance(ArkodeIntegrator& integrator, double tOut) {
 
 template <int D>
 void Simulation<D>::stepLoop(RunContext& run, double& t) {
-  ArkodeIntegrator& integrator = *run.integrator;
+  TimeIntegrator& integrator = *run.integrator;
   const double tEnd = scene_.tEnd;
   const double every = scene_.outputEvery;
   const double tolerance = 1e-12 * tEnd;
@@ -161,7 +162,7 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
                           describeStepLimit());
     bool wrapped = false;
     for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
-    if (wrapped) integrator.reset();
+    if (wrapped) integrator.wrapped();
     const std::vector<Index> moved = transferMatter(t);
     if (!moved.empty()) {
       run.guards->renumber(moved);
@@ -240,7 +241,8 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
     scale0 = momentumScale(cloud_);
   }
-  ArkodeIntegrator integrator = makeIntegrator(t);
+  const std::unique_ptr<TimeIntegrator> stepper = makeIntegrator(t);
+  TimeIntegrator& integrator = *stepper;
   summary.integrator = integrator.describe();
   RunGuards<D> guards(scene_.guards, matterView_,
                       scene_.boundary[0][0] == "periodic" ? domain_.length(0) : 0.0);
@@ -275,16 +277,28 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
 }
 
 template <int D>
-ArkodeIntegrator Simulation<D>::makeIntegrator(double t) {
-  return ArkodeIntegrator(
-      cloud_.state.data(), cloud_.state.size(), t, scene_.integrator,
-      [this](double tt, const double* y, double* ydot) { rhs(tt, y, ydot); },
-      [this](double tt, const double* y) { return stableStep(tt, y); },
-      [this](double tt, const double* y) { checkPhysicalState(stateView(tt, y), matterView_); },
+std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
+  TimeIntegrator::Rhs explicitRhs = [this](double tt, const double* y, double* ydot) {
+    rhs(tt, y, ydot);
+  };
+  TimeIntegrator::StableStep stable = [this](double tt, const double* y) {
+    return stableStep(tt, y);
+  };
+  TimeIntegrator::Validate validate = [this](double tt, const double* y) {
+    checkPhysicalState(stateView(tt, y), matterView_);
+  };
+  if (scene_.integrator.type == "leapfrog") {
+    return std::make_unique<LeapfrogIntegrator>(
+        cloud_.state.data(), cloud_.state.size(), D * cloud_.size(), t, scene_.integrator,
+        std::move(explicitRhs), std::move(stable), std::move(validate));
+  }
+  return std::make_unique<ArkodeIntegrator>(
+      cloud_.state.data(), cloud_.state.size(), t, scene_.integrator, std::move(explicitRhs),
+      std::move(stable), std::move(validate),
       scheduler_->hasImplicit()
-          ? ArkodeIntegrator::Rhs(
+          ? TimeIntegrator::Rhs(
                 [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })
-          : ArkodeIntegrator::Rhs());
+          : TimeIntegrator::Rhs());
 }
 
 template <int D>

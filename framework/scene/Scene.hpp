@@ -43,7 +43,8 @@
 namespace pecm {
 
 struct IntegratorSettings {
-  std::string type = "arkode_erk";
+  std::string type = "arkode_erk";            // or "leapfrog" (LeapfrogIntegrator)
+  std::string typeWhere = "integrator.type";  // file:line:column: key, for its errors
   std::string table = "ssprk3";
   std::string tableWhere = "integrator.table";  // file:line:column: key, for its errors
   double cfl = 0.5;                             // tau of the paper: fraction of the stable step

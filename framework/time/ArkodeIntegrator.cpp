@@ -26,12 +26,12 @@ bool erkStepTakesForFsal(ARKodeButcherTable table) {
 ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
                                    const IntegratorSettings& settings, Rhs rhs,
                                    StableStep stableStep, Validate validate, Rhs implicitRhs)
-    : settings_(settings),
+    : TimeIntegrator(t0),
+      settings_(settings),
       rhs_(std::move(rhs)),
       implicitRhs_(std::move(implicitRhs)),
       stableStep_(std::move(stableStep)),
-      validate_(std::move(validate)),
-      t_(t0) {
+      validate_(std::move(validate)) {
   table_ = makeButcherTable(settings_.table);
   if (!table_) checkButcherTable(settings_.table, settings_.tableWhere);  // throws: unknown name
   checkCfl(settings_.table, settings_.cfl, settings_.cflWhere);

@@ -31,6 +31,7 @@
 #include <sundials/sundials_nvector.h>
 
 #include "framework/scene/Scene.hpp"
+#include "framework/time/TimeIntegrator.hpp"
 
 namespace pecm {
 
@@ -38,44 +39,28 @@ namespace pecm {
 // while the last row of A is not b.
 bool erkStepTakesForFsal(ARKodeButcherTable table);
 
-class ArkodeIntegrator {
+class ArkodeIntegrator : public TimeIntegrator {
  public:
-  using Rhs = std::function<void(double t, const double* y, double* ydot)>;
-  // Largest stable step at Courant number 1 for state y (> 0).
-  using StableStep = std::function<double(double t, const double* y)>;
-  // Throws NonPhysicalStateError if state y is not physical.
-  using Validate = std::function<void(double t, const double* y)>;
-  static constexpr int kMaxHalvings = 10;
   static constexpr int kKrylovDimension = 50;  // GMRES vectors before a restart
 
   ArkodeIntegrator(double* state, std::size_t size, double t0, const IntegratorSettings& settings,
                    Rhs rhs, StableStep stableStep, Validate validate = {}, Rhs implicitRhs = {});
-  ~ArkodeIntegrator();
+  ~ArkodeIntegrator() override;
   ArkodeIntegrator(const ArkodeIntegrator&) = delete;
   ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
 
-  // Takes one step, never past tStop; the state memory holds the new state. Returns the time.
-  double step(double tStop);
-  // Restarts from the (externally modified) state at the current time.
-  void reset();
+  double step(double tStop) override;
+  void reset() override;
 
-  double time() const { return t_; }
-  double lastStep() const { return lastStep_; }
-  long steps() const { return steps_; }
-  // Sets the step count (a restart continues the count of the run it continues).
-  void setSteps(long steps) { steps_ = steps; }
-  long rhsEvaluations() const;
-  // Evaluations of the implicit part (0 without one) and GMRES iterations.
-  long implicitEvaluations() const;
-  long linearIterations() const;
+  long rhsEvaluations() const override;
+  long implicitEvaluations() const override;
+  long linearIterations() const override;
   bool imex() const { return static_cast<bool>(implicitRhs_); }
   // "ERKStep, table NAME" or "ARKStep IMEX, ARK3(2)4L[2]SA, Newton + matrix-free GMRES".
-  std::string describe() const;
+  std::string describe() const override;
   // Reals ARKODE holds for the integration (ERKStepGetWorkSpace: its state-sized vectors).
-  long workspaceReals() const;
-  // Steps undone and retried with half the step (step rejection).
-  long rejectedSteps() const { return rejected_; }
-  int order() const { return order_; }
+  long workspaceReals() const override;
+  int order() const override { return order_; }
 
  private:
   static int rhsTrampoline(double t, N_Vector y, N_Vector ydot, void* self);
@@ -98,16 +83,12 @@ class ArkodeIntegrator {
   StableStep stableStep_;
   Validate validate_;
   N_Vector start_ = nullptr;  // the state at the start of the step being attempted
-  long rejected_ = 0;
   SUNContext context_ = nullptr;
   N_Vector y_ = nullptr;
   void* memory_ = nullptr;
   bool arkStep_ = false;  // ARKStep (IMEX, or an explicit table ERKStep misreads), else ERKStep
   ARKodeButcherTable table_ = nullptr;
   std::exception_ptr callbackError_;
-  double t_ = 0.0;
-  double lastStep_ = 0.0;
-  long steps_ = 0;
   int order_ = 0;
 };
 

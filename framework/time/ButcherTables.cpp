@@ -95,8 +95,12 @@ void checkCfl(const std::string& table, double cfl, const std::string& where) {
   const double bound = sspCoefficient(table);
   if (cfl > 0.0 && cfl <= bound) return;
   std::ostringstream s;
-  s << where << ": must be in (0, " << bound << "] for table '" << table << "' (got " << cfl
-    << "); the SSP tables allow more: ssprk43 up to 2, ssprk104 up to 6";
+  if (table == "leapfrog") {
+    s << where << ": must be in (0, 1] for the leapfrog (got " << cfl << ")";
+  } else {
+    s << where << ": must be in (0, " << bound << "] for table '" << table << "' (got " << cfl
+      << "); the SSP tables allow more: ssprk43 up to 2, ssprk104 up to 6";
+  }
   throw InputError(s.str());
 }
 

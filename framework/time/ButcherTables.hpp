@@ -31,7 +31,8 @@ void checkButcherTable(const std::string& name, const std::string& where);
 // same as forward Euler's: the stable step itself).
 double sspCoefficient(const std::string& name);
 // Throws InputError "where: must be in (0, C] for table 'name' ..." when cfl exceeds the
-// table's SSP coefficient (where: the scene's file:line:column: integrator.cfl).
+// table's SSP coefficient (where: the scene's file:line:column: integrator.cfl); "leapfrog"
+// (not a table) has the bound 1.
 void checkCfl(const std::string& table, double cfl, const std::string& where);
 
 }  // namespace pecm
