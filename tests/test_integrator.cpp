@@ -65,7 +65,7 @@ namespace {
 // forward Euler keeps it within [0, 1] up to dt = dx, so a table with SSP coefficient C does
 // up to dt = C dx. Returns the largest excursion beyond [0, 1] over 40 steps.
 double overshootOfUpwindStep(const std::string& table, double cfl) {
-  const int n = 64;
+  constexpr int n = 64;
   const double dx = 1.0 / n;
   std::vector<double> u(n);
   for (int i = 0; i < n; ++i) u[i] = (i >= n / 4 && i < n / 2) ? 1.0 : 0.0;
@@ -74,7 +74,7 @@ double overshootOfUpwindStep(const std::string& table, double cfl) {
   s.cfl = cfl;
   ArkodeIntegrator integ(
       u.data(), n, 0.0, s,
-      [n, dx](double, const double* v, double* dv) {
+      [dx](double, const double* v, double* dv) {
         for (int i = 0; i < n; ++i) dv[i] = -(v[i] - v[(i + n - 1) % n]) / dx;
       },
       [dx](double, const double*) { return dx; });
