@@ -225,6 +225,25 @@ TEST(Gradh, PeriodicSodConservesMomentumAndEnergy) {
   EXPECT_LT(sums, 4.0);
 }
 
+// The benchmark's fastest configuration: the leapfrog at cfl 0.9 with skin 0.5 (measured
+// 5.32e-3 and 1.32e-3, order 1.00; SSP-RK3 at cfl 1.0 gives 5.16e-3 and 1.28e-3 in twice the
+// time, docs/benchmarks.md), with one right-hand side per step.
+TEST(Gradh, ConvergesOnSodWithTheLeapfrog) {
+  auto run = [](int nLeft) {
+    return test::runWithoutOutput(
+        "scenes/bench/sod-1d.toml",
+        {"run.method=\"sph-gradh\"", "discretization.n_left=" + std::to_string(nLeft),
+         "discretization.h_over_dx=1.0", "integrator.type=\"leapfrog\"", "integrator.cfl=0.9",
+         "discretization.skin=0.5"});
+  };
+  const RunSummary a = run(400), b = run(1600);
+  EXPECT_EQ(b.rhsEvaluations, b.steps + 1);
+  EXPECT_LT(b.report.errors.meanAbsRho, 1.4e-3);
+  EXPECT_GE(std::log2(a.report.errors.meanAbsRho / b.report.errors.meanAbsRho) / 2.0, 0.9);
+  EXPECT_LT(std::abs(b.report.dERel), 1e-5);  // measured 3.1e-6
+  EXPECT_LT(b.report.dPRel, 1e-13);
+}
+
 TEST(Gradh, ConvergesOnSod) {
   const double e400 = test::sodMeanRho("sph-gradh", 400),
                e1600 = test::sodMeanRho("sph-gradh", 1600);
