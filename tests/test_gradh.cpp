@@ -218,8 +218,12 @@ TEST(Gradh, PeriodicSodConservesMomentumAndEnergy) {
                         &solves, &bounded, &sums),
             3)
       << r.moduleReports[0];
-  // One solve per particle and evaluation: three stages and the step-end summation per step.
-  EXPECT_GE(solves, static_cast<long>(sim.cloud().size()) * 4 * r.steps);
+  // One solve per particle and evaluation: three stages per step. The step-end summation is
+  // the one of ERKStep's end-of-step evaluation (the same positions and starting h), taken,
+  // not summed again, except after a reset (a wrap, an output): 3.36 per step measured.
+  const long perStep = static_cast<long>(sim.cloud().size()) * r.steps;
+  EXPECT_GE(solves, 3 * perStep);
+  EXPECT_LT(solves, 4 * perStep);
   EXPECT_LT(bounded, solves / 10000);
   EXPECT_GT(sums, 1.0);  // measured 1.74: Newton from the step's h
   EXPECT_LT(sums, 4.0);

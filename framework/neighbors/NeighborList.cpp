@@ -32,9 +32,16 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     lo[d] = parallelMin(nAll, kInfinity, [&](std::size_t i) { return x[D * i + d]; });
     hi[d] = parallelMax(nAll, -kInfinity, [&](std::size_t i) { return x[D * i + d]; });
   }
-  // Cells at least `cut` wide; widen them if the box would need far more cells than points
-  // (particles that fly far apart must not allocate a huge grid).
-  double cell = cut;
+  // Cells as wide as the smallest extended radius, but no narrower than cut / kReach[D - 1]:
+  // an owner visits the cells within `reach` cells of its own (reach * cell >= cut), and skips
+  // a cell whose box is farther than the larger of its own E_i and the cell's largest E_j.
+  // Where radii differ (a density jump, a hot core), a point with a small radius then reads
+  // only the cells it can reach, not every point within the largest radius. The cells widen
+  // if the box would need far more cells than points (particles that fly far apart must not
+  // allocate a huge grid).
+  constexpr std::array<double, 3> kReach{8.0, 3.0, 2.0};
+  const double smallest = parallelMin(nAll, kInfinity, [&](std::size_t k) { return extended_[k]; });
+  double cell = nAll == 0 ? cut : std::max(smallest, cut / kReach[D - 1]);
   std::array<std::size_t, D> dims;
   for (;;) {
     std::size_t total = 1;
@@ -47,6 +54,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   }
   std::size_t totalCells = 1;
   for (int d = 0; d < D; ++d) totalCells *= dims[d];
+  const long reach = cell > 0.0 ? static_cast<long>(std::ceil(cut / cell - 1e-12)) : 1;
 
   auto coord = [&](std::size_t i, int d) {
     return std::min(dims[d] - 1, static_cast<std::size_t>((x[D * i + d] - lo[d]) / cell));
@@ -58,6 +66,10 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     for (int d = D - 1; d >= 0; --d) c = c * dims[d] + coord(i, d);
     cellOf_[i] = c;
     ++cellStart_[c + 1];
+  }
+  cellReach_.assign(totalCells, 0.0);
+  for (std::size_t i = 0; i < nAll; ++i) {
+    cellReach_[cellOf_[i]] = std::max(cellReach_[cellOf_[i]], extended_[i]);
   }
   for (std::size_t c = 0; c < totalCells; ++c) cellStart_[c + 1] += cellStart_[c];
   sorted_.resize(nAll);
@@ -81,16 +93,27 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
       const std::size_t first = list.size();
       std::array<long, D> ci;
       for (int d = 0; d < D; ++d) ci[d] = static_cast<long>(coord(i, d));
-      // Visit the 3^D cells around ci.
+      // Visit the (2 reach + 1)^D cells around ci that i or their points reach.
       std::array<long, D> off;
-      off.fill(-1);
+      off.fill(-reach);
       for (;;) {
         bool inside = true;
         std::size_t c = 0;
+        double gap2 = 0.0;  // from x_i to the cell's box
         for (int d = D - 1; d >= 0; --d) {
           const long k = ci[d] + off[d];
           if (k < 0 || k >= static_cast<long>(dims[d])) inside = false;
           c = c * dims[d] + static_cast<std::size_t>(std::max(0L, k));
+          const double below = lo[d] + static_cast<double>(k) * cell - x[D * i + d];
+          const double above = x[D * i + d] - (lo[d] + static_cast<double>(k + 1) * cell);
+          const double g = std::max({0.0, below, above});
+          gap2 += g * g;
+        }
+        if (inside) {
+          // (1 + 1e-9): a point assigned to a cell by (x - lo) / cell may lie outside the box
+          // lo + k cell by round-off.
+          const double e = std::max(extended_[i], cellReach_[c]);
+          inside = gap2 < e * e * (1.0 + 1e-9);
         }
         if (inside) {
           for (Index s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
@@ -106,7 +129,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
           }
         }
         int d = 0;
-        while (d < D && ++off[d] > 1) off[d++] = -1;
+        while (d < D && ++off[d] > reach) off[d++] = -reach;
         if (d == D) break;
       }
       // Sorted lists make the pair order (and so round-off) independent of the cell layout.

@@ -73,6 +73,7 @@ class NeighborList {
   std::vector<double> uniform_;
   std::vector<std::size_t> cellOf_;
   std::vector<Index> cellStart_;
+  std::vector<double> cellReach_;  // the largest extended radius of each cell's points
   std::vector<Index> sorted_;
   std::vector<std::vector<Index>> chunkLists_;  // the lists of each chunk of owners
 };

@@ -322,12 +322,21 @@ void Simulation<D>::rhs(double t, const double* y, double* ydot) {
   bindRates(ydot);
   scheduler_->evaluate(stage_, TimePart::Explicit);
   haveRates_ = true;
+  if (densitySummation_) {
+    const double* x = cloud_.layout.x(y);
+    rhsSummation_.x.assign(x, x + D * cloud_.size());
+    rhsSummation_.hStart = cloud_.h;
+    rhsSummation_.rho = stage_.rho;
+    rhsSummation_.h = stage_.h;
+    rhsSummation_.valid = true;
+  }
 }
 
 template <int D>
 void Simulation<D>::rhsImplicit(double t, const double* y, double* ydot) {
   // The explicit rates stay what the step limits and messages read (stage_'s rate pointers).
   const StageContext<D> kept = stage_;
+  rhsSummation_.valid = false;  // its summation overwrites the explicit one's
   prepareStage(t, y);
   if (densitySummation_) scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
   bindRates(ydot);

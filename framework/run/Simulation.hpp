@@ -239,6 +239,16 @@ class Simulation {
   StageContext<D> stage_;
   std::vector<double> scratchRates_;
   bool haveRates_ = false;
+  // The density summation of the latest explicit right-hand side: its positions, the h its
+  // solve started from, and where its rho and h are. The step-end summation at the same
+  // positions and start (the leapfrog's one evaluation, ERKStep's end-of-step one) takes it
+  // instead of summing again: the same inputs give the same numbers.
+  struct RhsSummation {
+    bool valid = false;
+    std::vector<double> x, hStart;
+    const double* rho = nullptr;
+    const double* h = nullptr;
+  } rhsSummation_;
   StepLimit stepLimit_;
 };
 

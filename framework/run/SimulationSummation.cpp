@@ -13,6 +13,15 @@ namespace pecm {
 template <int D>
 void Simulation<D>::updateSummedDensity(double t) {
   if (!densitySummation_) return;
+  const std::size_t n = cloud_.size();
+  const RhsSummation& last = rhsSummation_;
+  if (last.valid && haveRates_ && last.hStart == cloud_.h &&
+      std::equal(last.x.begin(), last.x.end(), cloud_.x())) {
+    summedRho_.assign(last.rho, last.rho + n);
+    summationSolvesH_ = last.h != cloud_.h.data();
+    if (summationSolvesH_) std::copy(last.h, last.h + n, cloud_.h.begin());
+    return;
+  }
   prepareStage(t, cloud_.state.data());
   scheduler_->evaluateWriters(FieldSet{Field::Density}, stage_);
   summedRho_.assign(stage_.rho, stage_.rho + cloud_.size());
