@@ -99,9 +99,15 @@ TEST(ArkodeIntegrator, SspTablesAreMonotoneUpToTheirCoefficient) {
   EXPECT_DOUBLE_EQ(sspCoefficient("ssprk3"), 1.0);
   EXPECT_DOUBLE_EQ(sspCoefficient("ssprk43"), 2.0);
   EXPECT_DOUBLE_EQ(sspCoefficient("ssprk104"), 6.0);
-  EXPECT_THROW(checkCfl("ssprk3", 1.5, "integrator.cfl"), InputError);
-  EXPECT_THROW(checkCfl("ssprk104", 6.5, "integrator.cfl"), InputError);
-  EXPECT_NO_THROW(checkCfl("ssprk104", 6.0, "integrator.cfl"));
+  auto settings = [](const char* table, double cfl) {
+    IntegratorSettings s;
+    s.table = table;
+    s.cfl = cfl;
+    return s;
+  };
+  EXPECT_THROW(checkCfl(settings("ssprk3", 1.5)), InputError);
+  EXPECT_THROW(checkCfl(settings("ssprk104", 6.5)), InputError);
+  EXPECT_NO_THROW(checkCfl(settings("ssprk104", 6.0)));
 }
 
 TEST(ArkodeIntegrator, AdaptiveMeetsTolerance) {

@@ -16,9 +16,7 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     : scene_(scene), catalog_(catalog) {
   if (scene.dimension != D) throw std::logic_error("Simulation dimension mismatch");
   checkButcherTable(scene.integrator.table, scene.integrator.tableWhere);
-  // The leapfrog's bound is the stable step itself (ARKODE's tables: their SSP coefficient).
-  checkCfl(scene.integrator.type == "leapfrog" ? "leapfrog" : scene.integrator.table,
-           scene.integrator.cfl, scene.integrator.cflWhere);
+  checkCfl(scene.integrator);
   makeKernel(scene.kernel, kernel_);
   buildMatters();
   if (emptyMatter_) {

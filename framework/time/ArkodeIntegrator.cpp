@@ -32,9 +32,9 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
       implicitRhs_(std::move(implicitRhs)),
       stableStep_(std::move(stableStep)),
       validate_(std::move(validate)) {
+  checkCfl(settings_);  // before the table is allocated: a throw here leaks nothing
   table_ = makeButcherTable(settings_.table);
   if (!table_) checkButcherTable(settings_.table, settings_.tableWhere);  // throws: unknown name
-  checkCfl(settings_.table, settings_.cfl, settings_.cflWhere);
   order_ = table_->q;
   if (settings_.step == "adaptive" && table_->d == nullptr) {
     ARKodeButcherTable_Free(table_);

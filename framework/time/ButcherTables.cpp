@@ -81,25 +81,23 @@ void checkButcherTable(const std::string& name, const std::string& where) {
   throw InputError(where + ": unknown Butcher table '" + name + "'. Valid tables: " + list);
 }
 
-}  // namespace pecm
-
-namespace pecm {
-
 double sspCoefficient(const std::string& name) {
   if (name == "ssprk43") return 2.0;
   if (name == "ssprk104") return 6.0;
   return 1.0;
 }
 
-void checkCfl(const std::string& table, double cfl, const std::string& where) {
-  const double bound = sspCoefficient(table);
+void checkCfl(const IntegratorSettings& settings) {
+  const bool leapfrog = settings.type == "leapfrog";
+  const double bound = leapfrog ? 1.0 : sspCoefficient(settings.table);
+  const double cfl = settings.cfl;
   if (cfl > 0.0 && cfl <= bound) return;
   std::ostringstream s;
-  if (table == "leapfrog") {
-    s << where << ": must be in (0, 1] for the leapfrog (got " << cfl << ")";
+  if (leapfrog) {
+    s << settings.cflWhere << ": must be in (0, 1] for the leapfrog (got " << cfl << ")";
   } else {
-    s << where << ": must be in (0, " << bound << "] for table '" << table << "' (got " << cfl
-      << "); the SSP tables allow more: ssprk43 up to 2, ssprk104 up to 6";
+    s << settings.cflWhere << ": must be in (0, " << bound << "] for table '" << settings.table
+      << "' (got " << cfl << "); the SSP tables allow more: ssprk43 up to 2, ssprk104 up to 6";
   }
   throw InputError(s.str());
 }

@@ -15,6 +15,8 @@
 
 #include <arkode/arkode_butcher.h>
 
+#include "framework/scene/Scene.hpp"
+
 #include <string>
 #include <vector>
 
@@ -30,9 +32,8 @@ void checkButcherTable(const std::string& name, const std::string& where);
 // up to C times forward Euler's step. 1 for the tables that are not SSP (their cfl bound is the
 // same as forward Euler's: the stable step itself).
 double sspCoefficient(const std::string& name);
-// Throws InputError "where: must be in (0, C] for table 'name' ..." when cfl exceeds the
-// table's SSP coefficient (where: the scene's file:line:column: integrator.cfl); "leapfrog"
-// (not a table) has the bound 1.
-void checkCfl(const std::string& table, double cfl, const std::string& where);
+// Throws InputError "integrator.cfl: must be in (0, C] ..." (at the scene's file:line:column)
+// when cfl exceeds its bound: the table's SSP coefficient, or 1 for the leapfrog.
+void checkCfl(const IntegratorSettings& settings);
 
 }  // namespace pecm

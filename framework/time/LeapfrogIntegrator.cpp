@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/base/Errors.hpp"
+#include "framework/time/ButcherTables.hpp"
 
 namespace pecm {
 
@@ -26,6 +27,7 @@ LeapfrogIntegrator::LeapfrogIntegrator(double* state, std::size_t size, std::siz
       fStart_(size),
       half_(size) {
   if (2 * positions_ > size_) throw std::logic_error("LeapfrogIntegrator: state too short");
+  checkCfl(settings);
   if (settings.step != "cfl") {
     throw InputError(settings.typeWhere +
                      ": \"leapfrog\" takes fixed steps (integrator.step = \"cfl\"), not \"" +

@@ -5,6 +5,7 @@
 
 #include "framework/scene/Scene.hpp"
 #include "physics/common/HydroSweep.hpp"
+#include "physics/common/TwoKernelPair.hpp"
 #include "physics/gradh/GradhDensity.hpp"
 
 namespace pecm {
@@ -57,7 +58,6 @@ void GradhHydro<D>::evaluate(StageContext<D>& s) {
 template <int D>
 template <class K>
 void GradhHydro<D>::sweep(StageContext<D>& s) {
-  constexpr double support = K::kSupport;
   const GradhPairOptions options = options_;
   auto side = [&](Index j) {
     const std::size_t k = static_cast<std::size_t>(j);
@@ -71,18 +71,14 @@ void GradhHydro<D>::sweep(StageContext<D>& s) {
     const GradhSide own = side(ii);
     OwnerRates<D> r;
     r.signal = 2.0 * own.c;
+    TwoKernelPair<D> pair;
     for (Index j : s.neighbors->neighbors(i)) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
-      const double hj = s.h[static_cast<std::size_t>(j)];
-      const double reach = support * std::max(hi, hj);
-      if (r2 >= reach * reach || r2 == 0.0) continue;
-      const double rij = std::sqrt(r2);
-      const double Fi = rij < support * hi ? kernelDerivative<K, D>(rij, hi) : 0.0;
-      const double Fj = rij < support * hj ? kernelDerivative<K, D>(rij, hj) : 0.0;
-      const Vec<D> rhat = xij / rij;
-      const GradhPairRates<D> q =
-          gradhPair<D>(options, own, side(j), rhat, Vec<D>(vi - s.velocity(j)), Fi, Fj);
+      if (!twoKernelPair<K, D>(Vec<D>(xi - s.position(j)), hi, s.h[static_cast<std::size_t>(j)],
+                               pair)) {
+        continue;
+      }
+      const GradhPairRates<D> q = gradhPair<D>(options, own, side(j), pair.rhat,
+                                               Vec<D>(vi - s.velocity(j)), pair.Fi, pair.Fj);
       r.dv += q.dv;
       r.de += q.de;
       r.signal = std::max(r.signal, q.signal);

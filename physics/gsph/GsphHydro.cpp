@@ -8,6 +8,7 @@
 #include "framework/base/Parallel.hpp"
 #include "framework/scene/Scene.hpp"
 #include "physics/common/HydroSweep.hpp"
+#include "physics/common/TwoKernelPair.hpp"
 #include "physics/crksph/CrkPairPhysics.hpp"
 #include "physics/cspm/CspmCorrection.hpp"
 #include "physics/gradh/GradhDensity.hpp"
@@ -100,7 +101,6 @@ void GsphHydro<D>::gradients(const StageContext<D>& s) {
 template <int D>
 template <class K>
 void GsphHydro<D>::sweep(StageContext<D>& s) {
-  constexpr double support = K::kSupport;
   const GsphSolver solver = solver_;
   const GsphLimiter limiter = limiter_;
   const bool reconstruct = limiter != GsphLimiter::None;
@@ -129,17 +129,12 @@ void GsphHydro<D>::sweep(StageContext<D>& s) {
     const double rhoI = s.density(ii), pI = s.p[i], cI = s.c[i], eI = s.energy(ii);
     OwnerRates<D> r;
     r.signal = 2.0 * cI;
+    TwoKernelPair<D> pair;
     for (Index j : s.neighbors->neighbors(i)) {
-      const Vec<D> xij = xi - s.position(j);
-      const double r2 = xij.squaredNorm();
       const std::size_t k = static_cast<std::size_t>(j);
-      const double hj = s.h[k];
-      const double reach = support * std::max(hi, hj);
-      if (r2 >= reach * reach || r2 == 0.0) continue;
-      const double rij = std::sqrt(r2);
-      const double Fi = rij < support * hi ? kernelDerivative<K, D>(rij, hi) : 0.0;
-      const double Fj = rij < support * hj ? kernelDerivative<K, D>(rij, hj) : 0.0;
-      const Vec<D> rhat = xij / rij;
+      if (!twoKernelPair<K, D>(Vec<D>(xi - s.position(j)), hi, s.h[k], pair)) continue;
+      const double rij = pair.r, Fi = pair.Fi, Fj = pair.Fj;
+      const Vec<D>& rhat = pair.rhat;
       const Vec<D> axis = -rhat;  // from i to j
       const Vec<D> vj = s.velocity(j);
       const double ui = vi.dot(axis), uj = vj.dot(axis);
