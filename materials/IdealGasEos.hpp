@@ -3,6 +3,8 @@
 // examples 1-3).
 //
 // Usage:  eos = { type = "ideal-gas", gamma = 1.4 }      # gamma > 1
+#include <algorithm>
+
 #include "framework/catalog/Catalog.hpp"
 
 namespace pecm {
@@ -25,6 +27,9 @@ class IdealGasEos final : public Eos {
     return p / ((gamma_ - 1.0) * rho);
   }
   double minimumEnergy(double) const override { return 0.0; }
+  void minimumEnergies(std::span<const double>, std::span<double> eMin) const override {
+    std::fill(eMin.begin(), eMin.end(), 0.0);
+  }
   double gammaLawIndex() const override { return gamma_; }
   void evaluate(std::span<const double> rho, std::span<const double> e, std::span<double> p,
                 std::span<double> c) const override;

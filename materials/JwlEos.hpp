@@ -42,6 +42,9 @@ class JwlEos final : public Eos {
   }
   // c^2 = g + omega p_ref / rho + omega (1 + omega) e, g = -(V / rho) dp_ref/dV: c^2 = 0 at
   double minimumEnergy(double rho) const override;
+  void minimumEnergies(std::span<const double> rho, std::span<double> eMin) const override {
+    for (std::size_t i = 0; i < rho.size(); ++i) eMin[i] = minimumEnergy(rho[i]);
+  }
   const Parameters& parameters() const { return q_; }
 
  private:

@@ -43,6 +43,9 @@ class LinearMieGruneisenEos final : public Eos {
     if (gamma_ == 1.0) return -std::numeric_limits<double>::infinity();  // c^2 = c0^2 always
     return -c0_ * c0_ * (1.0 + (gamma_ - 1.0) * (1.0 - rho0_ / rho)) / (gamma_ * (gamma_ - 1.0));
   }
+  void minimumEnergies(std::span<const double> rho, std::span<double> eMin) const override {
+    for (std::size_t i = 0; i < rho.size(); ++i) eMin[i] = minimumEnergy(rho[i]);
+  }
 
  private:
   double c0_, gamma_, rho0_;

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include "framework/catalog/EosModule.hpp"
+#include "materials/JwlEos.hpp"
 
 #include "materials/IdealGasEos.hpp"
 #include "materials/LinearMieGruneisenEos.hpp"
+#include "tests/SourceScene.hpp"
 
 using namespace pecm;
 
@@ -104,4 +109,57 @@ TEST(Eos, MinimumEnergyIsWhereTheSoundSpeedVanishes) {
   // At the reference density the consistent bound is -c0^2 / (gamma (gamma - 1)).
   LinearMieGruneisenEos metal(1290.0, 5.0, 15750.0, LinearMieGruneisenEos::SoundSpeed::Consistent);
   EXPECT_DOUBLE_EQ(metal.minimumEnergy(15750.0), -1290.0 * 1290.0 / 20.0);
+}
+
+// The batched bound (one virtual call per block of the state check) is the pointwise one.
+TEST(Eos, BatchedMinimumEnergyIsThePointwiseOne) {
+  const IdealGasEos gas(1.4);
+  const LinearMieGruneisenEos consistent(1290.0, 5.0, 15750.0,
+                                         LinearMieGruneisenEos::SoundSpeed::Consistent);
+  const LinearMieGruneisenEos gammaLaw(1290.0, 5.0, 15750.0,
+                                       LinearMieGruneisenEos::SoundSpeed::GammaLaw);
+  const JwlEos jwl({3.712e11, 3.231e9, 4.15, 0.95, 0.30, 1630.0});
+  const std::vector<double> rho{0.5, 1.0, 900.0, 1630.0, 9000.0, 15750.0, 30000.0};
+  for (const Eos* eos : std::vector<const Eos*>{&gas, &consistent, &gammaLaw, &jwl}) {
+    std::vector<double> eMin(rho.size(), 1.0);
+    eos->minimumEnergies(rho, eMin);
+    for (std::size_t i = 0; i < rho.size(); ++i) {
+      EXPECT_EQ(eMin[i], eos->minimumEnergy(rho[i])) << eos->typeName() << " " << rho[i];
+    }
+  }
+}
+
+// The state check runs over chunks of a matter's particles with each chunk's bounds batched:
+// of two bad particles in different chunks the first in particle order is named.
+TEST(Eos, StateCheckNamesTheFirstBadParticleAcrossChunks) {
+  test::SourceScene s("scenes/sod.toml", {"discretization.dx=1e-3"});
+  Simulation<1> sim(s.scene, s.catalog);
+  const auto& cloud = sim.cloud();
+  ASSERT_GT(sim.matters()[0]->end() - sim.matters()[0]->begin(), 800);
+  std::vector<double> e(cloud.e(), cloud.e() + cloud.size());
+  StageContext<1> stage;
+  stage.n = cloud.size();
+  stage.x = cloud.x();
+  stage.v = cloud.v();
+  stage.rho = cloud.rho();
+  stage.e = e.data();
+  auto named = [&] {
+    try {
+      checkPhysicalState(stage, sim.matters());
+    } catch (const NonPhysicalStateError& err) {
+      return std::string(err.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(named(), "no error");
+  e[700] = -1.0;
+  EXPECT_NE(named().find("particle 700 of matter 'left'"), std::string::npos) << named();
+  e[300] = -1.0;
+  EXPECT_NE(named().find("particle 300 of matter 'left'"), std::string::npos) << named();
+  e[300] = e[700] = cloud.e()[0];
+  std::vector<double> rho(cloud.rho(), cloud.rho() + cloud.size());
+  rho[555] = 0.0;  // a bound at a zero density is not evaluated into the verdict
+  stage.rho = rho.data();
+  EXPECT_NE(named().find("particle 555 of matter 'left' has a non-positive"), std::string::npos)
+      << named();
 }

@@ -105,3 +105,63 @@ TEST(NeighborList, GhostsAreNeighborsButNotOwners) {
             (std::vector<Index>{1, 3}));
   EXPECT_EQ(list.neighbors(2).size(), 1u);
 }
+
+// Per-point radii (a density jump): pairs interact when closer than max(R_i, R_j). The lists
+// stay complete while R_k + d_k + d_max <= E_k for every k, so points that have not moved let
+// the others move by their whole skin, not half of it; a point that moves by as much is caught.
+TEST(NeighborList, PointsAtRestLetTheOthersUseTheirWholeSkin) {
+  constexpr std::size_t n = 400;
+  const double skin = 0.25;  // relative
+  std::vector<double> x(n), radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // 300 points at spacing 0.01 (radius 0.02), then 100 at 0.08 (radius 0.16).
+    x[i] = i < 300 ? 0.01 * static_cast<double>(i) : 3.0 + 0.08 * static_cast<double>(i - 300);
+    radius[i] = i < 300 ? 0.02 : 0.16;
+  }
+  auto exact = [&](const std::vector<double>& y) {
+    std::set<std::pair<int, int>> pairs;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (i != j && std::abs(y[i] - y[j]) < std::max(radius[i], radius[j])) {
+          pairs.insert({static_cast<int>(i), static_cast<int>(j)});
+        }
+      }
+    }
+    return pairs;
+  };
+  auto listed = [&](const NeighborList<1>& list, const std::vector<double>& y) {
+    std::set<std::pair<int, int>> pairs;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (Index j : list.neighbors(i)) {
+        if (std::abs(y[i] - y[static_cast<std::size_t>(j)]) <
+            std::max(radius[i], radius[static_cast<std::size_t>(j)])) {
+          pairs.insert({static_cast<int>(i), j});
+        }
+      }
+    }
+    return pairs;
+  };
+  NeighborList<1> list;
+  list.build(x, n, radius, skin);
+  // The small points' skin is 0.005. The large ones move by 0.004 (left and right alternately,
+  // so that pairs among them close by 0.008): more than half the small skin, within the whole.
+  std::vector<double> y = x;
+  for (std::size_t i = 300; i < n; ++i) y[i] += (i % 2 == 0 ? 0.004 : -0.004);
+  EXPECT_FALSE(list.needsRebuild(y, n, radius));
+  EXPECT_EQ(listed(list, y), exact(y));
+  // Beyond the small points' skin (0.006 > 0.005: a small point's pair with a large one may
+  // have closed by that much) is caught.
+  for (std::size_t i = 300; i < n; ++i) y[i] = x[i] + (i % 2 == 0 ? 0.006 : -0.006);
+  EXPECT_TRUE(list.needsRebuild(y, n, radius));
+  // A small point that moves by 0.003 next to the large ones' 0.004: 0.02 + 0.003 + 0.004 > 0.025.
+  y = x;
+  for (std::size_t i = 300; i < n; ++i) y[i] += 0.004;
+  y[299] += 0.003;
+  EXPECT_TRUE(list.needsRebuild(y, n, radius));
+  // A reserve for growth: radii that may grow by 20 % leave no room for 0.004 (0.024 + 0.004 >
+  // 0.025).
+  y = x;
+  for (std::size_t i = 300; i < n; ++i) y[i] += 0.004;
+  EXPECT_FALSE(list.needsRebuild(y, n, radius, 0.0));
+  EXPECT_TRUE(list.needsRebuild(y, n, radius, 0.2));
+}

@@ -1,5 +1,7 @@
 #include "framework/catalog/EosModule.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -20,23 +22,35 @@ namespace {
   throw NonPhysicalStateError(s.str());
 }
 
-// Whether particle i's state is physical; with `report`, throws the reason if it is not.
+// Whether particle i's state is physical, given the EOS's energy bound at its density (any
+// value where the density is not positive and finite).
 template <int D>
-bool checkParticle(const StageContext<D>& s, const SubstantialMatter& m, std::size_t i,
-                   bool report) {
+inline bool isPhysical(const StageContext<D>& s, std::size_t i, double eMin) {
   const double rho = s.rho[i];
   const double e = s.e[i];
-  const bool densityOk = rho > 0.0 && std::isfinite(rho);
-  const double eMin = densityOk ? m.eos().minimumEnergy(rho) : 0.0;
   double v2 = 0.0;
   for (int d = 0; d < D; ++d) v2 += s.v[D * i + d] * s.v[D * i + d];
-  bool ok = densityOk && std::isfinite(e) && e >= eMin - energyRoundOffBand(e, eMin, v2);
+  bool ok = rho > 0.0 && std::isfinite(rho) && std::isfinite(e) &&
+            e >= eMin - energyRoundOffBand(e, eMin, v2);
   for (int d = 0; d < D; ++d) {
     ok = ok && std::isfinite(s.x[D * i + d]) && std::isfinite(s.v[D * i + d]);
   }
-  if (ok || !report) return ok;
-  if (!densityOk) unphysical(s.t, i, m, "a non-positive or non-finite density", rho, e);
+  return ok;
+}
+
+// Throws the reason why particle i's state is not physical.
+template <int D>
+[[noreturn]] void reportUnphysical(const StageContext<D>& s, const SubstantialMatter& m,
+                                   std::size_t i) {
+  const double rho = s.rho[i];
+  const double e = s.e[i];
+  if (!(rho > 0.0 && std::isfinite(rho))) {
+    unphysical(s.t, i, m, "a non-positive or non-finite density", rho, e);
+  }
   if (!std::isfinite(e)) unphysical(s.t, i, m, "a non-finite specific energy", rho, e);
+  const double eMin = m.eos().minimumEnergy(rho);
+  double v2 = 0.0;
+  for (int d = 0; d < D; ++d) v2 += s.v[D * i + d] * s.v[D * i + d];
   if (std::isfinite(v2) && e < eMin) {
     std::ostringstream what;
     what.precision(6);
@@ -50,17 +64,33 @@ bool checkParticle(const StageContext<D>& s, const SubstantialMatter& m, std::si
 
 }  // namespace
 
-// The particles are checked in parallel; the first failing one (in particle order: the one a
+// The particles are checked in parallel, in chunks whose energy bounds come from one batched
+// EOS call (no virtual call per particle); the first failing one (in particle order: the one a
 // serial scan names) is reported.
 template <int D>
 void checkPhysicalState(const StageContext<D>& s,
                         const std::vector<const SubstantialMatter*>& matters) {
+  constexpr std::size_t kCheckChunk = 256;
   for (const SubstantialMatter* m : matters) {
+    const Eos& eos = m->eos();
     const std::size_t b = static_cast<std::size_t>(m->begin());
     const std::size_t len = static_cast<std::size_t>(m->end() - m->begin());
-    const std::size_t bad =
-        firstWhere(len, [&](std::size_t k) { return !checkParticle(s, *m, b + k, false); });
-    if (bad < len) checkParticle(s, *m, b + bad, true);
+    const std::size_t chunks = (len + kCheckChunk - 1) / kCheckChunk;
+    std::size_t bad = len;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (len > kBlock)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t k0 = c * kCheckChunk, count = std::min(len, k0 + kCheckChunk) - k0;
+      if (k0 >= bad) continue;
+      std::array<double, kCheckChunk> eMin;
+      eos.minimumEnergies({s.rho + b + k0, count}, {eMin.data(), count});
+      for (std::size_t k = 0; k < count; ++k) {
+        if (!isPhysical(s, b + k0 + k, eMin[k])) {
+          bad = std::min(bad, k0 + k);
+          break;
+        }
+      }
+    }
+    if (bad < len) reportUnphysical(s, *m, b + bad);
   }
 }
 

@@ -57,6 +57,10 @@ class Eos {
   virtual double minimumEnergy(double /*rho*/) const {
     return -std::numeric_limits<double>::infinity();
   }
+  // minimumEnergy at each density of a block (one virtual call per block, as evaluate).
+  virtual void minimumEnergies(std::span<const double> rho, std::span<double> eMin) const {
+    for (std::size_t i = 0; i < rho.size(); ++i) eMin[i] = minimumEnergy(rho[i]);
+  }
 
   // Batched evaluation over a range of particles: one virtual call per block of a matter's
   // particles and stage, from several threads at once on disjoint blocks (no shared writes).

@@ -156,39 +156,36 @@ template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    double range) const {
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
-  const double slack =
-      parallelMin(nOwners, kInfinity, [&](std::size_t i) { return extended_[i] - range; });
-  return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
+  return outgrown(x, nOwners, [&](std::size_t) { return range; });
 }
 
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
-                                   std::span<const double> radius) const {
+                                   std::span<const double> radius, double growth) const {
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
-  // A pair that interacts now (r < max(R_i, R_j), say R_k) was closer than R_k + 2 d_max at the
-  // build, d_max the largest displacement since; it is listed if that is <= E_k.
-  const double slack =
-      parallelMin(nOwners, kInfinity, [&](std::size_t i) { return extended_[i] - radius[i]; });
-  return slack < 0.0 || movedFartherThan(x, nOwners, 0.5 * slack);
+  const double grown = 1.0 + growth;
+  return outgrown(x, nOwners, [&](std::size_t i) { return grown * radius[i]; });
+}
+
+// A pair that interacts now, r < max(R_i, R_j) = R_k (k the one of i, j with the larger current
+// radius), was closer than R_k + d_i + d_j <= R_k + d_k + d_max at the build: it is listed if
+// that is <= E_k. So the lists are complete while R_k + d_k + d_max <= E_k for every owner k
+// (a ghost moves with its source and has its radii). A point with a small skin that has not
+// moved (a gas at rest ahead of a wave) then allows the others twice the displacement of the
+// uniform bound 2 d_max <= min_k (E_k - R_k).
+template <int D>
+template <class Radius>
+bool NeighborList<D>::outgrown(std::span<const double> x, std::size_t nOwners,
+                               Radius&& radius) const {
+  const double dMax = largestDisplacement(x, nOwners);
+  return firstWhere(nOwners, [&](std::size_t k) {
+           return radius(k) + displacement(x, k) + dMax > extended_[k];
+         }) < nOwners;
 }
 
 template <int D>
 double NeighborList<D>::largestDisplacement(std::span<const double> x, std::size_t nOwners) const {
   return parallelMax(nOwners, 0.0, [&](std::size_t i) { return displacement(x, i); });
-}
-
-template <int D>
-bool NeighborList<D>::movedFartherThan(std::span<const double> x, std::size_t nOwners,
-                                       double limit) const {
-  const double limit2 = limit * limit;
-  return firstWhere(nOwners, [&](std::size_t i) {
-           double r2 = 0.0;
-           for (int d = 0; d < D; ++d) {
-             const double dx = x[D * i + d] - builtPositions_[D * i + d];
-             r2 += dx * dx;
-           }
-           return r2 > limit2;
-         }) < nOwners;
 }
 
 template class NeighborList<1>;

@@ -3,8 +3,8 @@
 // R_k = kernel support times h_k (a pair interacts when closer than max(R_i, R_j), which covers
 // the support of W(r, h_ij) for any mean h_ij of the two). A build lists every pair closer than
 // max(E_i, E_j), E_k = (1 + skin) R_k; the lists stay complete while every point's current
-// radius plus twice the largest displacement since the build stays within its E_k, and are
-// rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
+// radius plus its own and the largest displacement since the build stays within its E_k, and
+// are rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
 // Lists are in compressed-row form: for each owner i (the real particles), the indices j != i
 // (real or ghost) of its neighbours, sorted.
 #include <cmath>
@@ -30,8 +30,10 @@ class NeighborList {
 
   // True if the lists may be incomplete for the owners' positions x and radii `radius` (which
   // may differ from those built for, as smoothing lengths change).
-  bool needsRebuild(std::span<const double> x, std::size_t nOwners,
-                    std::span<const double> radius) const;
+  // `growth`: a fraction by which the radii may still grow before the next check (a solve of h
+  // within a step, GradhDensity), reserved from the skin.
+  bool needsRebuild(std::span<const double> x, std::size_t nOwners, std::span<const double> radius,
+                    double growth = 0.0) const;
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, double range) const;
 
   // E_i of owner i at the last build: with d_i owner i's displacement since then
@@ -60,8 +62,9 @@ class NeighborList {
   void invalidate() { stale_ = true; }
 
  private:
-  // True if some owner moved farther than `limit` since the build.
-  bool movedFartherThan(std::span<const double> x, std::size_t nOwners, double limit) const;
+  // True if for some owner k, radius(k) + d_k + d_max > E_k (the lists may be incomplete).
+  template <class Radius>
+  bool outgrown(std::span<const double> x, std::size_t nOwners, Radius&& radius) const;
 
   std::vector<Index> offsets_;
   std::vector<Index> neighbors_;

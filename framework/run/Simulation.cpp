@@ -259,7 +259,12 @@ void Simulation<D>::prepareStage(double t, const double* y) {
       for (std::size_t i = b; i < end; ++i) radius_[i] = support_ * cloud_.h[i];
     });
   }
-  if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n})) {
+  // Under summation with variable h the solve finds each stage's h from the lists (bounded by
+  // their reach, GradhDensity): a quarter of the skin is kept for its growth within a step
+  // (docs/benchmarks.md: none bounds 154 of 82350 solves of sod-1d at n_left = 200 on
+  // SSP-RK3, half of it rebuilds as often as the uniform bound did).
+  const double growth = densitySummation_ && variableH_ ? 0.25 * skinFactor_ : 0.0;
+  if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n}, growth)) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
   } else {
     cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);

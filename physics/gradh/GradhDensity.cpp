@@ -124,7 +124,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
       const bool inside = slope > 0.0 && next > lo && (bracketed ? next < hi : next <= bound);
       if (!inside) next = bracketed ? 0.5 * (lo + hi) : std::min(bound, 2.0 * h);
       // Newton converges quadratically: after a step of less than kLastStep h the residual
-      // is of order kLastStep^2, below the tolerance, and rho is m eta^D / h^D itself.
+      // is of order kLastStep^2, and rho is m eta^D / h^D itself.
       lastStep = inside && std::abs(next - h) <= kLastStep * h;
       h = next;
       if (lastStep) break;

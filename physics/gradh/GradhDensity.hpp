@@ -4,8 +4,8 @@
 //   rho_i = sum_j m_j W(r_ij, h_i)  (j = i included),   rho_i h_i^D = m_i eta^D,
 // with eta = discretization.h_over_dx, by Newton-Raphson on f(h) = rho(h) - m_i (eta / h)^D
 // inside a bisection bracket (a step that leaves the bracket bisects it), to
-// |f| <= 1e-12 rho, or until a Newton step is below 1e-7 h (its residual is then of order
-// 1e-14 and rho_i = m_i eta^D / h_i^D). From the last sums it writes the grad-h factor
+// |f| <= 1e-12 rho, or until a Newton step is below 3e-6 h (its residual is then of order
+// 1e-11, and rho_i = m_i eta^D / h_i^D). From the last sums it writes the grad-h factor
 //   Omega_i = 1 - (dh_i/drho_i) sum_j m_j dW(r_ij, h_i)/dh,  dh/drho = -h / (D rho),
 // and the velocity divergence and curl magnitude with the same kernel,
 //   div v_i = (1/rho_i) sum_j m_j (v_j - v_i) . grad_i W(r_ij, h_i),
@@ -53,8 +53,11 @@ class GradhDensity final : public PhysicsModule<D> {
 
   // The relative tolerance of the solve on f(h) (the 1e-10 with margin).
   static constexpr double kTolerance = 1e-12;
-  // A Newton step of less than this fraction of h ends the solve without the sums at the new h.
-  static constexpr double kLastStep = 1e-7;
+  // A Newton step of less than this fraction of h ends the solve without the sums at the new h:
+  // the residual left is of order kLastStep^2 (the worst on sod-1d at n_left 3200: 7.5e-12 of
+  // rho against the brute-force sum), within the 1e-10 asked; 1e-7 took 1.51 sums per solve
+  // there, 3e-6 takes 1.21 (docs/benchmarks.md).
+  static constexpr double kLastStep = 3e-6;
 
  private:
   template <class K>
