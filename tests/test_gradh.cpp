@@ -230,7 +230,7 @@ TEST(Gradh, PeriodicSodConservesMomentumAndEnergy) {
 }
 
 // The benchmark's fastest configuration: the leapfrog at cfl 0.9 with skin 0.5 (measured
-// 5.32e-3 and 1.32e-3, order 1.00; SSP-RK3 at cfl 1.0 gives 5.16e-3 and 1.28e-3 in twice the
+// 4.43e-3 and 1.10e-3, order 1.00; SSP-RK3 at cfl 1.0 gives 4.24e-3 and 1.06e-3 in twice the
 // time, docs/benchmarks.md), with one right-hand side per step.
 TEST(Gradh, ConvergesOnSodWithTheLeapfrog) {
   auto run = [](int nLeft) {
@@ -242,17 +242,18 @@ TEST(Gradh, ConvergesOnSodWithTheLeapfrog) {
   };
   const RunSummary a = run(400), b = run(1600);
   EXPECT_EQ(b.rhsEvaluations, b.steps + 1);
-  EXPECT_LT(b.report.errors.meanAbsRho, 1.4e-3);
+  EXPECT_LT(b.report.errors.meanAbsRho, 1.2e-3);
   EXPECT_GE(std::log2(a.report.errors.meanAbsRho / b.report.errors.meanAbsRho) / 2.0, 0.9);
-  EXPECT_LT(std::abs(b.report.dERel), 1e-5);  // measured 3.1e-6
+  EXPECT_LT(std::abs(b.report.dERel), 1e-5);  // measured 2.5e-6
   EXPECT_LT(b.report.dPRel, 1e-13);
 }
 
 TEST(Gradh, ConvergesOnSod) {
   const double e400 = test::sodMeanRho("sph-gradh", 400),
                e1600 = test::sodMeanRho("sph-gradh", 1600);
-  // Measured 5.08e-3 and 1.27e-3 (order 1.00; docs/benchmarks.md).
-  EXPECT_LT(e1600, 1.4e-3);
+  // Measured 4.24e-3 and 1.06e-3 (order 1.00; docs/benchmarks.md); 5.08e-3 and 1.27e-3 with
+  // the start from the scene's pressure.
+  EXPECT_LT(e1600, 1.15e-3);
   EXPECT_GE(std::log2(e400 / e1600) / 2.0, 0.8);
 }
 
@@ -266,9 +267,15 @@ TEST(Gradh, ASceneThatContradictsTheMethodIsRefusedByKey) {
       test::inputError("scenes/bench/sod-1d.toml",
                        {"run.method=\"sph-gradh\"", "discretization.smoothing=\"fixed\""});
   EXPECT_NE(fixed.find("discretization.smoothing"), std::string::npos) << fixed;
-  const std::string start =
-      test::inputError("scenes/bench/sod-1d.toml",
-                       {"run.method=\"sph\"", "discretization.summation_start=\"pressure\""});
+  // A start for the members that sum is no error for one that does not (one scene serves
+  // every method), unless the scene itself says density = "continuity".
+  EXPECT_EQ(test::inputError("scenes/bench/sod-1d.toml",
+                             {"run.method=\"sph\"", "discretization.summation_start=\"pressure\""}),
+            "no error");
+  const std::string start = test::inputError(
+      "scenes/bench/sod-1d.toml", {"run.method=\"sph\"", "discretization.density=\"continuity\"",
+                                   "discretization.summation_start=\"pressure\""});
   EXPECT_NE(start.find("summation_start"), std::string::npos) << start;
+  EXPECT_NE(start.find("density = \"continuity\""), std::string::npos) << start;
   EXPECT_EQ(test::inputError("scenes/bench/sod-1d.toml", {"run.method=\"sph-gradh\""}), "no error");
 }

@@ -207,8 +207,9 @@ TEST(Gsph, PeriodicSodConservesMomentumAndEnergy) {
 
 TEST(Gsph, ConvergesOnSod) {
   const double e400 = test::sodMeanRho("gsph", 400), e1600 = test::sodMeanRho("gsph", 1600);
-  // Measured 5.91e-3 and 1.48e-3 (order 1.00; docs/benchmarks.md).
-  EXPECT_LT(e1600, 1.6e-3);
+  // Measured 4.39e-3 and 1.08e-3 (order 1.01) with the scene's start ("energy"); 5.91e-3 and
+  // 1.48e-3 with gsph's own ("mass"; docs/benchmarks.md).
+  EXPECT_LT(e1600, 1.2e-3);
   EXPECT_GE(std::log2(e400 / e1600) / 2.0, 0.8);
 }
 

@@ -127,11 +127,16 @@ inline double kernelValue(double r, double h) {
   return K::template sigma<D>() * intPow<D>(hinv) * K::template shape<D>(r * hinv);
 }
 
+// dW/dr (r, h) from hinv = 1 / h (pair loops that keep 1/h per particle: no division per pair).
+template <class K, int D>
+inline double kernelDerivativeOfInverse(double r, double hinv) {
+  return K::template sigma<D>() * intPow<D + 1>(hinv) * K::template shapeDerivative<D>(r * hinv);
+}
+
 // dW/dr (r, h); grad_i W_ij = dW/dr(r_ij) x_ij / r_ij.
 template <class K, int D>
 inline double kernelDerivative(double r, double h) {
-  const double hinv = 1.0 / h;
-  return K::template sigma<D>() * intPow<D + 1>(hinv) * K::template shapeDerivative<D>(r * hinv);
+  return kernelDerivativeOfInverse<K, D>(r, 1.0 / h);
 }
 
 // d^2W/dr^2 (r, h).

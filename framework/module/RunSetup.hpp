@@ -24,8 +24,9 @@ struct MethodRequirements {
 struct MethodNeeds {
   bool densitySummation = false;  // discretization.density = "summation"
   bool variableH = false;         // discretization.smoothing = "density"
-  // The default of discretization.summation_start under summation ("pressure" or "mass").
-  const char* summationStart = "pressure";
+  // The default of discretization.summation_start under summation ("energy", "pressure" or
+  // "mass").
+  const char* summationStart = "energy";
 };
 
 class Matter;

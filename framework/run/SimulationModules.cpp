@@ -57,8 +57,12 @@ void Simulation<D>::buildModules() {
   const std::string start =
       disc.choice("summation_start", needs.densitySummation ? needs.summationStart : "energy",
                   {"energy", "pressure", "mass"});
-  if (disc.has("summation_start") && !densitySummation_) {
-    disc.fail("summation_start", "applies to density = \"summation\" only");
+  // A scene that every method runs (pecm compare) may set it for the members that sum: it is a
+  // contradiction only beside an explicit density = "continuity".
+  if (disc.has("summation_start") && !densitySummation_ && disc.has("density")) {
+    disc.fail("summation_start",
+              "applies to density = \"summation\" only (the scene sets "
+              "density = \"continuity\")");
   }
   pressureStart_ = densitySummation_ && start == "pressure";
   massStart_ = densitySummation_ && start == "mass";

@@ -15,9 +15,9 @@
 //                    summation_start = "energy"  # or "pressure": under summation, e_i from
 //                                            # the scene's p and the summed initial density;
 //                                            # or "mass": m_i scaled to the scene's density
-//                    (a method may presuppose some of these: sph-gradh takes "summation",
-//                    "density" and "pressure" as its defaults and refuses others; gsph
-//                    "summation", "density" and "mass")
+//                    (a method may presuppose some of these: sph-gradh takes "summation"
+//                    and "density" as its defaults and refuses others; gsph "summation",
+//                    "density" and refuses others, and starts from "mass" by default)
 //                    lattice = "cubic"       # or "hexagonal" (2D triangular, 3D fcc)
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)

@@ -18,18 +18,29 @@ struct TwoKernelPair {
   Vec<D> rhat;  // x_ij / r
 };
 
-// Fills p for the separation x_ij = x_i - x_j; false outside both supports (or at r = 0).
+// Fills p for the separation x_ij = x_i - x_j, with the smoothing lengths and their inverses;
+// false outside both supports (or at r = 0).
 template <class K, int D>
-inline bool twoKernelPair(const Vec<D>& xij, double hi, double hj, TwoKernelPair<D>& p) {
+inline bool twoKernelPair(const Vec<D>& xij, double hi, double hj, double hinvI, double hinvJ,
+                          TwoKernelPair<D>& p) {
   constexpr double support = K::kSupport;
   const double r2 = xij.squaredNorm();
   const double reach = support * std::max(hi, hj);
   if (r2 >= reach * reach || r2 == 0.0) return false;
   p.r = std::sqrt(r2);
-  p.Fi = p.r < support * hi ? kernelDerivative<K, D>(p.r, hi) : 0.0;
-  p.Fj = p.r < support * hj ? kernelDerivative<K, D>(p.r, hj) : 0.0;
-  p.rhat = xij / p.r;
+  p.Fi = p.r < support * hi ? kernelDerivativeOfInverse<K, D>(p.r, hinvI) : 0.0;
+  p.Fj = p.r < support * hj ? kernelDerivativeOfInverse<K, D>(p.r, hinvJ) : 0.0;
+  if constexpr (D == 1) {
+    p.rhat[0] = xij[0] < 0.0 ? -1.0 : 1.0;  // sqrt(x^2) = |x| exactly
+  } else {
+    p.rhat = xij / p.r;
+  }
   return true;
+}
+
+template <class K, int D>
+inline bool twoKernelPair(const Vec<D>& xij, double hi, double hj, TwoKernelPair<D>& p) {
+  return twoKernelPair<K, D>(xij, hi, hj, 1.0 / hi, 1.0 / hj, p);
 }
 
 }  // namespace pecm

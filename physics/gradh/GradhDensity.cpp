@@ -78,6 +78,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
       const double w0 = kernelValue<K, D>(0.0, h);
       DensitySums r{mi * w0, mi * kernelDh<K, D>(0.0, h, w0)};
       const double reach2 = support * support * h * h;
+      const double invH = 1.0 / h;  // no division per pair
       for (Index j : neighbours) {
         const Vec<D> xij = xi - s.position(j);
         const double r2 = xij.squaredNorm();
@@ -87,8 +88,14 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
         const double dw = kernelDerivative<K, D>(rj, h);
         const double mj = weight[static_cast<std::size_t>(j)];
         r.rho += mj * w;
-        r.drhodh -= mj * (D * w + rj * dw) / h;
-        const Vec<D> g = (dw / rj) * xij;
+        r.drhodh -= mj * (D * w + rj * dw) * invH;
+        // grad_i W = dW/dr x_ij / r_ij, in 1D the sign of x_ij.
+        Vec<D> g;
+        if constexpr (D == 1) {
+          g[0] = xij[0] < 0.0 ? -dw : dw;
+        } else {
+          g = (dw / rj) * xij;
+        }
         const Vec<D> vji = s.velocity(j) - vi;
         r.div += mj * vji.dot(g);
         if constexpr (D == 2) r.rot[2] += mj * (vji[0] * g[1] - vji[1] * g[0]);

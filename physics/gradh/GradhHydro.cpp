@@ -33,6 +33,7 @@ template <int D>
 void GradhHydro<D>::prepare(const StageContext<D>& s) {
   A_.resize(s.nAll);
   alphaI_.resize(s.nAll);
+  invH_.resize(s.nAll);
   const double* omega = s.field(omega_);
   const double* divv = s.field(Field::VelocityDivergence);
   const double* curl = s.field(curl_);
@@ -46,6 +47,7 @@ void GradhHydro<D>::prepare(const StageContext<D>& s) {
       f = div > 0.0 ? div / (div + curl[j] + floor) : 0.0;
     }
     alphaI_[j] = alpha_ * f;
+    invH_[j] = 1.0 / s.h[j];
   }
 }
 
@@ -68,13 +70,14 @@ void GradhHydro<D>::sweep(StageContext<D>& s) {
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
     const double hi = s.h[i];
+    const double hinvI = invH_[i];
     const GradhSide own = side(ii);
     OwnerRates<D> r;
     r.signal = 2.0 * own.c;
     TwoKernelPair<D> pair;
     for (Index j : s.neighbors->neighbors(i)) {
-      if (!twoKernelPair<K, D>(Vec<D>(xi - s.position(j)), hi, s.h[static_cast<std::size_t>(j)],
-                               pair)) {
+      const std::size_t k = static_cast<std::size_t>(j);
+      if (!twoKernelPair<K, D>(Vec<D>(xi - s.position(j)), hi, s.h[k], hinvI, invH_[k], pair)) {
         continue;
       }
       const GradhPairRates<D> q = gradhPair<D>(options, own, side(j), pair.rhat,

@@ -48,7 +48,7 @@ class GradhHydro final : public PhysicsModule<D> {
   double alpha_ = 0.8;
   bool balsara_ = true;
   Field omega_, curl_;
-  std::vector<double> A_, alphaI_;
+  std::vector<double> A_, alphaI_, invH_;  // invH_: 1 / h_j
   StepLimit stableStep_;
 };
 
