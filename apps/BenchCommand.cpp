@@ -116,8 +116,10 @@ int commandBench(const CommandOptions& options) {
   }
   const std::filesystem::path out = options.outDir;
   std::filesystem::create_directories(out / "bench-runs");
-  useProgramCopy(out / "bench-runs" / "program");
   const std::string stem = std::filesystem::path(options.scene).stem().string();
+  // One copy per scene: `make bench` runs two scenes' ladders at once into the same folder, and
+  // a copy that the other is running cannot be overwritten ("Text file busy").
+  useProgramCopy(out / "bench-runs" / ("program-" + stem));
   const std::filesystem::path csv = out / (stem + "-bench.csv");
   const std::filesystem::path partial = csv.string() + ".partial";
   std::ofstream f(partial);
