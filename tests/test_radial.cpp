@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/exact/RadialProblem.hpp"
@@ -75,7 +77,9 @@ TEST(RadialProblem, MetricsRadiusNeedsARadialProblem) {
 }
 
 TEST(RadialRuns, SedovTwoDimensionalCoarse) {
-  // sph at dx = 0.02 (2500 particles); measured: shock radius +2.7 %.
+  // sph at dx = 0.02 (2500 particles); measured: shock radius +3.9 % (+2.2 % at the scene's
+  // dx = 0.01, within the 3 % asked). Before the walls reflected crossing particles the run lost
+  // 5.3 % of its energy through the symmetry planes and its shock sat at +2.7 %.
   SourceScene s("scenes/2d/sedov.toml", {"discretization.dx=0.02"});
   Simulation<2> sim(s.scene, s.catalog);
   const RunSummary r = pecm::test::runWithoutOutput(sim);
@@ -83,11 +87,50 @@ TEST(RadialRuns, SedovTwoDimensionalCoarse) {
   const RadialReport& q = r.report.radial;
   EXPECT_EQ(r.report.exact, "sedov");
   EXPECT_NEAR(q.shockRadiusExact, 0.5499, 1e-4);
-  EXPECT_NEAR(q.shockRadius / q.shockRadiusExact, 1.0, 0.03) << q.shockRadius;
-  EXPECT_GT(q.plateauRho, 2.5);  // the smeared peak of the jump to 6
-  // Measured -5.3e-2: density summation with density-scaled h and no grad-h terms does not
-  // conserve energy exactly (docs/multid.md); the continuity form keeps 1e-4 where it runs.
-  EXPECT_LT(std::abs(r.report.dERel), 0.06);
+  EXPECT_NEAR(q.shockRadius / q.shockRadiusExact, 1.0, 0.045) << q.shockRadius;
+  EXPECT_GT(q.plateauRho, 2.5);               // the smeared peak of the jump to 6
+  EXPECT_LT(std::abs(r.report.dERel), 1e-3);  // measured -9.7e-5
+}
+
+// The symmetry planes do no work: the corner particle of the hot spot, whose h is many times
+// its distance to the walls, drifted through them (its image's repulsion dW/dr(2d) vanishes as
+// d/h -> 0) and lost its image, and the quadrant lost 4.9 % (sph) and 6.0 % (sph-gradh) of its
+// energy at dx = 0.04. A wall now reflects a particle that crossed it and keeps its image while
+// it is beyond.
+TEST(RadialRuns, SymmetryWallsConserveTheBlastsEnergy) {
+  for (const char* method : {"sph", "sph-gradh"}) {
+    SourceScene s("scenes/2d/sedov.toml",
+                  {"discretization.dx=0.04", "matter.0.hot_spot.radius=0.05",
+                   std::string("run.method=\"") + method + "\""});
+    Simulation<2> sim(s.scene, s.catalog);
+    const RunSummary r = pecm::test::runWithoutOutput(sim);
+    ASSERT_NEAR(r.endTime, 0.3, 1e-12) << method;
+    EXPECT_LT(std::abs(r.report.dERel), 1e-3) << method;  // measured 1.3e-4 and -9.3e-5
+    const auto& c = sim.cloud();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      EXPECT_GE(c.x()[2 * i], 0.0) << method << " " << i;
+      EXPECT_GE(c.x()[2 * i + 1], 0.0) << method << " " << i;
+    }
+  }
+}
+
+// With its walls the quadrant is the full box's blast: the same shock and peak as the blast
+// of four times the energy in [-1, 1]^2 (sph, dx = 0.04; measured radii 0.5939 and 0.5939,
+// peaks 2.7286 and 2.7282; before the walls reflected the quadrant's were 0.5922 and 2.7158).
+TEST(RadialRuns, TheQuadrantIsTheFullBoxsBlast) {
+  const std::vector<std::string> coarse{"discretization.dx=0.04", "matter.0.hot_spot.radius=0.05"};
+  std::vector<std::string> full = coarse;
+  full.push_back("matter.0.region={ x = [-1.0, 1.0], y = [-1.0, 1.0] }");
+  full.push_back("matter.0.hot_spot.energy=1.0");
+  auto run = [](const std::vector<std::string>& overrides) {
+    SourceScene s("scenes/2d/sedov.toml", overrides);
+    Simulation<2> sim(s.scene, s.catalog);
+    return pecm::test::runWithoutOutput(sim);
+  };
+  const RunSummary q = run(coarse), f = run(full);
+  EXPECT_NEAR(q.report.radial.shockRadius / f.report.radial.shockRadius, 1.0, 1e-3);
+  EXPECT_NEAR(q.report.radial.plateauRho / f.report.radial.plateauRho, 1.0, 1e-3);
+  EXPECT_LT(std::abs(f.report.dERel), 1e-3);
 }
 
 namespace {

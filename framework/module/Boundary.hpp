@@ -1,7 +1,8 @@
 #pragma once
 // A boundary condition on one face (axis, side) of the scene's domain. Buffers extend the
 // regions of the matters at the face before particles are made; walls and periodic faces add
-// ghost images at each neighbour rebuild; periodic faces also wrap particles that left the box.
+// ghost images at each neighbour rebuild; periodic faces also wrap particles that left the box,
+// walls reflect those that crossed them.
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ class Boundary {
                           GhostSet<D>& /*ghosts*/) const {}
   // Moves particles that left a periodic box back into it; true if any moved.
   virtual bool wrap(double* /*x*/, std::size_t /*n*/) const { return false; }
+  // Reflects particles that crossed a wall back into the domain (position mirrored, normal
+  // velocity reversed); true if any moved.
+  virtual bool reflect(double* /*x*/, double* /*v*/, std::size_t /*n*/) const { return false; }
 };
 
 }  // namespace pecm

@@ -162,7 +162,15 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
                           describeStepLimit());
     bool wrapped = false;
     for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
-    if (wrapped) integrator.wrapped();
+    // A reflected particle's rates are the mirror of those held: the integrator starts again.
+    bool reflected = false;
+    for (const auto& b : boundaries_)
+      reflected |= b->reflect(cloud_.x(), cloud_.v(), cloud_.size());
+    if (reflected) {
+      integrator.reset();
+    } else if (wrapped) {
+      integrator.wrapped();
+    }
     const std::vector<Index> moved = transferMatter(t);
     if (!moved.empty()) {
       run.guards->renumber(moved);

@@ -1,5 +1,7 @@
 #include "physics/boundaries/MirrorBoundaries.hpp"
 
+#include <cmath>
+
 namespace pecm {
 
 namespace {
@@ -24,10 +26,25 @@ void WallBoundary<D>::makeGhosts(const double* x, std::size_t n, double range,
                                  GhostSet<D>& ghosts) const {
   const std::size_t count = n + ghosts.size();
   for (std::size_t i = 0; i < count; ++i) {
+    // Within range on either side: a particle that crossed the wall during a step keeps its
+    // image until the step's end reflects it.
     const double d = coordinate(x, n, ghosts, i, axis_) - face_;
-    const bool inside = side_ == 0 ? (d >= 0.0 && d < range) : (d <= 0.0 && -d < range);
-    if (inside) ghosts.add({static_cast<Index>(i), axis_, -1.0, 2.0 * face_});
+    if (std::abs(d) < range) ghosts.add({static_cast<Index>(i), axis_, -1.0, 2.0 * face_});
   }
+}
+
+template <int D>
+bool WallBoundary<D>::reflect(double* x, double* v, std::size_t n) const {
+  bool moved = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    double& xa = x[D * i + axis_];
+    if (side_ == 0 ? xa < face_ : xa > face_) {
+      xa = 2.0 * face_ - xa;
+      v[D * i + axis_] = -v[D * i + axis_];
+      moved = true;
+    }
+  }
+  return moved;
 }
 
 template <int D>
