@@ -190,7 +190,10 @@ TEST(Scheduler, ExplainPrintsTheModuleGraphAndTheArkodeParts) {
   for (const char* line :
        {"eos", "explicit  density,energy -> pressure,sound-speed", "sph-hydro", "kinematics",
         "heat-conduction", "implicit  position,density,energy -> energy-rate",
-        "time integration: ARKStep IMEX", "ARKStep IMEX, ARK3(2)4L[2]SA"}) {
+        "time integration: ARKStep IMEX", "ARKStep IMEX, ARK3(2)4L[2]SA",
+        // 1D at eta 1.5 with the cubic spline's support 2 h: +-1, +-2 spacings.
+        "resolution: eta = h_over_dx = 1.5",
+        "support 2 h: 4 neighbours on a cubic lattice (6 in"}) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   }
   // A scene without stiff modules stays on ERKStep and builds no conduction.

@@ -119,3 +119,21 @@ TEST(Kernels, SecondDerivativesMatchFiniteDifferences) {
   checkSecondDerivative<WendlandC2Kernel, 3>();
   checkSecondDerivative<QuinticSplineKernel, 2>();
 }
+
+// The neighbour number: the lattice count and the continuum value V_D (s eta)^D.
+TEST(Kernels, NeighbourNumberOfALattice) {
+  // 1D at eta 1.5 (support 3 spacings, exclusive): +-1, +-2.
+  EXPECT_EQ(neighbourNumber(1, 2.0, 1.5).lattice, 4);
+  EXPECT_DOUBLE_EQ(neighbourNumber(1, 2.0, 1.5).continuum, 6.0);
+  // 2D at eta 1.5: the points with i^2 + j^2 < 9 besides the centre, the 5 x 5 square's 24.
+  EXPECT_EQ(neighbourNumber(2, 2.0, 1.5).lattice, 24);
+  // 3D at eta 1.5: 4 pi / 3 * 27 = 113.1 (issue 24's "113 neighbours"); the cubic lattice has
+  // 92 (the 5^3 cube less its 32 points with i^2 + j^2 + k^2 >= 9, less the centre).
+  EXPECT_NEAR(neighbourNumber(3, 2.0, 1.5).continuum, 113.097, 1e-3);
+  EXPECT_EQ(neighbourNumber(3, 2.0, 1.5).lattice, 92);
+  // SWIFT's 48 neighbours: support * eta = 2.2544.
+  EXPECT_NEAR(neighbourNumber(3, 2.0, 1.1272).continuum, 48.0, 0.05);
+  // The lattice count approaches the continuum as the support grows.
+  const NeighbourNumber wide = neighbourNumber(3, 2.0, 6.0);
+  EXPECT_NEAR(static_cast<double>(wide.lattice) / wide.continuum, 1.0, 0.02);  // 7122 / 7238
+}

@@ -112,6 +112,16 @@ struct QuinticSplineKernel {
   }
 };
 
+// The neighbour number of a resolution eta = h / dx with a kernel of support `support` h: the
+// points of a cubic lattice closer than support * eta spacings to one of them (itself excluded),
+// and the continuum value V_D (support eta)^D: 2 s eta, pi (s eta)^2, 4 pi / 3 (s eta)^3
+// (SWIFT's "48 neighbours" in 3D are the continuum value at support * eta = 2.254).
+struct NeighbourNumber {
+  long lattice = 0;
+  double continuum = 0.0;
+};
+NeighbourNumber neighbourNumber(int dimension, double support, double eta);
+
 template <int N>
 inline double intPow(double x) {
   if constexpr (N == 0)

@@ -1,6 +1,7 @@
 // The parts of a Simulation that a scene adds beyond its particles: the boundaries, the modules
 // of the method, of the matters (sources) and of the [[module]] tables, and the module graph.
 #include <algorithm>
+#include <sstream>
 
 #include "framework/base/Errors.hpp"
 #include "framework/run/Simulation.hpp"
@@ -147,6 +148,14 @@ std::string Simulation<D>::explain() const {
   std::string s = "module graph of " + scene_.document->file().string() + " (method " +
                   scene_.method + ", D = " + std::to_string(D) + "), in evaluation order:\n" +
                   scheduler_->explain(catalog_.fields());
+  const NeighbourNumber ngb = neighbourNumber(D, support_, scene_.hOverDx);
+  std::ostringstream res;
+  res.precision(4);
+  res << "  resolution: eta = h_over_dx = " << scene_.hOverDx << " ("
+      << (variableH_ ? "h = eta (m/rho)^(1/D)" : "h = eta dx") << "), support " << support_
+      << " h: " << ngb.lattice << " neighbours on a cubic lattice (" << ngb.continuum
+      << " in the continuum)\n";
+  s += res.str();
   s += "  integrated state per particle: position, velocity, density, energy";
   if (cloud_.layout.extra) s += "; and the external-energy account";
   s += "\n  time integration: ";
