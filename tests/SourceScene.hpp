@@ -55,6 +55,19 @@ inline RunSummary runWithoutOutput(const std::string& file, std::vector<std::str
   return runWithoutOutput(simulation);
 }
 
+// A stage over the 1D cloud's positions, velocities and densities with the energies e (the
+// state checks' input, checkPhysicalState).
+inline StageContext<1> stateStage(const Simulation<1>& sim, double* e) {
+  const auto& cloud = sim.cloud();
+  StageContext<1> stage;
+  stage.n = cloud.size();
+  stage.x = cloud.x();
+  stage.v = cloud.v();
+  stage.rho = cloud.rho();
+  stage.e = e;
+  return stage;
+}
+
 // mean_rho of a method on scenes/bench/sod-1d.toml at n_left, with the settings the bench
 // gives the grad-h members (h_over_dx 1.0, cfl 1.0).
 inline double sodMeanRho(const std::string& method, int nLeft) {

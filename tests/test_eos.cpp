@@ -137,12 +137,7 @@ TEST(Eos, StateCheckNamesTheFirstBadParticleAcrossChunks) {
   const auto& cloud = sim.cloud();
   ASSERT_GT(sim.matters()[0]->end() - sim.matters()[0]->begin(), 800);
   std::vector<double> e(cloud.e(), cloud.e() + cloud.size());
-  StageContext<1> stage;
-  stage.n = cloud.size();
-  stage.x = cloud.x();
-  stage.v = cloud.v();
-  stage.rho = cloud.rho();
-  stage.e = e.data();
+  StageContext<1> stage = test::stateStage(sim, e.data());
   auto named = [&] {
     try {
       checkPhysicalState(stage, sim.matters());

@@ -138,12 +138,7 @@ TEST(Guards, EnergyBelowTheEosBoundIsNamed) {
   Simulation<1> sim(s.scene, s.catalog);
   const auto& cloud = sim.cloud();
   std::vector<double> e(cloud.e(), cloud.e() + cloud.size());
-  StageContext<1> stage;
-  stage.n = cloud.size();
-  stage.x = cloud.x();
-  stage.v = cloud.v();
-  stage.rho = cloud.rho();
-  stage.e = e.data();
+  StageContext<1> stage = test::stateStage(sim, e.data());
   checkPhysicalState(stage, sim.matters());
   e[2] = -1.0;
   try {
