@@ -75,7 +75,7 @@ pecm_test(test_multid test_multid.cpp
 pecm_test(test_shapes test_shapes.cpp)
 pecm_test(test_threads test_threads.cpp)
 pecm_test(test_vector_ops test_vector_ops.cpp)
-pecm_test(test_radial test_radial.cpp)
+pecm_test(test_radial test_radial.cpp LONG "RadialRuns.SedovTwoDimensionalAtTheScenesResolution")
 pecm_test(test_beam test_beam.cpp)
 pecm_test(test_conduction test_conduction.cpp LONG "HeatConduction.ImplicitSteps*")
 pecm_test(test_jwl test_jwl.cpp)

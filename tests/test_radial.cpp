@@ -92,6 +92,17 @@ TEST(RadialRuns, SedovTwoDimensionalCoarse) {
   EXPECT_LT(std::abs(r.report.dERel), 1e-3);  // measured -9.7e-5
 }
 
+// The 3 % at the scene's own resolution (dx = 0.01, 10000 particles): measured +2.2 %,
+// dE_rel -9.7e-5 (a whole run: labelled long).
+TEST(RadialRuns, SedovTwoDimensionalAtTheScenesResolution) {
+  SourceScene s("scenes/2d/sedov.toml", {});
+  Simulation<2> sim(s.scene, s.catalog);
+  const RunSummary r = pecm::test::runWithoutOutput(sim);
+  const RadialReport& q = r.report.radial;
+  EXPECT_NEAR(q.shockRadius / q.shockRadiusExact, 1.0, 0.03) << q.shockRadius;
+  EXPECT_LT(std::abs(r.report.dERel), 1e-3);
+}
+
 // The symmetry planes do no work: the corner particle of the hot spot, whose h is many times
 // its distance to the walls, drifted through them (its image's repulsion dW/dr(2d) vanishes as
 // d/h -> 0) and lost its image, and the quadrant lost 4.9 % (sph) and 6.0 % (sph-gradh) of its
