@@ -259,11 +259,11 @@ void Simulation<D>::prepareStage(double t, const double* y) {
       for (std::size_t i = b; i < end; ++i) radius_[i] = support_ * cloud_.h[i];
     });
   }
-  // Under summation with variable h the solve finds each stage's h from the lists (bounded by
-  // their reach, GradhDensity): a quarter of the skin is kept for its growth within a step
-  // (without it 154 of sod-1d's 82350 solves at n_left = 200 on SSP-RK3 were bounded, with it
-  // 4; docs/decisions.md).
-  const double growth = densitySummation_ && variableH_ ? 0.25 * skinFactor_ : 0.0;
+  // A summation that solves h finds each stage's h from the lists (bounded by their reach,
+  // GradhDensity): a quarter of the skin is kept for its growth within a step (without it 154
+  // of sod-1d's 82350 solves at n_left = 200 on SSP-RK3 were bounded, with it 4;
+  // docs/decisions.md). A plain summation keeps h through the step and needs no reserve.
+  const double growth = summationSolvesH_ ? 0.25 * skinFactor_ : 0.0;
   if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n}, growth)) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
   } else {
