@@ -165,3 +165,52 @@ TEST(NeighborList, PointsAtRestLetTheOthersUseTheirWholeSkin) {
   EXPECT_FALSE(list.needsRebuild(y, n, radius, 0.0));
   EXPECT_TRUE(list.needsRebuild(y, n, radius, 0.2));
 }
+
+// Radii that differ by up to 12x (a hot core whose h grew, as in 3D Sedov): the cells are sized
+// by the typical radius, the few wide points add themselves to the lists of the owners they
+// reach beyond those owners' windows. The lists must be exactly the brute-force lists
+// (r < max(E_i, E_j), ghosts included as neighbours), sorted, without duplicates.
+template <int D>
+void checkWideRadii() {
+  std::mt19937 rng(7 + D);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t nOwners = D == 1 ? 400 : (D == 2 ? 1500 : 3000), nAll = nOwners + 60;
+  const double base = D == 1 ? 0.01 : (D == 2 ? 0.05 : 0.1);
+  std::vector<double> x(D * nAll), radius(nAll);
+  for (auto& xi : x) xi = u(rng);
+  for (std::size_t k = 0; k < nAll; ++k) {
+    radius[k] = base * (1.0 + 0.3 * u(rng));
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += std::pow(x[D * k + d] - 0.5, 2);
+    if (r2 < 0.01) radius[k] = base * (4.0 + 8.0 * u(rng));  // the hot core, ghosts too
+  }
+  const double skin = 0.2;
+  NeighborList<D> list;
+  list.build(x, nOwners, radius, skin);
+  std::size_t pairs = 0, fromAfar = 0;  // pairs farther than 3 of the owner's own E_i
+  for (std::size_t i = 0; i < nOwners; ++i) {
+    std::vector<Index> exact;
+    for (std::size_t j = 0; j < nAll; ++j) {
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) r2 += std::pow(x[D * i + d] - x[D * j + d], 2);
+      const double e = (1.0 + skin) * std::max(radius[i], radius[j]);
+      if (j != i && r2 < e * e) exact.push_back(static_cast<Index>(j));
+      if (j != i && r2 < e * e && r2 > std::pow(3.0 * (1.0 + skin) * radius[i], 2)) ++fromAfar;
+    }
+    const auto got = list.neighbors(i);
+    ASSERT_EQ(std::vector<Index>(got.begin(), got.end()), exact) << "owner " << i;
+    pairs += exact.size();
+  }
+  EXPECT_GT(pairs, 10 * nOwners);
+  EXPECT_GT(fromAfar, nOwners / 20);
+}
+
+TEST(NeighborList, WidePointsReachOwnersBeyondTheirCells1D) {
+  checkWideRadii<1>();
+}
+TEST(NeighborList, WidePointsReachOwnersBeyondTheirCells2D) {
+  checkWideRadii<2>();
+}
+TEST(NeighborList, WidePointsReachOwnersBeyondTheirCells3D) {
+  checkWideRadii<3>();
+}

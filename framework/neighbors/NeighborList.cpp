@@ -3,16 +3,135 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "framework/base/Parallel.hpp"
 
 namespace pecm {
+
+namespace {
+
+// The cells' width is set by this quantile of the extended radii, not by the largest: a hot
+// core whose h grew to 6 dx must not widen every cell (3D Sedov: the build took 38 % of the run
+// with cells as wide as half the largest radius).
+constexpr double kTypicalQuantile = 0.9;
+// Round-off margins: a point assigned to a cell by (x - lo) / cell may lie outside the box
+// lo + k cell by round-off.
+constexpr double kMargin = 1e-9;
+
+}  // namespace
 
 template <int D>
 void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners, std::size_t nAll,
                             double range, double skin) {
   uniform_.assign(nAll, range);
   build(x, nOwners, std::span<const double>(uniform_), range > 0.0 ? skin / range : 0.0);
+}
+
+template <int D>
+void NeighborList<D>::layCells(std::span<const double> x, std::size_t nAll) {
+  for (int d = 0; d < D; ++d) {
+    lo_[d] = parallelMin(nAll, kInfinity, [&](std::size_t i) { return x[D * i + d]; });
+    hi_[d] = parallelMax(nAll, -kInfinity, [&](std::size_t i) { return x[D * i + d]; });
+  }
+  // Cells a fraction 1 / kReach[D - 1] of the typical extended radius wide (no narrower than
+  // the smallest): a typical owner visits the cells within baseReach_ cells of its own, one
+  // with a larger radius as many more as it needs, and an owner skips a cell whose box is
+  // farther than the larger of its own E_i and the cell's largest E_j. The cells widen if the
+  // box would need far more cells than points (particles that fly far apart must not allocate
+  // a huge grid).
+  constexpr std::array<double, 3> kReach{8.0, 3.0, 2.0};
+  double typical = 0.0, smallest = 0.0;
+  if (nAll > 0) {
+    quantile_.assign(extended_.begin(), extended_.end());
+    const auto q = quantile_.begin() +
+                   static_cast<std::ptrdiff_t>(kTypicalQuantile * static_cast<double>(nAll - 1));
+    std::nth_element(quantile_.begin(), q, quantile_.end());
+    typical = *q;
+    smallest = *std::min_element(quantile_.begin(), q + 1);
+  }
+  cell_ = std::max(smallest, typical / kReach[D - 1]);
+  for (;;) {
+    std::size_t total = 1;
+    for (int d = 0; d < D; ++d) {
+      dims_[d] =
+          nAll == 0 || !(cell_ > 0.0) ? 1 : static_cast<std::size_t>((hi_[d] - lo_[d]) / cell_) + 1;
+      total *= dims_[d];
+    }
+    if (total <= 4 * nAll + 64 || !(cell_ > 0.0)) break;
+    cell_ *= 2.0;
+  }
+  baseReach_ =
+      cell_ > 0.0 ? std::max(1L, static_cast<long>(std::ceil(typical / cell_ - 1e-12))) : 1;
+
+  std::size_t totalCells = 1;
+  for (int d = 0; d < D; ++d) totalCells *= dims_[d];
+  cellOf_.resize(nAll);
+  cellStart_.assign(totalCells + 1, 0);
+  for (std::size_t i = 0; i < nAll; ++i) {
+    std::size_t c = 0;
+    for (int d = D - 1; d >= 0; --d) c = c * dims_[d] + cellCoord(x, i, d);
+    cellOf_[i] = c;
+    ++cellStart_[c + 1];
+  }
+  cellReach_.assign(totalCells, 0.0);
+  for (std::size_t i = 0; i < nAll; ++i) {
+    cellReach_[cellOf_[i]] = std::max(cellReach_[cellOf_[i]], extended_[i]);
+  }
+  for (std::size_t c = 0; c < totalCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  sorted_.resize(nAll);
+  std::vector<Index> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < nAll; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<Index>(i);
+  // The points' positions and extended radii in cell order, read as streams by the gather.
+  sortedX_.resize(D * nAll);
+  sortedE_.resize(nAll);
+  parallelBlocks(nAll, [&](std::size_t b, std::size_t end) {
+    for (std::size_t s = b; s < end; ++s) {
+      const auto j = static_cast<std::size_t>(sorted_[s]);
+      for (int d = 0; d < D; ++d) sortedX_[D * s + d] = x[D * j + d];
+      sortedE_[s] = extended_[j];
+    }
+  });
+}
+
+template <int D>
+long NeighborList<D>::reachOf(std::size_t k) const {
+  if (!(cell_ > 0.0)) return 1;
+  return std::max(baseReach_, static_cast<long>(std::ceil(extended_[k] * (1.0 + kMargin) / cell_)));
+}
+
+// Calls visit(c, off) for each grid cell c at offset off (in cells) from point i's cell, within
+// `reach` cells of it, whose box is closer to x_i than the larger of `own` and (if
+// `cellsReach`) the cell's largest extended radius.
+template <int D>
+template <class Visit>
+void NeighborList<D>::forCellsAround(std::span<const double> x, std::size_t i, long reach,
+                                     double own, bool cellsReach, Visit&& visit) const {
+  std::array<long, D> ci;
+  for (int d = 0; d < D; ++d) ci[d] = static_cast<long>(cellCoord(x, i, d));
+  std::array<long, D> off;
+  off.fill(-reach);
+  for (;;) {
+    bool inside = true;
+    std::size_t c = 0;
+    double gap2 = 0.0;  // from x_i to the cell's box
+    for (int d = D - 1; d >= 0; --d) {
+      const long k = ci[d] + off[d];
+      if (k < 0 || k >= static_cast<long>(dims_[d])) inside = false;
+      c = c * dims_[d] + static_cast<std::size_t>(std::max(0L, k));
+      const double below = lo_[d] + static_cast<double>(k) * cell_ - x[D * i + d];
+      const double above = x[D * i + d] - (lo_[d] + static_cast<double>(k + 1) * cell_);
+      const double g = std::max({0.0, below, above});
+      gap2 += g * g;
+    }
+    if (inside) {
+      const double e = cellsReach ? std::max(own, cellReach_[c]) : own;
+      if (gap2 < e * e * (1.0 + kMargin)) visit(c, off);
+    }
+    int d = 0;
+    while (d < D && ++off[d] > reach) off[d++] = -reach;
+    if (d == D) break;
+  }
 }
 
 template <int D>
@@ -25,62 +144,23 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   parallelBlocks(nAll, [&](std::size_t b, std::size_t end) {
     for (std::size_t k = b; k < end; ++k) extended_[k] = (1.0 + skin) * radius[k];
   });
-  const double cut = parallelMax(nAll, 0.0, [&](std::size_t k) { return extended_[k]; });
-
-  std::array<double, D> lo, hi;
-  for (int d = 0; d < D; ++d) {
-    lo[d] = parallelMin(nAll, kInfinity, [&](std::size_t i) { return x[D * i + d]; });
-    hi[d] = parallelMax(nAll, -kInfinity, [&](std::size_t i) { return x[D * i + d]; });
-  }
-  // Cells as wide as the smallest extended radius, but no narrower than cut / kReach[D - 1]:
-  // an owner visits the cells within `reach` cells of its own (reach * cell >= cut), and skips
-  // a cell whose box is farther than the larger of its own E_i and the cell's largest E_j.
-  // Where radii differ (a density jump, a hot core), a point with a small radius then reads
-  // only the cells it can reach, not every point within the largest radius. The cells widen
-  // if the box would need far more cells than points (particles that fly far apart must not
-  // allocate a huge grid).
-  constexpr std::array<double, 3> kReach{8.0, 3.0, 2.0};
-  const double smallest = parallelMin(nAll, kInfinity, [&](std::size_t k) { return extended_[k]; });
-  double cell = nAll == 0 ? cut : std::max(smallest, cut / kReach[D - 1]);
-  std::array<std::size_t, D> dims;
-  for (;;) {
-    std::size_t total = 1;
+  layCells(x, nAll);
+  auto close = [&](std::size_t i, std::size_t j) {
+    double r2 = 0.0;
     for (int d = 0; d < D; ++d) {
-      dims[d] = nAll == 0 ? 1 : static_cast<std::size_t>((hi[d] - lo[d]) / cell) + 1;
-      total *= dims[d];
+      const double dx = x[D * i + d] - x[D * j + d];
+      r2 += dx * dx;
     }
-    if (total <= 4 * nAll + 64) break;
-    cell *= 2.0;
-  }
-  std::size_t totalCells = 1;
-  for (int d = 0; d < D; ++d) totalCells *= dims[d];
-  const long reach = cell > 0.0 ? static_cast<long>(std::ceil(cut / cell - 1e-12)) : 1;
-
-  auto coord = [&](std::size_t i, int d) {
-    return std::min(dims[d] - 1, static_cast<std::size_t>((x[D * i + d] - lo[d]) / cell));
+    const double e = std::max(extended_[i], extended_[j]);
+    return r2 < e * e;
   };
-  cellOf_.resize(nAll);
-  cellStart_.assign(totalCells + 1, 0);
-  for (std::size_t i = 0; i < nAll; ++i) {
-    std::size_t c = 0;
-    for (int d = D - 1; d >= 0; --d) c = c * dims[d] + coord(i, d);
-    cellOf_[i] = c;
-    ++cellStart_[c + 1];
-  }
-  cellReach_.assign(totalCells, 0.0);
-  for (std::size_t i = 0; i < nAll; ++i) {
-    cellReach_[cellOf_[i]] = std::max(cellReach_[cellOf_[i]], extended_[i]);
-  }
-  for (std::size_t c = 0; c < totalCells; ++c) cellStart_[c + 1] += cellStart_[c];
-  sorted_.resize(nAll);
-  {
-    std::vector<Index> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < nAll; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<Index>(i);
-  }
 
-  // Owners in chunks of kChunk, handed to threads as they ask, each chunk into its own list
-  // (with its owners' counts); the lists are then joined in chunk order, which is owner order:
-  // the same lists on any number of threads.
+  // Gather: each owner i lists the points of the cells within reachOf(i) of its own that are
+  // closer than max(E_i, E_j). That window holds every point within baseReach_ cells of x_i,
+  // so it misses a pair only if E_j exceeds baseReach_ cells: those "wide" points scatter
+  // below. Owners in chunks of kChunk, handed to threads as they ask, each chunk into its own
+  // list (with its owners' counts); the lists are then joined in chunk order, which is owner
+  // order: the same lists on any number of threads.
   offsets_.assign(nOwners + 1, 0);
   const std::size_t chunks = (nOwners + kChunk - 1) / kChunk;
   if (chunkLists_.size() < chunks) chunkLists_.resize(chunks);
@@ -91,58 +171,92 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     const std::size_t end = std::min(nOwners, (chunk + 1) * kChunk);
     for (std::size_t i = chunk * kChunk; i < end; ++i) {
       const std::size_t first = list.size();
-      std::array<long, D> ci;
-      for (int d = 0; d < D; ++d) ci[d] = static_cast<long>(coord(i, d));
-      // Visit the (2 reach + 1)^D cells around ci that i or their points reach.
-      std::array<long, D> off;
-      off.fill(-reach);
-      for (;;) {
-        bool inside = true;
-        std::size_t c = 0;
-        double gap2 = 0.0;  // from x_i to the cell's box
-        for (int d = D - 1; d >= 0; --d) {
-          const long k = ci[d] + off[d];
-          if (k < 0 || k >= static_cast<long>(dims[d])) inside = false;
-          c = c * dims[d] + static_cast<std::size_t>(std::max(0L, k));
-          const double below = lo[d] + static_cast<double>(k) * cell - x[D * i + d];
-          const double above = x[D * i + d] - (lo[d] + static_cast<double>(k + 1) * cell);
-          const double g = std::max({0.0, below, above});
-          gap2 += g * g;
-        }
-        if (inside) {
-          // (1 + 1e-9): a point assigned to a cell by (x - lo) / cell may lie outside the box
-          // lo + k cell by round-off.
-          const double e = std::max(extended_[i], cellReach_[c]);
-          inside = gap2 < e * e * (1.0 + 1e-9);
-        }
-        if (inside) {
-          for (Index s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
-            const Index j = sorted_[s];
-            if (static_cast<std::size_t>(j) == i) continue;
-            double r2 = 0.0;
-            for (int d = 0; d < D; ++d) {
-              const double dx = x[D * i + d] - x[D * j + d];
-              r2 += dx * dx;
-            }
-            const double e = std::max(extended_[i], extended_[static_cast<std::size_t>(j)]);
-            if (r2 < e * e) list.push_back(j);
+      std::array<double, D> xi;
+      for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
+      const double ei = extended_[i];
+      forCellsAround(x, i, reachOf(i), ei, true, [&](std::size_t c, const auto&) {
+        // Branch-free: every candidate is written, the count advances for those in reach (a
+        // branch on r < E is taken about half the time and mispredicted as often).
+        const auto begin = static_cast<std::size_t>(cellStart_[c]);
+        const auto count = static_cast<std::size_t>(cellStart_[c + 1]) - begin;
+        std::size_t k = list.size();
+        list.resize(k + count);
+        Index* out = list.data();
+        const double* xs = sortedX_.data() + D * begin;
+        const double* es = sortedE_.data() + begin;
+        const Index* js = sorted_.data() + begin;
+        for (std::size_t s = 0; s < count; ++s) {
+          double r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            const double dx = xi[d] - xs[D * s + d];
+            r2 += dx * dx;
           }
+          const double e = std::max(ei, es[s]);
+          out[k] = js[s];
+          k += static_cast<std::size_t>((r2 < e * e) & (static_cast<std::size_t>(js[s]) != i));
         }
-        int d = 0;
-        while (d < D && ++off[d] > reach) off[d++] = -reach;
-        if (d == D) break;
-      }
+        list.resize(k);
+      });
       // Sorted lists make the pair order (and so round-off) independent of the cell layout.
       std::sort(list.begin() + static_cast<std::ptrdiff_t>(first), list.end());
       offsets_[i + 1] = static_cast<Index>(list.size() - first);
     }
   }
+
+  // Scatter: a wide point w adds itself to the list of each owner i that it reaches and whose
+  // window does not hold w's cell (an offset beyond reachOf(i) in some axis).
+  wide_.clear();
+  for (std::size_t k = 0; k < nAll; ++k) {
+    if (cell_ > 0.0 && extended_[k] * (1.0 + kMargin) > static_cast<double>(baseReach_) * cell_) {
+      wide_.push_back(static_cast<Index>(k));
+    }
+  }
+  if (wideLists_.size() < wide_.size()) wideLists_.resize(wide_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t b = 0; b < wide_.size(); ++b) {
+    const auto w = static_cast<std::size_t>(wide_[b]);
+    std::vector<std::pair<Index, Index>>& pairs = wideLists_[b];
+    pairs.clear();
+    forCellsAround(x, w, reachOf(w), extended_[w], false, [&](std::size_t c, const auto& off) {
+      long far = 0;
+      for (int d = 0; d < D; ++d) far = std::max(far, std::abs(off[d]));
+      if (far <= baseReach_) return;  // within every owner's window
+      for (Index s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
+        const auto i = static_cast<std::size_t>(sorted_[s]);
+        if (i < nOwners && i != w && far > reachOf(i) && close(i, w)) {
+          pairs.emplace_back(static_cast<Index>(i), static_cast<Index>(w));
+        }
+      }
+    });
+  }
+  scattered_.clear();
+  for (std::size_t b = 0; b < wide_.size(); ++b) {
+    scattered_.insert(scattered_.end(), wideLists_[b].begin(), wideLists_[b].end());
+  }
+  std::sort(scattered_.begin(), scattered_.end());
+
+  // Join: each owner's gathered and scattered neighbours, merged in index order.
+  gathered_.assign(offsets_.begin(), offsets_.end());
+  for (const auto& [i, w] : scattered_) ++offsets_[static_cast<std::size_t>(i) + 1];
   for (std::size_t i = 0; i < nOwners; ++i) offsets_[i + 1] += offsets_[i];
+  for (std::size_t i = 0; i < nOwners; ++i) gathered_[i + 1] += gathered_[i];
   neighbors_.resize(static_cast<std::size_t>(offsets_[nOwners]));
 #pragma omp parallel for schedule(static)
   for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-    std::copy(chunkLists_[chunk].begin(), chunkLists_[chunk].end(),
-              neighbors_.begin() + offsets_[chunk * kChunk]);
+    const std::size_t begin = chunk * kChunk, end = std::min(nOwners, begin + kChunk);
+    const Index* g = chunkLists_[chunk].data();
+    auto sc = std::lower_bound(scattered_.begin(), scattered_.end(),
+                               std::pair<Index, Index>(static_cast<Index>(begin), 0));
+    for (std::size_t i = begin; i < end; ++i) {
+      const Index* gEnd = g + (gathered_[i + 1] - gathered_[i]);
+      Index* out = neighbors_.data() + offsets_[i];
+      while (sc != scattered_.end() && static_cast<std::size_t>(sc->first) == i) {
+        while (g != gEnd && *g < sc->second) *out++ = *g++;
+        *out++ = (sc++)->second;
+      }
+      std::copy(g, gEnd, out);
+      g = gEnd;
+    }
   }
   builtPositions_.resize(D * nOwners);
   parallelBlocks(D * nOwners, [&](std::size_t b, std::size_t end) {

@@ -7,9 +7,12 @@
 // are rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
 // Lists are in compressed-row form: for each owner i (the real particles), the indices j != i
 // (real or ghost) of its neighbours, sorted.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "framework/base/Types.hpp"
@@ -65,6 +68,17 @@ class NeighborList {
   // True if for some owner k, radius(k) + d_k + d_max > E_k (the lists may be incomplete).
   template <class Radius>
   bool outgrown(std::span<const double> x, std::size_t nOwners, Radius&& radius) const;
+  // Sets the grid (lo_, dims_, cell_, baseReach_) and sorts the points into its cells.
+  void layCells(std::span<const double> x, std::size_t nAll);
+  std::size_t cellCoord(std::span<const double> x, std::size_t i, int d) const {
+    if (!(cell_ > 0.0)) return 0;
+    return std::min(dims_[d] - 1, static_cast<std::size_t>((x[D * i + d] - lo_[d]) / cell_));
+  }
+  // The cells point k's window reaches: at least baseReach_, and E_k.
+  long reachOf(std::size_t k) const;
+  template <class Visit>
+  void forCellsAround(std::span<const double> x, std::size_t i, long reach, double own,
+                      bool cellsReach, Visit&& visit) const;
 
   std::vector<Index> offsets_;
   std::vector<Index> neighbors_;
@@ -74,11 +88,22 @@ class NeighborList {
   bool stale_ = false;
   // Work arrays of the cell list, kept to avoid reallocations.
   std::vector<double> uniform_;
+  std::vector<double> quantile_;
   std::vector<std::size_t> cellOf_;
   std::vector<Index> cellStart_;
   std::vector<double> cellReach_;  // the largest extended radius of each cell's points
   std::vector<Index> sorted_;
-  std::vector<std::vector<Index>> chunkLists_;  // the lists of each chunk of owners
+  std::vector<double> sortedX_, sortedE_;       // positions and E_k in sorted_'s order
+  std::vector<std::vector<Index>> chunkLists_;  // the gathered lists of each chunk of owners
+  std::vector<Index> wide_;                     // points that scatter (see build)
+  std::vector<std::vector<std::pair<Index, Index>>> wideLists_;  // (owner, wide point) of each
+  std::vector<std::pair<Index, Index>> scattered_;               // all of them, sorted
+  std::vector<Index> gathered_;                                  // owners' gathered counts
+  // The grid of the last build.
+  std::array<double, D> lo_{}, hi_{};
+  std::array<std::size_t, D> dims_{};
+  double cell_ = 0.0;
+  long baseReach_ = 1;  // the cells every owner's window reaches at least
 };
 
 extern template class NeighborList<1>;
