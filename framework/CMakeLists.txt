@@ -64,7 +64,7 @@ pecm_layer(diagnostics DEPENDS exact io neighbors
   SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
 pecm_layer(time DEPENDS base scene
   PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-  SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/LeapfrogIntegrator.cpp
+  SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/LeapfrogIntegrator.cpp time/BinnedLeapfrogIntegrator.cpp
           time/ParallelVectorOps.cpp)
 pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
 pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
@@ -73,7 +73,7 @@ target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
 pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
-          run/SimulationRun.cpp run/SimulationSummation.cpp)
+          run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp)
 
 # The whole framework, for materials, physics, plugins and tests.
 add_library(pecm_framework INTERFACE)

@@ -18,6 +18,8 @@ class EosModule final : public PhysicsModule<D> {
   FieldSet reads() const override { return {Field::Density, Field::Energy}; }
   FieldSet writes() const override { return {Field::Pressure, Field::SoundSpeed}; }
   void evaluate(StageContext<D>& s) override;
+  // Every particle's p and c, from the state as it stands (predicted, for the inactive ones).
+  bool evaluatesSubsets() const override { return true; }
 
  private:
   std::vector<const SubstantialMatter*> matters_;
@@ -32,6 +34,7 @@ class KinematicsModule final : public PhysicsModule<D> {
   std::string name() const override { return kName; }
   FieldSet reads() const override { return {Field::Velocity}; }
   FieldSet writes() const override { return {Field::PositionRate}; }
+  bool evaluatesSubsets() const override { return true; }  // every particle's, cheaply
   void evaluate(StageContext<D>& s) override {
     parallelBlocks(D * s.n, [&](std::size_t b, std::size_t end) {
       for (std::size_t k = b; k < end; ++k) s.dx[k] += s.v[k];

@@ -23,7 +23,11 @@
 //   - timePart(): Implicit puts the module's rates into ARKODE's implicit part (IMEX);
 //   - transferMatter() and transfer(): moving particles to another matter at a step's end;
 //   - report(): one line about the whole run, printed at its end (counts a user should see,
-//     such as solves that hit a bound).
+//     such as solves that hit a bound);
+//   - evaluatesSubsets(): true if evaluate() gives the rates of StageContext::active (all
+//     particles' when it is empty) from the others' state as it stands, and writes
+//     StageContext::ownStep for them if it limits the step; the individual-step integrator
+//     runs only methods whose modules all do.
 // Threading: evaluate() is called from one thread; a module may run its loops on all threads
 // with parallelFor / parallelForLimit (framework/base/Parallel.hpp), each particle i written
 // by the one thread that owns it (no atomics on rates), and must give the same result on any
@@ -65,6 +69,8 @@ class PhysicsModule {
   virtual std::string transfer() const { return {}; }
   // A line about the run so far (empty: nothing to say).
   virtual std::string report() const { return {}; }
+  // True if evaluate() honours StageContext::active and ownStep (individual time steps).
+  virtual bool evaluatesSubsets() const { return false; }
 };
 
 }  // namespace pecm

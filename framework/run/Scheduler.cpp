@@ -81,6 +81,15 @@ bool Scheduler<D>::hasImplicit() const {
 }
 
 template <int D>
+std::vector<std::string> Scheduler<D>::withoutSubsets() const {
+  std::vector<std::string> names;
+  for (const auto& m : modules_) {
+    if (!m->evaluatesSubsets()) names.push_back(m->name());
+  }
+  return names;
+}
+
+template <int D>
 std::string Scheduler<D>::explain(const FieldRegistry& fields) const {
   std::ostringstream s;
   s << "  " << std::left << std::setw(4) << "#" << std::setw(22) << "module" << std::setw(10)

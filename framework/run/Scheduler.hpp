@@ -23,6 +23,8 @@ class Scheduler {
   }
   // True if some module is in the implicit part (the run then uses ARKStep's IMEX form).
   bool hasImplicit() const;
+  // The modules that do not evaluate subsets (PhysicsModule::evaluatesSubsets), by name.
+  std::vector<std::string> withoutSubsets() const;
   // Evaluates only the modules that write some of `fields` (in order).
   void evaluateWriters(const FieldSet& fields, StageContext<D>& stage) const {
     for (const auto& m : modules_) {

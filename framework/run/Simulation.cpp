@@ -52,10 +52,25 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
         InterfaceGapTracker(cloud_.x(), cloud_.matter.data(), cloud_.size(), D, scene_.dx);
   }
   buildModules();
-  if (scene.integrator.type == "leapfrog" && scheduler_->hasImplicit()) {
-    throw InputError(scene.integrator.typeWhere +
-                     ": \"leapfrog\" is explicit and this scene has an implicit module (heat "
+  const std::string& type = scene.integrator.type;
+  if (type.starts_with("leapfrog") && scheduler_->hasImplicit()) {
+    throw InputError(scene.integrator.typeWhere + ": \"" + type +
+                     "\" is explicit and this scene has an implicit module (heat "
                      "conduction); use type = \"arkode_erk\", which solves it by IMEX");
+  }
+  if (type == "leapfrog-bins") {
+    std::string names;
+    for (const auto& m : scheduler_->withoutSubsets()) names += (names.empty() ? "" : ", ") + m;
+    if (!names.empty()) {
+      throw InputError(scene.integrator.typeWhere + ": \"leapfrog-bins\" steps particles " +
+                       "individually, which modules " + names + " of method '" + scene.method +
+                       "' do not support (methods that do: sph-gradh); use \"leapfrog\"");
+    }
+    if (cloud_.layout.extra) {
+      throw InputError(scene.integrator.typeWhere +
+                       ": \"leapfrog-bins\" does not integrate the external-energy account of "
+                       "this scene's energy sources; use \"leapfrog\"");
+    }
   }
   scene.document->checkUnknownKeys();
 }

@@ -50,6 +50,7 @@ struct RunSummary {
   std::string method;
   long steps = 0;
   long rhsEvaluations = 0;
+  long particleUpdates = 0;  // particle right-hand sides (fewer than n per evaluation: bins)
   long integratorReals = 0;  // ARKODE's workspace, in doubles
   long rejectedSteps = 0;    // steps retried with half the step (a stage was not physical)
   long neighborBuilds = 0;
@@ -88,6 +89,12 @@ class Simulation {
   void rhs(double t, const double* y, double* ydot);
   // The implicit part: the modules in TimePart::Implicit (heat conduction when implicit).
   void rhsImplicit(double t, const double* y, double* ydot);
+  // The rates of the `active` particles only, and each one's stable step at Courant number 1
+  // from its own rates (hydro limits and energy positivity) into ownStep (individual steps).
+  void rhsSubset(double t, const double* y, double* ydot, std::span<const Index> active,
+                 double* ownStep);
+  // The real particles in i's neighbour list (a ghost as its source), into out.
+  void realNeighbours(std::size_t i, std::vector<Index>& out) const;
   // The module graph and the integrator that will run it (pecm run --explain).
   std::string explain() const;
   // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.

@@ -161,6 +161,9 @@ std::string Simulation<D>::explain() const {
   s += "\n  time integration: ";
   if (scene_.integrator.type == "leapfrog") {
     s += "leapfrog (kick-drift-kick, one right-hand side per step)\n";
+  } else if (scene_.integrator.type == "leapfrog-bins") {
+    s += "leapfrog-bins (kick-drift-kick, each particle on its own power-of-two step, "
+         "neighbours' steps within 4x)\n";
   } else if (scheduler_->hasImplicit()) {
     s += "ARKStep IMEX, ARK3(2)4L[2]SA: the explicit modules in the explicit part, the implicit "
          "ones solved by Newton with matrix-free GMRES\n";

@@ -20,6 +20,7 @@
 
 #include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
+#include "framework/time/BinnedLeapfrogIntegrator.hpp"
 #include "framework/time/LeapfrogIntegrator.hpp"
 
 namespace pecm {
@@ -268,6 +269,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.momentumScale = std::max(scale0, momentumScale(cloud_));
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations();
+  summary.particleUpdates = integrator.particleUpdates(cloud_.size());
   summary.implicitEvaluations = integrator.implicitEvaluations();
   summary.linearIterations = integrator.linearIterations();
   summary.integratorReals = integrator.workspaceReals();
@@ -295,6 +297,16 @@ std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
   TimeIntegrator::Validate validate = [this](double tt, const double* y) {
     checkPhysicalState(stateView(tt, y), matterView_);
   };
+  if (scene_.integrator.type == "leapfrog-bins") {
+    BinnedLeapfrogIntegrator::SubsetRhs subset =
+        [this](double tt, const double* y, double* ydot, std::span<const Index> active,
+               double* ownStep) { rhsSubset(tt, y, ydot, active, ownStep); };
+    BinnedLeapfrogIntegrator::Neighbours neighbours =
+        [this](std::size_t i, std::vector<Index>& out) { realNeighbours(i, out); };
+    return std::make_unique<BinnedLeapfrogIntegrator>(
+        cloud_.state.data(), cloud_.state.size(), cloud_.size(), D, t, scene_.integrator,
+        std::move(subset), std::move(neighbours), std::move(validate));
+  }
   if (scene_.integrator.type == "leapfrog") {
     return std::make_unique<LeapfrogIntegrator>(
         cloud_.state.data(), cloud_.state.size(), D * cloud_.size(), t, scene_.integrator,

@@ -68,7 +68,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
 
   if (auto integ = root.optionalTable("integrator")) {
     IntegratorSettings& i = s.integrator;
-    i.type = integ->choice("type", "arkode_erk", {"arkode_erk", "leapfrog"});
+    i.type = integ->choice("type", "arkode_erk", {"arkode_erk", "leapfrog", "leapfrog-bins"});
     i.typeWhere = integ->location("type") + ": " + integ->keyPath("type");
     i.table = integ->string("table", i.table);
     // The name is checked by the time layer (checkButcherTable) when the run is built.

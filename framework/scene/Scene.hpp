@@ -20,6 +20,8 @@
 //                    "density" and refuses others, and starts from "mass" by default)
 //                    lattice = "cubic"       # or "hexagonal" (2D triangular, 3D fcc)
 //   [integrator]     type = "arkode_erk"  table = "ssprk3"  cfl = 0.5  step = "cfl"
+//                    (type "leapfrog": one right-hand side per step; "leapfrog-bins": each
+//                    particle on its own power-of-two step, BinnedLeapfrogIntegrator.hpp)
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
 //   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
@@ -43,7 +45,7 @@
 namespace pecm {
 
 struct IntegratorSettings {
-  std::string type = "arkode_erk";            // or "leapfrog" (LeapfrogIntegrator)
+  std::string type = "arkode_erk";            // or "leapfrog", "leapfrog-bins" (individual steps)
   std::string typeWhere = "integrator.type";  // file:line:column: key, for its errors
   std::string table = "ssprk3";
   std::string tableWhere = "integrator.table";  // file:line:column: key, for its errors

@@ -88,7 +88,7 @@ double sspCoefficient(const std::string& name) {
 }
 
 void checkCfl(const IntegratorSettings& settings) {
-  const bool leapfrog = settings.type == "leapfrog";
+  const bool leapfrog = settings.type == "leapfrog" || settings.type == "leapfrog-bins";
   const double bound = leapfrog ? 1.0 : sspCoefficient(settings.table);
   const double cfl = settings.cfl;
   if (cfl > 0.0 && cfl <= bound) return;

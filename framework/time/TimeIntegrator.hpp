@@ -4,6 +4,7 @@
 // ArkodeIntegrator (SUNDIALS ARKODE's Runge-Kutta steppers, the default) and
 // LeapfrogIntegrator (kick-drift-kick with one right-hand side per step). One virtual call per
 // step, none per particle.
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -38,6 +39,11 @@ class TimeIntegrator {
   long rejectedSteps() const { return rejected_; }
 
   virtual long rhsEvaluations() const = 0;
+  // Particle right-hand sides evaluated, for n particles: each evaluation gives every
+  // particle's rates unless the integrator steps particles individually.
+  virtual long particleUpdates(std::size_t n) const {
+    return rhsEvaluations() * static_cast<long>(n);
+  }
   // Evaluations of the implicit part (0 without one) and GMRES iterations.
   virtual long implicitEvaluations() const { return 0; }
   virtual long linearIterations() const { return 0; }

@@ -5,6 +5,7 @@
 // time-step limits of TimeStepLimits.hpp:
 //   density change 0.5 rho_i / |drho_i/dt|,  signal h_i / v_sig,i,  acceleration sqrt(h_i / |a_i|)
 // The smallest over the particles is the member's stable step (at Courant number 1).
+#include <algorithm>
 #include <cmath>
 
 #include "framework/base/Parallel.hpp"
@@ -35,17 +36,22 @@ template <int D, class Owner>
   if (!summation) s.drho[i] += r.drho;
   s.de[i] += r.de;
   for (int d = 0; d < D; ++d) s.dv[D * i + d] += r.dv[d];
-  limit.offer(changeLimitedStep(s.rho[i], summation ? 0.0 : r.drho), ii, "density change");
-  if (r.signal > 0.0) limit.offer(s.h[i] / r.signal, ii, "signal speed");
+  StepLimit own;
+  own.offer(changeLimitedStep(s.rho[i], summation ? 0.0 : r.drho), ii, "density change");
+  if (r.signal > 0.0) own.offer(s.h[i] / r.signal, ii, "signal speed");
   const double a = r.dv.norm();
-  if (a > 0.0) limit.offer(std::sqrt(s.h[i] / a), ii, "acceleration");
+  if (a > 0.0) own.offer(std::sqrt(s.h[i] / a), ii, "acceleration");
+  limit.offer(own);
+  if (s.ownStep) s.ownStep[i] = std::min(s.ownStep[i], own.dt);
 }
 
-// owner(i) -> OwnerRates<D> for i in [0, s.n).
+// owner(i) -> OwnerRates<D> for the particles i whose rates are wanted (s.active, all by
+// default); each one's own limit goes to s.ownStep when the integrator asks for it.
 template <int D, class Owner>
 StepLimit hydroSweep(StageContext<D>& s, bool summation, Owner&& owner) {
-  return parallelForLimit(
-      s.n, [&](std::size_t i, StepLimit& limit) { sweepOwner<D>(s, summation, owner, i, limit); });
+  return parallelForLimit(s.owners(), [&](std::size_t k, StepLimit& limit) {
+    sweepOwner<D>(s, summation, owner, s.owner(k), limit);
+  });
 }
 
 }  // namespace pecm

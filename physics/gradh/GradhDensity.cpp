@@ -66,7 +66,11 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   constexpr int kMaxIterations = 100;
   long bounded = 0, iterations = 0;
   std::size_t failed = n;
-  parallelFor(n, [&](std::size_t i) {
+  // Under individual time steps only the active particles are solved; the others keep the h,
+  // density, Omega, div v and curl v of their last solve.
+  const std::size_t owners = s.owners();
+  parallelFor(owners, [&](std::size_t k) {
+    const std::size_t i = s.owner(k);
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const double mi = weight[i];
@@ -159,7 +163,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
         << " did not converge (rho h^D = m eta^D has no root with a positive density)";
     throw UnstableError(msg.str());
   }
-  solves_ += static_cast<long>(n);
+  solves_ += static_cast<long>(owners);
   bounded_ += bounded;
   iterations_ += iterations;
   s.ghosts->copyToGhosts(h_.data(), n);

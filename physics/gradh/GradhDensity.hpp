@@ -50,6 +50,7 @@ class GradhDensity final : public PhysicsModule<D> {
   void evaluate(StageContext<D>& s) override;
   // "S solves, B bounded by their lists' reach or the cap, K kernel sums per solve".
   std::string report() const override;
+  bool evaluatesSubsets() const override { return true; }
 
   // The relative tolerance of the solve on f(h) (the 1e-10 with margin).
   static constexpr double kTolerance = 1e-12;

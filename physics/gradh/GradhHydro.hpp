@@ -37,6 +37,7 @@ class GradhHydro final : public PhysicsModule<D> {
   FieldSet writes() const override { return {Field::Acceleration, Field::EnergyRate}; }
   void evaluate(StageContext<D>& s) override;
   StepLimit stableTimeStep() const override { return stableStep_; }
+  bool evaluatesSubsets() const override { return true; }
 
  private:
   template <class K>

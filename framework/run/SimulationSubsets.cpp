@@ -1,0 +1,55 @@
+// The right-hand side of a Simulation under individual time steps (BinnedLeapfrogIntegrator):
+// the rates of a subset of the particles, each one's own stable step, and the real
+// neighbours the integrator's limiter reads.
+#include <algorithm>
+#include <span>
+#include <vector>
+
+#include "framework/base/Parallel.hpp"
+#include "framework/core/Eos.hpp"
+#include "framework/run/Simulation.hpp"
+
+namespace pecm {
+
+template <int D>
+void Simulation<D>::rhsSubset(double t, const double* y, double* ydot,
+                              std::span<const Index> active, double* ownStep) {
+  stage_.active = active.size() == cloud_.size() ? std::span<const Index>() : active;
+  stage_.ownStep = ownStep;
+  rhs(t, y, ydot);
+  stage_.active = {};
+  stage_.ownStep = nullptr;
+  // Each active particle's energy-positivity limit (energyLimitedStep's, per particle).
+  const auto& L = cloud_.layout;
+  const double* e = L.e(y);
+  const double* v = L.v(y);
+  const double* rho = summedRho_.empty() || !densitySummation_ ? L.rho(y) : stage_.rho;
+  parallelFor(active.size(), [&](std::size_t k) {
+    const auto i = static_cast<std::size_t>(active[k]);
+    const double de = stage_.de[i];
+    if (!(de < 0.0)) return;
+    const Eos& eos = matterView_[static_cast<std::size_t>(cloud_.matter[i])]->eos();
+    const double eMin = eos.minimumEnergy(rho[i]);
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) v2 += v[D * i + d] * v[D * i + d];
+    const double margin = std::max(e[i] - eMin, energyRoundOffBand(e[i], eMin, v2));
+    ownStep[i] = std::min(ownStep[i], 0.5 * margin / -de);
+  });
+}
+
+template <int D>
+void Simulation<D>::realNeighbours(std::size_t i, std::vector<Index>& out) const {
+  out.clear();
+  const auto n = static_cast<Index>(cloud_.size());
+  const auto& images = cloud_.ghosts.images();
+  for (Index j : neighbors_.neighbors(i)) {
+    while (j >= n) j = images[static_cast<std::size_t>(j - n)].source;
+    out.push_back(j);
+  }
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace pecm
