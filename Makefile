@@ -6,7 +6,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
   python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format
 
-.PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 bench-micro \
+.PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 bench-3d-sedov bench-3d-box bench-micro \
   test-asan fuzz deps-clang stress multid multiphysics
 
 deps:
@@ -164,6 +164,7 @@ EX4_OFF_OUTPUT = output-off:output.every=1.0
 bench: build
 	@mkdir -p results/bench
 	@$(MAKE) --no-print-directory -j 2 bench-sod bench-ex4
+	@$(MAKE) --no-print-directory -j 2 bench-3d-sedov bench-3d-box
 	@lscpu | grep -E "Model name|^CPU\(s\)|Thread" > results/bench/machine.txt
 	/usr/bin/python3 apps/bench_doc.py results/bench docs/benchmarks.md docs/figures
 	@echo "wrote results/bench/ (tables: results/bench/*-bench.md, optional/, memory/) and docs/benchmarks.md's tables"
@@ -202,6 +203,24 @@ bench-ex4:
 	  --variant "one-matter:"
 	$(PECM_BENCH) scenes/bench/memory-1d.toml --methods sph,crksph,pecm --repeat 1 --out results/bench/memory
 	$(PECM_BENCH) scenes/bench/memory-3d.toml --methods sph --repeat 1 --out results/bench/memory
+
+# 3D (issue 24): Sedov's octant (scenes/bench/sedov-3d.toml) at dx = 0.1 to 0.025 and the full
+# box at 0.05, on individual time steps and on the global leapfrog; Noh's octant
+# (scenes/3d/noh.toml, sph-gradh at eta 1) at dx = 0.08 and 0.04 on both.
+SEDOV3D_VARIANTS = --variant "dx-0.1:discretization.dx=0.1;matter.0.hot_spot.radius=0.1" \
+  --variant "dx-0.05:discretization.dx=0.05" --variant "dx-0.04:discretization.dx=0.04" \
+  --variant "dx-0.025:discretization.dx=0.025"
+bench-3d-sedov:
+	$(PECM_BENCH) scenes/bench/sedov-3d.toml --methods sph-gradh --integrators leapfrog-bins,leapfrog \
+	  $(SEDOV3D_VARIANTS) --repeat 1 --out results/bench
+
+bench-3d-box:
+	$(PECM_BENCH) scenes/bench/sedov-3d-box.toml --methods sph-gradh --integrators leapfrog-bins,leapfrog \
+	  --repeat 1 --out results/bench
+	@mkdir -p results/bench/3d
+	$(PECM_BENCH) scenes/3d/noh.toml --methods sph-gradh --integrators leapfrog-bins,leapfrog \
+	  --set discretization.h_over_dx=1.0 --ladder discretization.dx=0.08,0.04 --repeat 1 \
+	  --out results/bench/3d
 
 # Microbenchmarks (Google Benchmark): neighbour build and one right-hand side per method and
 # dimension, time per particle and per listed pair.

@@ -35,8 +35,10 @@ struct IntegratorPreset {
 
 const std::vector<IntegratorPreset> kIntegrators = {
     {"scene", {}},
-    {"ssprk3-cfl", {"integrator.table=\"ssprk3\"", "integrator.step=\"cfl\""}},
+    {"ssprk3-cfl",
+     {"integrator.type=\"arkode_erk\"", "integrator.table=\"ssprk3\"", "integrator.step=\"cfl\""}},
     {"leapfrog", {"integrator.type=\"leapfrog\"", "integrator.step=\"cfl\""}},
+    {"leapfrog-bins", {"integrator.type=\"leapfrog-bins\"", "integrator.step=\"cfl\""}},
     {"heun-euler-adaptive",
      {"integrator.table=\"ARKODE_HEUN_EULER_2_1_2\"", "integrator.step=\"adaptive\""}},
     {"bogacki-shampine-adaptive",
@@ -126,7 +128,8 @@ int commandBench(const CommandOptions& options) {
   if (!f) throw InputError("--out: cannot write " + csv.string());
   const std::string header =
       "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
-      "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,message";
+      "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,updates,dE_rel,"
+      "shock_radius_err,peak_rho,message";
   f << header << "\n";
   if (options.append && std::filesystem::exists(csv)) {  // keep the earlier rows
     std::ifstream old(csv);
@@ -177,8 +180,16 @@ int commandBench(const CommandOptions& options) {
         } else {
           f << ",,,";
         }
-        f << "," << last.field("L1_rho") << "," << last.field("mean_rho") << ","
-          << csvQuote(ok ? "" : last.lastError) << "\n";
+        f << "," << last.field("L1_rho") << "," << last.field("mean_rho") << ",";
+        // Particle updates, energy drift; for Noh and Sedov the shock radius's relative error
+        // and the peak density.
+        f << last.field("updates") << "," << last.field("dE_rel") << ",";
+        const std::string radius = last.field("shock_radius");
+        const std::string exact = last.field("shock_radius_exact");
+        if (ok && !radius.empty() && !exact.empty() && std::stod(exact) > 0.0) {
+          f << std::stod(radius) / std::stod(exact) - 1.0;
+        }
+        f << "," << last.field("plateau_rho") << "," << csvQuote(ok ? "" : last.lastError) << "\n";
       }
     }
   }

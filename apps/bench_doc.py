@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Writes the tables of `make bench` into docs/benchmarks.md and copies its figures to
 docs/figures/: every block between a line `<!-- bench:NAME -->` and the next `<!-- /bench -->`
-is replaced by the table NAME built from results/bench/ (NAME: sod-1d, ex4, optional, memory).
+is replaced by the table NAME built from results/bench/ (NAME: sod-1d, ex4, optional, memory,
+sedov-3d, sedov-3d-box, noh-3d).
 The text around the blocks is left as it is.
 
 usage: bench_doc.py RESULTS_DIR DOC.md FIGURES_DIR
@@ -59,9 +60,12 @@ def main(results, doc, figures):
         "ex4": lambda: table_md(results, "ex4"),
         "optional": lambda: optional_table(results),
         "memory": lambda: memory_table(results),
+        "sedov-3d": lambda: table_md(results, "sedov-3d"),
+        "sedov-3d-box": lambda: table_md(results, "sedov-3d-box"),
+        "noh-3d": lambda: table_md(os.path.join(results, "3d"), "noh"),
     }
     fill_blocks(doc, "bench", tables)
-    for stem in ("sod-1d", "ex4"):
+    for stem in ("sod-1d", "ex4", "sedov-3d"):
         figure = os.path.join(results, stem + "-bench.png")
         if os.path.exists(figure):
             shutil.copy(figure, os.path.join(figures, stem + "-bench.png"))

@@ -40,7 +40,7 @@ const char* kUsage =
     "  list [SCENE.toml] [--plugin FILE]...\n"
     "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
     "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
-    "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,\n"
+    "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,leapfrog-bins,\n"
     "        heun-euler-adaptive,bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant "
     "NAME:KEY=V;KEY=V]...\n"
     "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]\n"

@@ -3,7 +3,9 @@
 DIR/<scene>-bench.png (error against median wall time, log-log, one line per method and
 integrator; mean_rho where the scene reports it, else L1 rho) and DIR/<scene>-bench.md (the
 rows and, for sod-1d, the first rung of each method and integrator that reaches each target
-error in TARGETS, with its time).
+error in TARGETS, with its time; for Noh and Sedov, whose rows carry the shock radius, the
+particle updates, shock radius error, peak density and energy drift, and the time to each
+shock radius error in SHOCK_TARGETS).
 
 usage: plot_bench.py DIR/<scene>-bench.csv
 """
@@ -18,6 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 TARGETS = [2.3e-3, 6.1e-4, 2.3e-4]  # the peers' mean_rho on sod-1d (docs/benchmarks.md)
+SHOCK_TARGETS = [0.08, 0.04, 0.02]  # |shock radius error|; 4 %: issue 24's 3D Sedov target
 
 
 def number(text):
@@ -30,6 +33,7 @@ def main(path):
     if not rows:
         return
     metric = "mean_rho" if any(r["mean_rho"] for r in rows) else "L1_rho"
+    radial = any(r.get("shock_radius_err") for r in rows)
     lines = {}
     for r in rows:
         if r["status"] != "completed":
@@ -58,6 +62,10 @@ def main(path):
     fig.savefig(stem + ".png", dpi=110)
     print(f"  wrote {stem}.png")
 
+    if radial:
+        write_radial(stem, rows, lines)
+        print(f"  wrote {stem}.md")
+        return
     with open(stem + ".md", "w") as out:
         out.write(f"| method | integrator | {rows[0]['ladder_key'] or 'rung'} | particles | steps | "
                   f"rhs evals | wall median [s] | peak RSS [MB] | L1 rho | mean_rho |\n")
@@ -82,6 +90,43 @@ def main(path):
                     cells.append(f"{hit[0][0]:.3g} s ({hit[0][2]['ladder_value']})" if hit else "-")
                 out.write(f"| {method} | {integrator} | " + " | ".join(cells) + " |\n")
     print(f"  wrote {stem}.md")
+
+
+def write_radial(stem, rows, lines):
+    """The table of a Noh or Sedov ladder, and the time to each shock radius error."""
+    with open(stem + ".md", "w") as out:
+        out.write(f"| method | integrator | {rows[0]['ladder_key'] or 'rung'} | particles | "
+                  f"rhs evals | particle updates | wall median [s] | updates per s | L1 rho | "
+                  f"shock radius | peak rho | dE_rel |\n")
+        out.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            if r["status"] != "completed":
+                out.write(f"| {r['method']} | {r['integrator']} | {r['ladder_value']} | "
+                          f"stopped: {r['message']} |" + " |" * 8 + "\n")
+                continue
+            wall, updates = number(r["wall_median_s"]), number(r["updates"])
+            out.write(f"| {r['method']} | {r['integrator']} | {r['ladder_value']} | "
+                      f"{r['particles']} | {r['rhs_evals']} | {updates:.3g} | {wall:.3g} | "
+                      f"{updates / wall:.3g} | {number(r['L1_rho']):.3e} | "
+                      f"{percent(number(r['shock_radius_err']))} | "
+                      f"{number(r['peak_rho']):.3g} | {number(r['dE_rel']):.2e} |\n")
+        out.write("\nTime to reach |shock radius error| <= target (first rung that does, by time; "
+                  "'-': none):\n\n")
+        out.write("| method | integrator | " + " | ".join(f"<= {100 * t:g} %" for t in SHOCK_TARGETS)
+                  + " |\n")
+        out.write("|---|---|" + "---|" * len(SHOCK_TARGETS) + "\n")
+        for (method, integrator), points in sorted(lines.items()):
+            cells = []
+            for t in SHOCK_TARGETS:
+                hit = [p for p in sorted(points, key=lambda p: p[0])
+                       if abs(number(p[2]["shock_radius_err"])) <= t]
+                cells.append(f"{hit[0][0]:.3g} s ({hit[0][2]['ladder_value'] or 'the scene'})"
+                             if hit else "-")
+            out.write(f"| {method} | {integrator} | " + " | ".join(cells) + " |\n")
+
+
+def percent(value):
+    return "-" if math.isnan(value) else f"{100 * value:+.2f} %"
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 // summation neither integrates a continuity rate; the detonation-driven plate with CSPM (the
 // acoustic Riemann state on every pair). Runs of 4, 6 and 24 s (Release, one thread, while
 // the rest of the suite ran beside them): labelled with the sweep (not under the sanitizers).
+// Also: the eta a scene gets from its method and dimension when it does not set h_over_dx.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,4 +71,47 @@ TEST(PlateRuns, CspmRunsThePlateWithTheRiemannStateOnEveryPair) {
   // Measured: gap 10.3 spacings at its widest (the corner), mean 0.88 at the end, dE -5.0e-2.
   EXPECT_GT(r.report.gapMax, 2.0);
   EXPECT_LT(std::abs(r.report.dERel), 0.1);
+}
+
+// eta where a scene does not set h_over_dx (docs/decisions.md, "The default eta"): 1.5 in 1D and
+// 2D; in 3D 1.0 for the SPH family and 1.5 for the corrected kernels; `--explain` says so.
+TEST(Scenes, TheDefaultEtaDependsOnTheMethodInThreeDimensions) {
+  const std::string text = R"(
+[run]
+t_end = 0.1
+dimension = 3
+[discretization]
+dx = 0.25
+[[matter]]
+name = "gas"
+class = "fluid"
+region = { x = [0.0, 1.0], y = [0.0, 1.0], z = [0.0, 1.0] }
+rho = 1.0
+p = 1.0
+v = [0.0, 0.0, 0.0]
+eos = { type = "ideal-gas", gamma = 1.4 }
+)";
+  for (const auto& [method, eta] : std::vector<std::pair<std::string, double>>{{"sph", 1.0},
+                                                                               {"sph-gradh", 1.0},
+                                                                               {"gsph", 1.0},
+                                                                               {"pecm", 1.0},
+                                                                               {"rkpm", 1.5},
+                                                                               {"cspm", 1.5},
+                                                                               {"msph", 1.5},
+                                                                               {"crksph", 1.5}}) {
+    pecm::test::TextScene t(text, {"run.method=\"" + method + "\""});
+    EXPECT_DOUBLE_EQ(t.scene.hOverDx, eta) << method;
+    EXPECT_TRUE(t.scene.hOverDxDefault) << method;
+  }
+  pecm::test::TextScene sph(text, {"run.method=\"sph\""});
+  Simulation<3> sim(sph.scene, sph.catalog);
+  EXPECT_NE(sim.explain().find("eta = h_over_dx = 1 (the default of sph in 3D)"), std::string::npos)
+      << sim.explain();
+  pecm::test::TextScene flat(
+      text, {"run.dimension=2", "matter.0.region={ x = [0.0, 1.0], y = [0.0, 1.0] }",
+             "matter.0.v=[0.0, 0.0]"});
+  EXPECT_DOUBLE_EQ(flat.scene.hOverDx, 1.5);
+  pecm::test::TextScene set(text, {"discretization.h_over_dx=1.3"});
+  EXPECT_DOUBLE_EQ(set.scene.hOverDx, 1.3);
+  EXPECT_FALSE(set.scene.hOverDxDefault);
 }

@@ -151,8 +151,11 @@ std::string Simulation<D>::explain() const {
   const NeighbourNumber ngb = neighbourNumber(D, support_, scene_.hOverDx);
   std::ostringstream res;
   res.precision(4);
-  res << "  resolution: eta = h_over_dx = " << scene_.hOverDx << " ("
-      << (variableH_ ? "h = eta (m/rho)^(1/D)" : "h = eta dx") << "), support " << support_
+  res << "  resolution: eta = h_over_dx = " << scene_.hOverDx
+      << (scene_.hOverDxDefault
+              ? " (the default of " + scene_.method + " in " + std::to_string(D) + "D)"
+              : std::string())
+      << " (" << (variableH_ ? "h = eta (m/rho)^(1/D)" : "h = eta dx") << "), support " << support_
       << " h: " << ngb.lattice << " neighbours on a cubic lattice (" << ngb.continuum
       << " in the continuum)\n";
   s += res.str();

@@ -12,6 +12,14 @@ const char* kAxes[3] = {"x", "y", "z"};
 
 }  // namespace
 
+double defaultHOverDx(const std::string& method, int dimension) {
+  if (dimension < 3) return 1.5;
+  for (const char* corrected : {"rkpm", "cspm", "msph", "crksph"}) {
+    if (method == corrected) return 1.5;
+  }
+  return 1.0;
+}
+
 Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   SceneNode root = document->root();
   Scene s{document, root};
@@ -51,7 +59,8 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   } else {
     s.dx = disc.positive("dx");
   }
-  s.hOverDx = disc.positive("h_over_dx", 1.5);
+  s.hOverDxDefault = !disc.has("h_over_dx");
+  s.hOverDx = disc.positive("h_over_dx", defaultHOverDx(s.method, s.dimension));
   s.maxParticles = disc.integer("max_particles", s.maxParticles);
   if (s.maxParticles < 1) disc.fail("max_particles", "must be >= 1");
   const auto kernels = kernelNames();

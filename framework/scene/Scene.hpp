@@ -64,6 +64,13 @@ struct GuardSettings {
   double collapse = 1e-6;
 };
 
+// eta = h_over_dx where a scene does not set it (docs/decisions.md, "The default eta"): 1.5 in
+// 1D and 2D (the paper's h0 = 1.5 dx); in 3D 1.0 for the SPH family (sph, sph-gradh, gsph,
+// pecm, pecm-consistent: the smaller eta is as accurate or more on 3D Sedov and Noh, at half
+// the cost), 1.5 for the corrected kernels (rkpm, cspm, msph, crksph), whose moment matrices
+// want the neighbours (docs/multid.md).
+double defaultHOverDx(const std::string& method, int dimension);
+
 struct Scene {
   Scene(std::shared_ptr<SceneDocument> doc, SceneNode rootNode)
       : document(std::move(doc)), root(std::move(rootNode)) {}
@@ -74,6 +81,7 @@ struct Scene {
   int dimension = 1;
   double dx = 0.0;
   double hOverDx = 1.5;
+  bool hOverDxDefault = false;      // h_over_dx absent: defaultHOverDx
   long maxParticles = 100'000'000;  // [discretization] max_particles: more is bad input
   std::string kernel = "cubic_spline";
   IntegratorSettings integrator;
