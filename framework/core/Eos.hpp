@@ -84,4 +84,11 @@ inline double energyRoundOffBand(double e, double eMin, double v2) {
   return kEnergyRoundOff * (std::abs(e) + std::abs(eMin) + 0.5 * v2);
 }
 
+// The positivity limit of a particle whose energy falls (de < 0) at Courant number 1: half its
+// distance to the bound (at least the round-off band) over its rate (docs/decisions.md).
+inline double energyPositivityStep(double e, double eMin, double v2, double de) {
+  const double margin = std::max(e - eMin, energyRoundOffBand(e, eMin, v2));
+  return 0.5 * margin / -de;
+}
+
 }  // namespace pecm

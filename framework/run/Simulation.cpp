@@ -390,11 +390,10 @@ StepLimit Simulation<D>::energyLimitedStep(const double* y) const {
           const double de = stage_.de[i];
           if (de < 0.0) {
             // At the bound (cold gas), the round-off band below it is the margin.
-            const double eMin = eos.minimumEnergy(rho[i]);
             double v2 = 0.0;
             for (int d = 0; d < D; ++d) v2 += v[D * i + d] * v[D * i + d];
-            const double margin = std::max(e[i] - eMin, energyRoundOffBand(e[i], eMin, v2));
-            local.offer(0.5 * margin / -de, i, "energy positivity");
+            local.offer(energyPositivityStep(e[i], eos.minimumEnergy(rho[i]), v2, de), i,
+                        "energy positivity");
           }
         }));
   }

@@ -29,11 +29,10 @@ void Simulation<D>::rhsSubset(double t, const double* y, double* ydot,
     const double de = stage_.de[i];
     if (!(de < 0.0)) return;
     const Eos& eos = matterView_[static_cast<std::size_t>(cloud_.matter[i])]->eos();
-    const double eMin = eos.minimumEnergy(rho[i]);
     double v2 = 0.0;
     for (int d = 0; d < D; ++d) v2 += v[D * i + d] * v[D * i + d];
-    const double margin = std::max(e[i] - eMin, energyRoundOffBand(e[i], eMin, v2));
-    ownStep[i] = std::min(ownStep[i], 0.5 * margin / -de);
+    ownStep[i] =
+        std::min(ownStep[i], energyPositivityStep(e[i], eos.minimumEnergy(rho[i]), v2, de));
   });
 }
 

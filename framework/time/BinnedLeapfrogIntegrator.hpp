@@ -14,7 +14,8 @@
 //   kick    p1 = p0 + tau/2 (f0 + f1)                at the step's end, f1 evaluated there
 // (w0: the position rate beyond the velocity, XSPH; 0 otherwise). A tick evaluates only the
 // particles whose step ends there (the active ones), against the others' drifted and
-// predicted state. With one bin this is LeapfrogIntegrator's step.
+// predicted state. With one bin this is LeapfrogIntegrator's step (to round-off: the sums are
+// grouped differently).
 // Limiter: a particle's bin is at least its neighbours' less 2 (steps within a factor 4), and
 // an inactive neighbour of a particle 3 or more bins finer is woken: its step is cut at the
 // next tick of that finer bin less 2, and its end kick takes the shortened step.
@@ -65,7 +66,11 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
   long rhsEvaluations() const override { return evaluations_; }
   long particleUpdates(std::size_t) const override { return updates_; }
   std::string describe() const override;
-  long workspaceReals() const override { return static_cast<long>(3 * size_ + 2 * n_); }
+  // p0, f0, the rates, the drift velocities, and per particle its own step and its bin's
+  // begin and length (counted as reals).
+  long workspaceReals() const override {
+    return static_cast<long>(3 * size_ + positions_ + 3 * n_);
+  }
   int order() const override { return 2; }
 
   // The bin of each particle (tests, diagnostics), and the time its step ends.
