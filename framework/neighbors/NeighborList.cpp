@@ -78,7 +78,11 @@ void NeighborList<D>::layCells(std::span<const double> x, std::size_t nAll) {
   for (std::size_t i = 0; i < nAll; ++i) {
     cellReach_[cellOf_[i]] = std::max(cellReach_[cellOf_[i]], extended_[i]);
   }
-  for (std::size_t c = 0; c < totalCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  maxInCell_ = 0;
+  for (std::size_t c = 0; c < totalCells; ++c) {
+    maxInCell_ = std::max(maxInCell_, static_cast<std::size_t>(cellStart_[c + 1]));
+    cellStart_[c + 1] += cellStart_[c];
+  }
   sorted_.resize(nAll);
   std::vector<Index> fill(cellStart_.begin(), cellStart_.end() - 1);
   for (std::size_t i = 0; i < nAll; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<Index>(i);
@@ -174,14 +178,18 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
       std::array<double, D> xi;
       for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
       const double ei = extended_[i];
-      forCellsAround(x, i, reachOf(i), ei, true, [&](std::size_t c, const auto&) {
+      const long reach = reachOf(i);
+      // Room for every point of the window, reserved once per owner.
+      std::size_t window = maxInCell_;
+      for (int d = 0; d < D; ++d) window *= static_cast<std::size_t>(2 * reach + 1);
+      list.resize(first + window);
+      Index* out = list.data();
+      std::size_t k = first;
+      forCellsAround(x, i, reach, ei, true, [&](std::size_t c, const auto&) {
         // Branch-free: every candidate is written, the count advances for those in reach (a
         // branch on r < E is taken about half the time and mispredicted as often).
         const auto begin = static_cast<std::size_t>(cellStart_[c]);
         const auto count = static_cast<std::size_t>(cellStart_[c + 1]) - begin;
-        std::size_t k = list.size();
-        list.resize(k + count);
-        Index* out = list.data();
         const double* xs = sortedX_.data() + D * begin;
         const double* es = sortedE_.data() + begin;
         const Index* js = sorted_.data() + begin;
@@ -195,8 +203,8 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
           out[k] = js[s];
           k += static_cast<std::size_t>((r2 < e * e) & (static_cast<std::size_t>(js[s]) != i));
         }
-        list.resize(k);
       });
+      list.resize(k);
       // Sorted lists make the pair order (and so round-off) independent of the cell layout.
       std::sort(list.begin() + static_cast<std::ptrdiff_t>(first), list.end());
       offsets_[i + 1] = static_cast<Index>(list.size() - first);

@@ -103,7 +103,8 @@ class NeighborList {
   std::array<double, D> lo_{}, hi_{};
   std::array<std::size_t, D> dims_{};
   double cell_ = 0.0;
-  long baseReach_ = 1;  // the cells every owner's window reaches at least
+  long baseReach_ = 1;         // the cells every owner's window reaches at least
+  std::size_t maxInCell_ = 0;  // the most points in one cell
 };
 
 extern template class NeighborList<1>;
