@@ -67,8 +67,12 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   long bounded = 0, iterations = 0;
   std::size_t failed = n;
   // Under individual time steps only the active particles are solved; the others keep the h,
-  // density, Omega, div v and curl v of their last solve.
+  // density, Omega, div v and curl v of their last solve. An active particle starts its solve
+  // from its last h carried along its last div v (dh/dt = h div v / D): 1.55 kernel sums per
+  // solve instead of 1.80 on 3D Sedov's octant.
   const std::size_t owners = s.owners();
+  const bool subset = !s.active.empty();
+  solvedAt_.resize(n, s.t);
   parallelFor(owners, [&](std::size_t k) {
     const std::size_t i = s.owner(k);
     const Index ii = static_cast<Index>(i);
@@ -109,7 +113,8 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
     };
     const double listed = s.neighbors->extendedRadius(i) - s.neighbors->displacement(x, i) - drift;
     const double bound = std::min(hCap_, listed / support);
-    double lo = 0.0, hi = bound, h = std::min(s.h[i], bound);
+    const double start = subset ? s.h[i] * std::exp(divv[i] * (s.t - solvedAt_[i]) / D) : s.h[i];
+    double lo = 0.0, hi = bound, h = std::min(start, bound);
     bool bracketed = false;  // f(hi) >= 0 seen
     bool lastStep = false;   // h is a Newton step too small to need its sums again
     DensitySums S;
@@ -155,6 +160,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
     const Eigen::Matrix<double, 3, 1> rot = S.rot;
     divv[i] = div / rho;
     curl[i] = rot.norm() / rho;
+    solvedAt_[i] = s.t;
   });
   if (failed < n) {
     std::ostringstream msg;

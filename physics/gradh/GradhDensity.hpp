@@ -68,8 +68,9 @@ class GradhDensity final : public PhysicsModule<D> {
   double eta_ = 1.5;
   double hCap_ = 0.0;  // max_h_over_dx times dx (infinite: no cap)
   Field omega_, curl_;
-  std::vector<double> h_, rho_;  // real then ghost (h), real (rho)
-  std::vector<double> ones_;     // the Number weights, real then ghost
+  std::vector<double> h_, rho_;   // real then ghost (h), real (rho)
+  std::vector<double> solvedAt_;  // the time of each real particle's last solve
+  std::vector<double> ones_;      // the Number weights, real then ghost
   long solves_ = 0;
   long bounded_ = 0;
   long iterations_ = 0;
