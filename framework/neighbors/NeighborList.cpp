@@ -111,6 +111,67 @@ template <int D>
 template <class Visit>
 void NeighborList<D>::forCellsAround(std::span<const double> x, std::size_t i, long reach,
                                      double own, bool cellsReach, Visit&& visit) const {
+  // Per axis, the window's cells inside the grid and the squared gap from x_i to each; the
+  // cells are then visited axis 0 fastest, their gaps summed from the last axis down.
+  constexpr long kMaxSpan = 33;
+  std::array<long, D> ci, from, to;
+  for (int d = 0; d < D; ++d) {
+    ci[d] = static_cast<long>(cellCoord(x, i, d));
+    from[d] = std::max(-reach, -ci[d]);
+    to[d] = std::min(reach, static_cast<long>(dims_[d]) - 1 - ci[d]);
+  }
+  if (2 * reach + 1 > kMaxSpan) {
+    forCellsAroundWide(x, i, reach, own, cellsReach, visit);
+    return;
+  }
+  std::array<std::array<double, kMaxSpan>, D> gap2;
+  for (int d = 0; d < D; ++d) {
+    for (long o = from[d]; o <= to[d]; ++o) {
+      const long k = ci[d] + o;
+      const double below = lo_[d] + static_cast<double>(k) * cell_ - x[D * i + d];
+      const double above = x[D * i + d] - (lo_[d] + static_cast<double>(k + 1) * cell_);
+      const double g = std::max({0.0, below, above});
+      gap2[d][static_cast<std::size_t>(o + reach)] = g * g;
+    }
+  }
+  auto at = [&](int d, long o) { return gap2[d][static_cast<std::size_t>(o + reach)]; };
+  auto offer = [&](double g, std::size_t c, const std::array<long, D>& off) {
+    const double e = cellsReach ? std::max(own, cellReach_[c]) : own;
+    if (g < e * e * (1.0 + kMargin)) visit(c, off);
+  };
+  std::array<long, D> off;
+  if constexpr (D == 1) {
+    for (off[0] = from[0]; off[0] <= to[0]; ++off[0]) {
+      offer(0.0 + at(0, off[0]), static_cast<std::size_t>(ci[0] + off[0]), off);
+    }
+  } else if constexpr (D == 2) {
+    for (off[1] = from[1]; off[1] <= to[1]; ++off[1]) {
+      const double g1 = 0.0 + at(1, off[1]);
+      const std::size_t c1 = static_cast<std::size_t>(ci[1] + off[1]) * dims_[0];
+      for (off[0] = from[0]; off[0] <= to[0]; ++off[0]) {
+        offer(g1 + at(0, off[0]), c1 + static_cast<std::size_t>(ci[0] + off[0]), off);
+      }
+    }
+  } else {
+    for (off[2] = from[2]; off[2] <= to[2]; ++off[2]) {
+      const double g2 = 0.0 + at(2, off[2]);
+      const std::size_t c2 = static_cast<std::size_t>(ci[2] + off[2]) * dims_[1];
+      for (off[1] = from[1]; off[1] <= to[1]; ++off[1]) {
+        const double g1 = g2 + at(1, off[1]);
+        const std::size_t c1 = (c2 + static_cast<std::size_t>(ci[1] + off[1])) * dims_[0];
+        for (off[0] = from[0]; off[0] <= to[0]; ++off[0]) {
+          offer(g1 + at(0, off[0]), c1 + static_cast<std::size_t>(ci[0] + off[0]), off);
+        }
+      }
+    }
+  }
+}
+
+// forCellsAround for windows wider than its tables (a point whose radius spans many cells).
+template <int D>
+template <class Visit>
+void NeighborList<D>::forCellsAroundWide(std::span<const double> x, std::size_t i, long reach,
+                                         double own, bool cellsReach, Visit&& visit) const {
   std::array<long, D> ci;
   for (int d = 0; d < D; ++d) ci[d] = static_cast<long>(cellCoord(x, i, d));
   std::array<long, D> off;

@@ -79,6 +79,9 @@ class NeighborList {
   template <class Visit>
   void forCellsAround(std::span<const double> x, std::size_t i, long reach, double own,
                       bool cellsReach, Visit&& visit) const;
+  template <class Visit>
+  void forCellsAroundWide(std::span<const double> x, std::size_t i, long reach, double own,
+                          bool cellsReach, Visit&& visit) const;
 
   std::vector<Index> offsets_;
   std::vector<Index> neighbors_;
