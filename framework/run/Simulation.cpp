@@ -275,10 +275,12 @@ void Simulation<D>::prepareStage(double t, const double* y) {
     });
   }
   // A summation that solves h finds each stage's h from the lists (bounded by their reach,
-  // GradhDensity): a quarter of the skin is kept for its growth within a step (without it 154
-  // of sod-1d's 82350 solves at n_left = 200 on SSP-RK3 were bounded, with it 4;
-  // docs/decisions.md). A plain summation keeps h through the step and needs no reserve.
-  const double growth = summationSolvesH_ ? 0.25 * skinFactor_ : 0.0;
+  // GradhDensity): a quarter of the skin over D is kept for its growth within a step, h
+  // changing as rho^(-1/D) (in 1D without it 154 of sod-1d's 82350 solves at n_left = 200 on
+  // SSP-RK3 were bounded, with it 4; in 3D Sedov's octant a quarter of the whole skin took 74
+  // builds, a twelfth 66, none bounded; docs/decisions.md). A plain summation keeps h through
+  // the step and needs no reserve.
+  const double growth = summationSolvesH_ ? 0.25 * skinFactor_ / D : 0.0;
   if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n}, growth)) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
   } else {
