@@ -19,6 +19,8 @@ void Simulation<D>::rhsSubset(double t, const double* y, double* ydot,
   rhs(t, y, ydot);
   stage_.active = {};
   stage_.ownStep = nullptr;
+  // What set the smallest of these steps, for the messages of a run that stops.
+  stepLimit_ = scheduler_->stableTimeStep();
   // Each active particle's energy-positivity limit (energyLimitedStep's, per particle).
   const auto& L = cloud_.layout;
   const double* e = L.e(y);
