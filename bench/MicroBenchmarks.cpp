@@ -30,8 +30,9 @@ std::string sceneText(int D, const std::string& method) {
   };
   for (int a = 0; a < D; ++a) boundary += std::string(axes[a]) + " = \"periodic\"\n";
   return "[run]\nt_end = 0.1\nmethod = \"" + method + "\"\ndimension = " + std::to_string(D) +
-         "\n[discretization]\ndx = " + std::to_string(1.0 / kPerAxis[D]) + "\n[boundary]\n" +
-         boundary + "[[matter]]\nname = \"left\"\nclass = \"fluid\"\nregion = " + box(0.0, 0.5) +
+         "\n[discretization]\ndx = " + std::to_string(1.0 / kPerAxis[D]) +
+         "\nh_over_dx = 1.5\n[boundary]\n" + boundary +
+         "[[matter]]\nname = \"left\"\nclass = \"fluid\"\nregion = " + box(0.0, 0.5) +
          "\nrho = 1.0\np = 1.0\neos = { type = \"ideal-gas\", gamma = 1.4 }\n"
          "[[matter]]\nname = \"right\"\nclass = \"fluid\"\nregion = " +
          box(0.5, 1.0) + "\nrho = 0.125\np = 0.1\neos = { type = \"ideal-gas\", gamma = 1.4 }\n";
