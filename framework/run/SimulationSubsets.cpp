@@ -25,7 +25,7 @@ void Simulation<D>::rhsSubset(double t, const double* y, double* ydot,
   const auto& L = cloud_.layout;
   const double* e = L.e(y);
   const double* v = L.v(y);
-  const double* rho = summedRho_.empty() || !densitySummation_ ? L.rho(y) : stage_.rho;
+  const double* rho = densitySummation_ ? stage_.rho : L.rho(y);
   parallelFor(active.size(), [&](std::size_t k) {
     const auto i = static_cast<std::size_t>(active[k]);
     const double de = stage_.de[i];

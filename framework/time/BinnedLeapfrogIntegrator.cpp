@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
@@ -157,26 +156,28 @@ void BinnedLeapfrogIntegrator::openCycle(double tStop) {
   cycleLength_ = tStop - t_;
   tick_ = 0;
   open_ = true;
+}
+
+void BinnedLeapfrogIntegrator::activateAll() {
   active_.resize(n_);
   for (std::size_t i = 0; i < n_; ++i) active_[i] = static_cast<Index>(i);
+}
+
+void BinnedLeapfrogIntegrator::startAll() {
+  activateAll();
   std::fill(bin_.begin(), bin_.end(), 0);
   startSteps();
 }
 
 void BinnedLeapfrogIntegrator::synchronise(double tStop) {
-  active_.resize(n_);
-  for (std::size_t i = 0; i < n_; ++i) active_[i] = static_cast<Index>(i);
+  activateAll();
   evaluate(t_);
   std::copy(y_, y_ + size_, p0_.begin());
   std::copy(rates_.begin(), rates_.end(), f0_.begin());
   for (std::size_t k = 0; k < positions_; ++k) f0_[k] = rates_[k] - y_[positions_ + k];
   haveRates_ = true;
-  if (!open_ || tick_ == kTicks) {
-    openCycle(tStop);
-  } else {
-    std::fill(bin_.begin(), bin_.end(), 0);
-    startSteps();
-  }
+  if (!open_ || tick_ == kTicks) openCycle(tStop);
+  startAll();
 }
 
 double BinnedLeapfrogIntegrator::step(double tStop) {
@@ -185,6 +186,7 @@ double BinnedLeapfrogIntegrator::step(double tStop) {
       synchronise(tStop);
     } else if (!open_ || tick_ == kTicks) {
       openCycle(tStop);
+      startAll();
     }
     tick();
   } catch (const NonPhysicalStateError& e) {

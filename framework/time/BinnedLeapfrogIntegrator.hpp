@@ -82,8 +82,12 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
  private:
   // Evaluates every particle at the current state and starts all their steps at this tick.
   void synchronise(double tStop);
-  // Opens a cycle from t_ to tStop and starts every particle's step at its first tick.
+  // Opens a cycle from t_ to tStop (tick 0).
   void openCycle(double tStop);
+  // Makes every particle active.
+  void activateAll();
+  // Starts every particle's step at this tick, from its own step and the limiter.
+  void startAll();
   // Advances to the next tick that ends some particle's step.
   void tick();
   // Evaluates the particles in active_ at time t; their new rates go to rates_.
