@@ -163,11 +163,11 @@ int commandRun(const CommandOptions& options) {
   }
   std::printf(
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
-      "particles=%zu rhs_evals=%ld updates=%ld neighbor_builds=%ld "
+      "particles=%zu rhs_evals=%ld updates=%ld neighbor_builds=%ld neighbor_lists=%ld "
       "integrator_bytes_per_particle=%.0f "
       "inversion_steps=%ld inversion_depth=%.3e threads=%d%s\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
-      s.particles, s.rhsEvaluations, s.particleUpdates, s.neighborBuilds,
+      s.particles, s.rhsEvaluations, s.particleUpdates, s.neighborBuilds, s.neighborLists,
       8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles),
       s.orderInversionSteps, s.deepestInversion, threadCount(),
       s.implicitEvaluations > 0 ? (" implicit_evals=" + std::to_string(s.implicitEvaluations) +

@@ -51,7 +51,7 @@ void rightHandSide(benchmark::State& state, const char* method) {
     benchmark::DoNotOptimize(ydot.data());
   }
   const double n = static_cast<double>(sim.cloud().size());
-  const double pairs = static_cast<double>(sim.neighbors().flat().size());
+  const double pairs = static_cast<double>(sim.neighbors().listedPairs());
   state.counters["particles"] = n;
   state.counters["pairs_per_particle"] = pairs / n;
   state.counters["time_per_particle"] = benchmark::Counter(

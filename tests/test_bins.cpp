@@ -181,6 +181,12 @@ TEST(BinsRuns, SedovOctantWithAThirdOfTheUpdates) {
   EXPECT_LT(std::abs(bins.report.dERel), 4e-3);
   EXPECT_LT(static_cast<double>(bins.particleUpdates),
             0.34 * static_cast<double>(global.particleUpdates));
+  // The lists are gathered for the particles that need them: all at each of the global
+  // leapfrog's builds, the active ones' at the bins' (measured: 12,905 lists at 24 builds of
+  // 1000 owners).
+  EXPECT_EQ(global.neighborLists, global.neighborBuilds * 1000);
+  EXPECT_LT(static_cast<double>(bins.neighborLists),
+            0.6 * static_cast<double>(bins.neighborBuilds * 1000));
 }
 
 TEST(BinsRuns, TheSameBitsOnOneAndTwoThreads) {

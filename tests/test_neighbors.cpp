@@ -2,6 +2,7 @@
 // before and after particles move within and beyond the Verlet skin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -203,6 +204,35 @@ void checkWideRadii() {
   }
   EXPECT_GT(pairs, 10 * nOwners);
   EXPECT_GT(fromAfar, nOwners / 20);
+
+  // Gathered on demand (individual time steps): a third of the owners in reverse order, with
+  // repeats, then one, then the rest; each list is the full build's, and only the asked ones
+  // are gathered.
+  NeighborList<D> onDemand;
+  onDemand.setOnDemand(true);
+  onDemand.build(x, nOwners, radius, skin);
+  EXPECT_EQ(onDemand.listedPairs(), 0u);
+  std::vector<Index> some;
+  for (std::size_t i = nOwners; i-- > 0;) {
+    if (i % 3 == 1) some.push_back(static_cast<Index>(i));
+  }
+  some.push_back(some.front());
+  onDemand.gather(some);
+  const Index single = 3;
+  onDemand.gather({&single, 1});
+  std::size_t gathered = 0;
+  for (std::size_t i = 0; i < nOwners; ++i) {
+    ASSERT_EQ(onDemand.gathered(i), i % 3 == 1 || i == 3) << "owner " << i;
+    gathered += onDemand.gathered(i) ? 1 : 0;
+  }
+  EXPECT_EQ(onDemand.gatheredLists(), static_cast<long>(gathered));
+  onDemand.gatherAll();
+  EXPECT_EQ(onDemand.gatheredLists(), static_cast<long>(nOwners));
+  EXPECT_EQ(onDemand.listedPairs(), list.listedPairs());
+  for (std::size_t i = 0; i < nOwners; ++i) {
+    const auto a = onDemand.neighbors(i), b = list.neighbors(i);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "owner " << i;
+  }
 }
 
 TEST(NeighborList, WidePointsReachOwnersBeyondTheirCells1D) {

@@ -4,6 +4,7 @@
 // Sedov blast with density summation). Without OpenMP the two runs are trivially the same.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -51,9 +52,11 @@ TEST(Threads, NeighbourListsDoNotDependOnTheThreadCount) {
     ThreadCount count(2);
     two.build(x, 20000, 20000, 0.02, 0.005);
   }
-  EXPECT_EQ(one.offsets(), two.offsets());
-  EXPECT_EQ(one.flat(), two.flat());
-  EXPECT_GT(one.flat().size(), 20000u * 5);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const auto a = one.neighbors(i), b = two.neighbors(i);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "owner " << i;
+  }
+  EXPECT_GT(one.listedPairs(), 20000u * 5);
 }
 
 class ThreadsPerMethod : public ::testing::TestWithParam<const char*> {};

@@ -109,8 +109,10 @@ long NeighborList<D>::reachOf(std::size_t k) const {
 // `cellsReach`) the cell's largest extended radius.
 template <int D>
 template <class Visit>
-void NeighborList<D>::forCellsAround(std::span<const double> x, std::size_t i, long reach,
-                                     double own, bool cellsReach, Visit&& visit) const {
+[[gnu::always_inline]] inline void NeighborList<D>::forCellsAround(std::span<const double> x,
+                                                                   std::size_t i, long reach,
+                                                                   double own, bool cellsReach,
+                                                                   Visit&& visit) const {
   // Per axis, the window's cells inside the grid and the squared gap from x_i to each; the
   // cells are then visited axis 0 fastest, their gaps summed from the last axis down.
   constexpr long kMaxSpan = 33;
@@ -210,6 +212,12 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     for (std::size_t k = b; k < end; ++k) extended_[k] = (1.0 + skin) * radius[k];
   });
   layCells(x, nAll);
+  builtPositions_.resize(D * nOwners);
+  parallelBlocks(D * nOwners, [&](std::size_t b, std::size_t end) {
+    std::copy(x.begin() + static_cast<std::ptrdiff_t>(b),
+              x.begin() + static_cast<std::ptrdiff_t>(end),
+              builtPositions_.begin() + static_cast<std::ptrdiff_t>(b));
+  });
   auto close = [&](std::size_t i, std::size_t j) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) {
@@ -220,60 +228,11 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     return r2 < e * e;
   };
 
-  // Gather: each owner i lists the points of the cells within reachOf(i) of its own that are
-  // closer than max(E_i, E_j). That window holds every point within baseReach_ cells of x_i,
-  // so it misses a pair only if E_j exceeds baseReach_ cells: those "wide" points scatter
-  // below. Owners in chunks of kChunk, handed to threads as they ask, each chunk into its own
-  // list (with its owners' counts); the lists are then joined in chunk order, which is owner
-  // order: the same lists on any number of threads.
-  offsets_.assign(nOwners + 1, 0);
-  const std::size_t chunks = (nOwners + kChunk - 1) / kChunk;
-  if (chunkLists_.size() < chunks) chunkLists_.resize(chunks);
-#pragma omp parallel for schedule(guided, 1)
-  for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-    std::vector<Index>& list = chunkLists_[chunk];
-    list.clear();
-    const std::size_t end = std::min(nOwners, (chunk + 1) * kChunk);
-    for (std::size_t i = chunk * kChunk; i < end; ++i) {
-      const std::size_t first = list.size();
-      std::array<double, D> xi;
-      for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
-      const double ei = extended_[i];
-      const long reach = reachOf(i);
-      // Room for every point of the window, reserved once per owner.
-      std::size_t window = maxInCell_;
-      for (int d = 0; d < D; ++d) window *= static_cast<std::size_t>(2 * reach + 1);
-      list.resize(first + window);
-      Index* out = list.data();
-      std::size_t k = first;
-      forCellsAround(x, i, reach, ei, true, [&](std::size_t c, const auto&) {
-        // Branch-free: every candidate is written, the count advances for those in reach (a
-        // branch on r < E is taken about half the time and mispredicted as often).
-        const auto begin = static_cast<std::size_t>(cellStart_[c]);
-        const auto count = static_cast<std::size_t>(cellStart_[c + 1]) - begin;
-        const double* xs = sortedX_.data() + D * begin;
-        const double* es = sortedE_.data() + begin;
-        const Index* js = sorted_.data() + begin;
-        for (std::size_t s = 0; s < count; ++s) {
-          double r2 = 0.0;
-          for (int d = 0; d < D; ++d) {
-            const double dx = xi[d] - xs[D * s + d];
-            r2 += dx * dx;
-          }
-          const double e = std::max(ei, es[s]);
-          out[k] = js[s];
-          k += static_cast<std::size_t>((r2 < e * e) & (static_cast<std::size_t>(js[s]) != i));
-        }
-      });
-      list.resize(k);
-      // Sorted lists make the pair order (and so round-off) independent of the cell layout.
-      std::sort(list.begin() + static_cast<std::ptrdiff_t>(first), list.end());
-      offsets_[i + 1] = static_cast<Index>(list.size() - first);
-    }
-  }
-
-  // Scatter: a wide point w adds itself to the list of each owner i that it reaches and whose
-  // window does not hold w's cell (an offset beyond reachOf(i) in some axis).
+  // The gather (gatherOwner) lists for owner i the points of the cells within reachOf(i) of
+  // its own that are closer than max(E_i, E_j). That window holds every point within
+  // baseReach_ cells of x_i, so it misses a pair only if E_j exceeds baseReach_ cells: those
+  // "wide" points scatter here, each adding itself to the list of each owner i that it
+  // reaches and whose window does not hold w's cell (an offset beyond reachOf(i) in some axis).
   wide_.clear();
   for (std::size_t k = 0; k < nAll; ++k) {
     if (cell_ > 0.0 && extended_[k] * (1.0 + kMargin) > static_cast<double>(baseReach_) * cell_) {
@@ -303,36 +262,127 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
     scattered_.insert(scattered_.end(), wideLists_[b].begin(), wideLists_[b].end());
   }
   std::sort(scattered_.begin(), scattered_.end());
+  scatteredStart_.assign(nOwners + 1, 0);
+  for (const auto& [i, w] : scattered_) ++scatteredStart_[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < nOwners; ++i) scatteredStart_[i + 1] += scatteredStart_[i];
 
-  // Join: each owner's gathered and scattered neighbours, merged in index order.
-  gathered_.assign(offsets_.begin(), offsets_.end());
-  for (const auto& [i, w] : scattered_) ++offsets_[static_cast<std::size_t>(i) + 1];
-  for (std::size_t i = 0; i < nOwners; ++i) offsets_[i + 1] += offsets_[i];
-  for (std::size_t i = 0; i < nOwners; ++i) gathered_[i + 1] += gathered_[i];
-  neighbors_.resize(static_cast<std::size_t>(offsets_[nOwners]));
-#pragma omp parallel for schedule(static)
+  owners_ = nOwners;
+  start_.assign(nOwners, 0);
+  count_.assign(nOwners, 0);
+  ready_.assign(nOwners, 0);
+  neighbors_.clear();
+  if (!onDemand_) gatherAll();
+}
+
+template <int D>
+[[gnu::flatten]] std::size_t NeighborList<D>::gatherOwner(std::size_t i,
+                                                          std::vector<Index>& list) const {
+  const std::size_t first = list.size();
+  const std::span<const double> x(builtPositions_);
+  std::array<double, D> xi;
+  for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
+  const double ei = extended_[i];
+  const long reach = reachOf(i);
+  // Room for every point of the window, reserved once per owner.
+  std::size_t window = maxInCell_;
+  for (int d = 0; d < D; ++d) window *= static_cast<std::size_t>(2 * reach + 1);
+  list.resize(first + window);
+  Index* out = list.data();
+  std::size_t k = first;
+  forCellsAround(x, i, reach, ei, true, [&](std::size_t c, const auto&) {
+    // Branch-free: every candidate is written, the count advances for those in reach (a
+    // branch on r < E is taken about half the time and mispredicted as often).
+    const auto begin = static_cast<std::size_t>(cellStart_[c]);
+    const auto count = static_cast<std::size_t>(cellStart_[c + 1]) - begin;
+    const double* xs = sortedX_.data() + D * begin;
+    const double* es = sortedE_.data() + begin;
+    const Index* js = sorted_.data() + begin;
+    for (std::size_t s = 0; s < count; ++s) {
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double dx = xi[d] - xs[D * s + d];
+        r2 += dx * dx;
+      }
+      const double e = std::max(ei, es[s]);
+      out[k] = js[s];
+      k += static_cast<std::size_t>((r2 < e * e) & (static_cast<std::size_t>(js[s]) != i));
+    }
+  });
+  list.resize(k);
+  // Sorted lists make the pair order (and so round-off) independent of the cell layout.
+  std::sort(list.begin() + static_cast<std::ptrdiff_t>(first), list.end());
+  return k - first;
+}
+
+template <int D>
+void NeighborList<D>::gatherAll() {
+  pending_.clear();
+  for (std::size_t i = 0; i < owners_; ++i) {
+    if (!ready_[i]) pending_.push_back(static_cast<Index>(i));
+  }
+  gather(pending_);
+}
+
+// The pending owners in chunks of kChunk, handed to threads as they ask, each chunk into its
+// own list (with its owners' counts); each owner's gathered and scattered points are then
+// merged in index order into neighbors_, in the pending order: the same lists on any number
+// of threads.
+template <int D>
+void NeighborList<D>::gather(std::span<const Index> owners) {
+  if (owners.data() != pending_.data()) {
+    pending_.clear();
+    for (Index i : owners) {
+      if (!ready_[static_cast<std::size_t>(i)]) pending_.push_back(i);
+    }
+  }
+  // Repeats are taken once.
+  std::size_t np = 0;
+  for (Index i : pending_) {
+    auto& ready = ready_[static_cast<std::size_t>(i)];
+    if (!ready) pending_[np++] = i;
+    ready = 1;
+  }
+  pending_.resize(np);
+  if (np == 0) return;
+  gatheredLists_ += static_cast<long>(np);
+  const std::size_t chunks = (np + kChunk - 1) / kChunk;
+  if (chunkLists_.size() < chunks) chunkLists_.resize(chunks);
+  gathered_.resize(np);
+#pragma omp parallel for schedule(guided, 1) if (chunks > 1)
   for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-    const std::size_t begin = chunk * kChunk, end = std::min(nOwners, begin + kChunk);
+    std::vector<Index>& list = chunkLists_[chunk];
+    list.clear();
+    const std::size_t end = std::min(np, (chunk + 1) * kChunk);
+    for (std::size_t p = chunk * kChunk; p < end; ++p) {
+      gathered_[p] = static_cast<Index>(gatherOwner(static_cast<std::size_t>(pending_[p]), list));
+    }
+  }
+  std::size_t at = neighbors_.size();
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto i = static_cast<std::size_t>(pending_[p]);
+    start_[i] = static_cast<Index>(at);
+    count_[i] = gathered_[p] + (scatteredStart_[i + 1] - scatteredStart_[i]);
+    at += static_cast<std::size_t>(count_[i]);
+  }
+  neighbors_.resize(at);
+#pragma omp parallel for schedule(static) if (chunks > 1)
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
     const Index* g = chunkLists_[chunk].data();
-    auto sc = std::lower_bound(scattered_.begin(), scattered_.end(),
-                               std::pair<Index, Index>(static_cast<Index>(begin), 0));
-    for (std::size_t i = begin; i < end; ++i) {
-      const Index* gEnd = g + (gathered_[i + 1] - gathered_[i]);
-      Index* out = neighbors_.data() + offsets_[i];
-      while (sc != scattered_.end() && static_cast<std::size_t>(sc->first) == i) {
+    const std::size_t end = std::min(np, (chunk + 1) * kChunk);
+    for (std::size_t p = chunk * kChunk; p < end; ++p) {
+      const auto i = static_cast<std::size_t>(pending_[p]);
+      const Index* gEnd = g + gathered_[p];
+      Index* out = neighbors_.data() + start_[i];
+      auto sc = scattered_.begin() + scatteredStart_[i];
+      const auto scEnd = scattered_.begin() + scatteredStart_[i + 1];
+      for (; sc != scEnd; ++sc) {
         while (g != gEnd && *g < sc->second) *out++ = *g++;
-        *out++ = (sc++)->second;
+        *out++ = sc->second;
       }
       std::copy(g, gEnd, out);
       g = gEnd;
     }
   }
-  builtPositions_.resize(D * nOwners);
-  parallelBlocks(D * nOwners, [&](std::size_t b, std::size_t end) {
-    std::copy(x.begin() + static_cast<std::ptrdiff_t>(b),
-              x.begin() + static_cast<std::ptrdiff_t>(end),
-              builtPositions_.begin() + static_cast<std::ptrdiff_t>(b));
-  });
 }
 
 template <int D>

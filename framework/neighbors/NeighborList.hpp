@@ -5,12 +5,16 @@
 // max(E_i, E_j), E_k = (1 + skin) R_k; the lists stay complete while every point's current
 // radius plus its own and the largest displacement since the build stays within its E_k, and
 // are rebuilt only then (with fixed radii: until some particle has moved more than skin R / 2).
-// Lists are in compressed-row form: for each owner i (the real particles), the indices j != i
-// (real or ghost) of its neighbours, sorted.
+// Each owner's list (the owners are the real particles) holds the indices j != i (real or
+// ghost) of its neighbours, sorted. Under on-demand gathering a build lays the cells only, and
+// an owner's list is gathered from that build's state when gather() first asks for it: the
+// same list a full build gives, for only the owners that need one (under individual time
+// steps, the active particles).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -53,12 +57,23 @@ class NeighborList {
   }
   double largestDisplacement(std::span<const double> x, std::size_t nOwners) const;
 
+  // Owner i's list; it must have been gathered since the last build (always so when not on
+  // demand).
   std::span<const Index> neighbors(std::size_t i) const {
-    return {neighbors_.data() + offsets_[i], neighbors_.data() + offsets_[i + 1]};
+    return {neighbors_.data() + start_[i], static_cast<std::size_t>(count_[i])};
   }
-  const std::vector<Index>& offsets() const { return offsets_; }
-  const std::vector<Index>& flat() const { return neighbors_; }
-  std::size_t ownerCount() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  // On demand, build() gathers no list; gather() gathers those of `owners` (any order, no
+  // repeats needed) not yet gathered since the build, gatherAll() every owner's. Lists
+  // gathered earlier stay valid (their spans may move).
+  void setOnDemand(bool onDemand) { onDemand_ = onDemand; }
+  void gather(std::span<const Index> owners);
+  void gatherAll();
+  bool gathered(std::size_t i) const { return ready_[i] != 0; }
+  // The entries of the lists gathered since the last build (all owners' when not on demand).
+  std::size_t listedPairs() const { return neighbors_.size(); }
+  std::size_t ownerCount() const { return owners_; }
+  // Lists gathered since the program started (each build's, owner by owner).
+  long gatheredLists() const { return gatheredLists_; }
   long buildCount() const { return builds_; }
   // Makes the next needsRebuild true (a restart point: the lists are rebuilt from the state
   // there, as a run restarted there builds them).
@@ -76,6 +91,9 @@ class NeighborList {
   }
   // The cells point k's window reaches: at least baseReach_, and E_k.
   long reachOf(std::size_t k) const;
+  // Appends owner i's gathered points (unsorted, without the wide points' scatter) to `list`,
+  // from the last build's cells and positions; returns their count.
+  std::size_t gatherOwner(std::size_t i, std::vector<Index>& list) const;
   template <class Visit>
   void forCellsAround(std::span<const double> x, std::size_t i, long reach, double own,
                       bool cellsReach, Visit&& visit) const;
@@ -83,8 +101,13 @@ class NeighborList {
   void forCellsAroundWide(std::span<const double> x, std::size_t i, long reach, double own,
                           bool cellsReach, Visit&& visit) const;
 
-  std::vector<Index> offsets_;
-  std::vector<Index> neighbors_;
+  std::size_t owners_ = 0;
+  std::vector<Index> start_, count_;  // each owner's list in neighbors_
+  std::vector<std::uint8_t> ready_;   // its list gathered since the build
+  std::vector<Index> neighbors_;      // the lists, in the order they were gathered
+  std::vector<Index> pending_;        // the owners a gather() takes
+  bool onDemand_ = false;
+  long gatheredLists_ = 0;
   std::vector<double> builtPositions_;  // owners, at the build
   std::vector<double> extended_;        // E_k of every point, at the build
   long builds_ = 0;
@@ -101,7 +124,8 @@ class NeighborList {
   std::vector<Index> wide_;                     // points that scatter (see build)
   std::vector<std::vector<std::pair<Index, Index>>> wideLists_;  // (owner, wide point) of each
   std::vector<std::pair<Index, Index>> scattered_;               // all of them, sorted
-  std::vector<Index> gathered_;                                  // owners' gathered counts
+  std::vector<Index> scatteredStart_;  // each owner's first entry of scattered_
+  std::vector<Index> gathered_;        // the pending owners' gathered counts
   // The grid of the last build.
   std::array<double, D> lo_{}, hi_{};
   std::array<std::size_t, D> dims_{};

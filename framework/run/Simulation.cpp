@@ -18,6 +18,7 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   checkButcherTable(scene.integrator.table, scene.integrator.tableWhere);
   checkCfl(scene.integrator);
   makeKernel(scene.kernel, kernel_);
+  neighbors_.setOnDemand(true);  // prepareStage gathers the lists each stage needs
   buildMatters();
   if (emptyMatter_) {
     exactFailure_ = "matter '" + emptyMatter_->name() +
@@ -286,6 +287,13 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   } else {
     cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);
     if (variableH_) cloud_.ghosts.copyToGhosts(cloud_.h.data(), n);
+  }
+  // The lists are gathered for the owners whose rates are wanted (all but under individual
+  // time steps), from the last build's state: the same lists however many are gathered.
+  if (stage_.active.empty()) {
+    neighbors_.gatherAll();
+  } else {
+    neighbors_.gather(stage_.active);
   }
   cloud_.ghosts.updateVolumes(cloud_.m.data());
   StageContext<D>& s = stage_;

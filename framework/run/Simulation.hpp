@@ -54,6 +54,7 @@ struct RunSummary {
   long integratorReals = 0;  // ARKODE's workspace, in doubles
   long rejectedSteps = 0;    // steps retried with half the step (a stage was not physical)
   long neighborBuilds = 0;
+  long neighborLists = 0;         // owners' lists gathered (fewer than n per build: bins)
   long orderInversionSteps = 0;   // 1D: steps that ended with neighbours out of order
   double deepestInversion = 0.0;  // the deepest passing, in smoothing lengths
   double wallSeconds = 0.0;
@@ -94,7 +95,7 @@ class Simulation {
   void rhsSubset(double t, const double* y, double* ydot, std::span<const Index> active,
                  double* ownStep);
   // The real particles in i's neighbour list (a ghost as its source), into out.
-  void realNeighbours(std::size_t i, std::vector<Index>& out) const;
+  void realNeighbours(std::size_t i, std::vector<Index>& out);
   // The module graph and the integrator that will run it (pecm run --explain).
   std::string explain() const;
   // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.

@@ -275,6 +275,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.integratorReals = integrator.workspaceReals();
   summary.rejectedSteps = integrator.rejectedSteps();
   summary.neighborBuilds = neighbors_.buildCount();
+  summary.neighborLists = neighbors_.gatheredLists();
   summary.endTime = t;
   summary.orderInversionSteps = guards.inversionSteps();
   summary.deepestInversion = guards.deepestInversion();

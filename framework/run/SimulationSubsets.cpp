@@ -39,7 +39,9 @@ void Simulation<D>::rhsSubset(double t, const double* y, double* ydot,
 }
 
 template <int D>
-void Simulation<D>::realNeighbours(std::size_t i, std::vector<Index>& out) const {
+void Simulation<D>::realNeighbours(std::size_t i, std::vector<Index>& out) {
+  const Index owner = static_cast<Index>(i);
+  neighbors_.gather({&owner, 1});  // a woken particle's list may not be gathered yet
   out.clear();
   const auto n = static_cast<Index>(cloud_.size());
   const auto& images = cloud_.ghosts.images();
