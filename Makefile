@@ -6,7 +6,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
   python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format
 
-.PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 bench-3d-sedov bench-3d-box bench-micro \
+.PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 pecm-terms bench-3d-sedov bench-3d-box bench-micro \
   test-asan fuzz deps-clang stress multid multiphysics
 
 deps:
@@ -89,6 +89,48 @@ format: deps
 METHODS ?= sph,rkpm,cspm,msph,pecm,pecm-consistent,crksph
 PAPER_SCENES = ex1 ex2 ex3 ex4 ex4-ideal ex5 ex5-ideal
 PAPER_DX ?= 5.0e-4
+
+# PECM term by term (docs/methods.md, "PECM term by term"): each reading, and each factor
+# switched off, on Sod's ladder (N = 100 to 3200) and ex4 at 1 and 0.5 mm, one run each, two
+# variants at a time; apps/pecm_terms_doc.py writes the tables. PECM_TERM_SETS_V are variant
+# V's overrides (of both matters' factors, or of the [pecm] table), PECM_TERM_METHOD_V its
+# method if not pecm (the references).
+PECM_TERMS_DIR = results/pecm-terms
+PECM_TERMS_SOD_DX ?= 0.01 0.005 0.0025 0.00125 0.000625 0.0003125
+PECM_TERMS_EX4_DX ?= 0.001 0.0005
+pecm_both = --set matter.0.factors.$(1) --set matter.1.factors.$(1)
+PECM_TERM_SETS_no-phi = $(call pecm_both,delta=0)
+PECM_TERM_SETS_no-heat = $(call pecm_both,g1=0) $(call pecm_both,g2=0)
+PECM_TERM_SETS_no-phi-no-heat = $(PECM_TERM_SETS_no-phi) $(PECM_TERM_SETS_no-heat)
+PECM_TERM_SETS_no-viscosity = $(call pecm_both,alpha=0) $(call pecm_both,beta=0)
+PECM_TERM_SETS_difference = --set 'pecm.pressure="difference"'
+PECM_TERM_SETS_difference-no-phi-no-heat = $(PECM_TERM_SETS_difference) $(PECM_TERM_SETS_no-phi-no-heat)
+PECM_TERM_SETS_full-gradient = --set 'pecm.gradient="full"'
+PECM_TERM_SETS_order-1 = --set pecm.order=1
+PECM_TERM_SETS_viscous-work-kernel = --set 'pecm.viscous_work="kernel"'
+PECM_TERM_SETS_heat-rkpm = --set 'pecm.heat_gradient="rkpm"'
+PECM_TERM_SETS_riemann = --set 'pecm.pair_state="riemann"'
+PECM_TERM_METHOD_sph = sph
+PECM_TERM_METHOD_crksph = crksph
+PECM_TERMS = literal no-phi no-heat no-phi-no-heat no-viscosity difference \
+  difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann sph crksph
+
+pecm-terms: build
+	@rm -rf $(PECM_TERMS_DIR)
+	@$(MAKE) --no-print-directory -j $(JOBS) $(PECM_TERMS:%=pecm-term-%)
+	/usr/bin/python3 apps/pecm_terms_doc.py $(PECM_TERMS_DIR) docs/methods.md
+
+pecm-term-%:
+	@mkdir -p $(PECM_TERMS_DIR)/$*
+	@for dx in $(PECM_TERMS_SOD_DX); do \
+	  $(BUILD)/bin/pecm run scenes/sod.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet \
+	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
+	    > $(PECM_TERMS_DIR)/$*/sod-$$dx.log 2>&1 || true; done
+	@for dx in $(PECM_TERMS_EX4_DX); do \
+	  $(BUILD)/bin/pecm run scenes/paper/ex4.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet \
+	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
+	    > $(PECM_TERMS_DIR)/$*/ex4-$$dx.log 2>&1 || true; done
+	@echo "pecm-terms: $* done"
 
 paper: build
 	@$(MAKE) --no-print-directory -j $(JOBS) $(PAPER_SCENES:%=paper-%)
