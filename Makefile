@@ -110,10 +110,15 @@ PECM_TERM_SETS_order-1 = --set pecm.order=1
 PECM_TERM_SETS_viscous-work-kernel = --set 'pecm.viscous_work="kernel"'
 PECM_TERM_SETS_heat-rkpm = --set 'pecm.heat_gradient="rkpm"'
 PECM_TERM_SETS_riemann = --set 'pecm.pair_state="riemann"'
+PECM_TERM_SETS_compatible = --set 'pecm.momentum="antisymmetric"' --set 'pecm.energy="compatible"'
+PECM_TERM_SETS_compatible-full = $(PECM_TERM_SETS_compatible) $(PECM_TERM_SETS_full-gradient)
+PECM_TERM_SETS_compatible-order-1 = $(PECM_TERM_SETS_compatible) $(PECM_TERM_SETS_order-1)
+PECM_TERM_SETS_compatible-order-1-full = $(PECM_TERM_SETS_compatible-order-1) $(PECM_TERM_SETS_full-gradient)
 PECM_TERM_METHOD_sph = sph
 PECM_TERM_METHOD_crksph = crksph
 PECM_TERMS = literal no-phi no-heat no-phi-no-heat no-viscosity difference \
-  difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann sph crksph
+  difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann \
+  compatible compatible-full compatible-order-1 compatible-order-1-full sph crksph
 
 pecm-terms: build
 	@rm -rf $(PECM_TERMS_DIR)
@@ -123,11 +128,11 @@ pecm-terms: build
 pecm-term-%:
 	@mkdir -p $(PECM_TERMS_DIR)/$*
 	@for dx in $(PECM_TERMS_SOD_DX); do \
-	  $(BUILD)/bin/pecm run scenes/sod.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet \
+	  $(BUILD)/bin/pecm run scenes/sod.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet --threads 1 \
 	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
 	    > $(PECM_TERMS_DIR)/$*/sod-$$dx.log 2>&1 || true; done
 	@for dx in $(PECM_TERMS_EX4_DX); do \
-	  $(BUILD)/bin/pecm run scenes/paper/ex4.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet \
+	  $(BUILD)/bin/pecm run scenes/paper/ex4.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet --threads 1 \
 	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
 	    > $(PECM_TERMS_DIR)/$*/ex4-$$dx.log 2>&1 || true; done
 	@echo "pecm-terms: $* done"

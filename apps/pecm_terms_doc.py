@@ -32,6 +32,10 @@ VARIANTS = [
     ("viscous-work-kernel", "viscous work on grad W"),
     ("heat-rkpm", "heat flux on grad W^RKPM (as printed)"),
     ("riemann", "acoustic Riemann pair state for Pi and Phi"),
+    ("compatible", "antisymmetric momentum, compatible energy"),
+    ("compatible-full", "the same, full gradient"),
+    ("compatible-order-1", "the same, order 1"),
+    ("compatible-order-1-full", "the same, order 1, full gradient"),
     ("sph", "reference: sph"),
     ("crksph", "reference: crksph"),
 ]

@@ -20,6 +20,36 @@ struct SourceScene {
   }
 };
 
+// Sod's states (rho 1 | 0.125, p 1 | 0.1) on a periodic line of dx = 0.005: two Riemann problems
+// whose sums of mass, momentum and energy a conservative method keeps.
+inline const char* const kPeriodicSod = R"(
+[run]
+t_end = 0.05
+method = "sph"
+[discretization]
+dx = 0.005
+[boundary]
+x = "periodic"
+[output]
+every = 0.025
+[sph]
+continuity = "volume"
+[[matter]]
+name = "left"
+class = "fluid"
+region = { x = [0.0, 0.5] }
+rho = 1.0
+p = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+[[matter]]
+name = "right"
+class = "fluid"
+region = { x = [0.5, 1.0] }
+rho = 0.125
+p = 0.1
+eos = { type = "ideal-gas", gamma = 1.4 }
+)";
+
 // A scene given as text ("test.toml" in its messages) with --set style overrides, parsed, with
 // the built-in catalog.
 struct TextScene {

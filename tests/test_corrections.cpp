@@ -158,6 +158,71 @@ void checkReproduction(int side) {
   EXPECT_GT(linear.sphGradientEdge, 0.1);
 }
 
+// Mirror ghosts take their sources' coefficients with the basis terms odd in the mirror axis
+// flipped (ReproducingKernel::extendToGhosts): at order 2 in 2D and 3D (the cross terms
+// x_a x_b among them) they must equal the coefficients computed for real particles placed
+// at the mirror images. Mass weights that vary across the cloud make every term non-zero.
+template <int D>
+void checkMirrorCoefficients() {
+  std::mt19937 rng(11 + D);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  const int side = D == 2 ? 12 : 6;
+  const double dx = 1.0 / side;
+  std::size_t n = 1;
+  for (int a = 0; a < D; ++a) n *= static_cast<std::size_t>(side);
+  std::vector<double> x;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t rest = k;
+    for (int a = 0; a < D; ++a) {
+      x.push_back((static_cast<double>(rest % side) + 0.5 + u(rng)) * dx);
+      rest /= side;
+    }
+  }
+  // Both clouds hold the n points and then their images across x_0 = 0.
+  std::vector<double> both = x, m, h;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int a = 0; a < D; ++a) both.push_back(a == 0 ? -x[D * k] : x[D * k + a]);
+  }
+  for (std::size_t k = 0; k < 2 * n; ++k) {
+    m.push_back((1.0 + 0.5 * both[D * k + 1]) * std::pow(dx, D));
+    h.push_back(1.5 * dx);
+  }
+  std::vector<double> v(D * 2 * n, 0.0), rho(2 * n, 1.0), e(2 * n, 1.0);
+  auto context = [&](std::size_t owners, GhostSet<D>& ghosts, NeighborList<D>& list) {
+    ghosts.update(both.data(), v.data(), rho.data(), e.data(), owners);
+    ghosts.updateVolumes(m.data());
+    list.build({ghosts.xAll(), D * 2 * n}, owners, 2 * n, 2.0 * 1.5 * dx, 0.0);
+    StageContext<D> s;
+    s.n = owners;
+    s.nAll = 2 * n;
+    s.x = both.data();
+    s.h = h.data();
+    s.m = m.data();
+    s.ghosts = &ghosts;
+    s.neighbors = &list;
+    s.kernel = CubicSplineKernel{};
+    return s;
+  };
+  GhostSet<D> none, images;
+  for (std::size_t k = 0; k < n; ++k) images.add({static_cast<Index>(k), 0, -1.0, 0.0});
+  NeighborList<D> allReal, withGhosts;
+  const StageContext<D> real = context(2 * n, none, allReal);
+  const StageContext<D> mirrored = context(n, images, withGhosts);
+  ReproducingKernel<D, 2> direct, extended;
+  direct.template compute<CubicSplineKernel>(real, m);
+  extended.template compute<CubicSplineKernel>(mirrored, m);
+  extended.extendToGhosts(mirrored);
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t k = n; k < 2 * n; ++k) {
+    scale =
+        std::max({scale, direct[k].C.cwiseAbs().maxCoeff(), direct[k].dC.cwiseAbs().maxCoeff()});
+    worst = std::max({worst, (direct[k].C - extended[k].C).cwiseAbs().maxCoeff(),
+                      (direct[k].dC - extended[k].dC).cwiseAbs().maxCoeff()});
+  }
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-10 * scale);
+}
+
 }  // namespace
 
 TEST(ReproducingKernel, Reproduces1D) {
@@ -281,4 +346,11 @@ TEST(RkMoments, DistinctMonomialsAssembleTheMomentMatrix) {
   expectMomentsMatchBasis<2, 2>();
   expectMomentsMatchBasis<3, 1>();
   expectMomentsMatchBasis<3, 2>();
+}
+
+TEST(ReproducingKernel, MirrorGhostsTakeFlippedCoefficients2D) {
+  checkMirrorCoefficients<2>();
+}
+TEST(ReproducingKernel, MirrorGhostsTakeFlippedCoefficients3D) {
+  checkMirrorCoefficients<3>();
 }

@@ -16,33 +16,7 @@ using namespace pecm;
 
 namespace {
 
-const char* kPeriodicSod = R"(
-[run]
-t_end = 0.05
-method = "sph"
-[discretization]
-dx = 0.005
-[boundary]
-x = "periodic"
-[output]
-every = 0.025
-[sph]
-continuity = "volume"
-[[matter]]
-name = "left"
-class = "fluid"
-region = { x = [0.0, 0.5] }
-rho = 1.0
-p = 1.0
-eos = { type = "ideal-gas", gamma = 1.4 }
-[[matter]]
-name = "right"
-class = "fluid"
-region = { x = [0.5, 1.0] }
-rho = 0.125
-p = 0.1
-eos = { type = "ideal-gas", gamma = 1.4 }
-)";
+using test::kPeriodicSod;
 
 using SceneSetup = test::TextScene;
 

@@ -102,20 +102,29 @@ class ReproducingKernel {
 
   const RkCoefficients<D, Order>& operator[](std::size_t i) const { return coefficients_[i]; }
   // Extends the coefficients to the ghosts [n, nAll): a periodic image copies its source, a
-  // mirror image flips the sign of every linear term and derivative along the mirror axis.
+  // mirror image flips the sign of every basis term odd in the mirror axis (x_a, and x_a x_b
+  // with b != a) and of every derivative along it.
   void extendToGhosts(const StageContext<D>& s) {
-    static_assert(Order <= 1, "ghost coefficients are implemented up to linear order");
     const auto& images = s.ghosts->images();
     coefficients_.resize(s.n + images.size());
     for (std::size_t k = 0; k < images.size(); ++k) {
       RkCoefficients<D, Order> c = coefficients_[static_cast<std::size_t>(images[k].source)];
       if (images[k].scale < 0.0) {
-        const int a = images[k].axis;
+        const int m = images[k].axis;
         if constexpr (Order >= 1) {
-          c.C[1 + a] = -c.C[1 + a];
-          c.dC.row(1 + a) *= -1.0;
+          for (int a = 0; a < D; ++a) {
+            if (a == m) flipRow(c, 1 + a);
+          }
         }
-        c.dC.col(a) *= -1.0;
+        if constexpr (Order >= 2) {
+          int row = 1 + D;
+          for (int a = 0; a < D; ++a) {
+            for (int b = a; b < D; ++b, ++row) {
+              if ((a == m) != (b == m)) flipRow(c, row);
+            }
+          }
+        }
+        c.dC.col(m) *= -1.0;
       }
       coefficients_[s.n + k] = c;
     }
@@ -167,6 +176,11 @@ class ReproducingKernel {
   bool solve(const Eigen::Matrix<double, K, K>& M,
              const std::array<Eigen::Matrix<double, K, K>, D>& dM,
              RkCoefficients<D, Order>& out) const;
+
+  static void flipRow(RkCoefficients<D, Order>& c, int row) {
+    c.C[row] = -c.C[row];
+    c.dC.row(row) *= -1.0;
+  }
 
   std::vector<RkCoefficients<D, Order>> coefficients_;
   long fallbacks_ = 0;

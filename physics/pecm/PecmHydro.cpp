@@ -29,10 +29,32 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
     gradient = options->choice("gradient", gradient, {"full", "kernel"});
   }
   pairState_ = readPairState(options);
+  std::string momentum = "printed", energy = "printed";
   if (options) {
     heatGradient = options->choice("heat_gradient", heatGradient, {"kernel", "rkpm"});
     viscousWork = options->choice("viscous_work", viscousWork, {"rkpm", "kernel"});
+    momentum = options->choice("momentum", momentum, {"printed", "antisymmetric"});
+    energy = options->choice("energy", energy, {"printed", "compatible"});
+    if (energy == "compatible" && momentum != "antisymmetric") {
+      options->fail("energy",
+                    "\"compatible\" splits each pair's work between its two particles, which "
+                    "conserves energy only with equal and opposite pair forces: set momentum = "
+                    "\"antisymmetric\" too");
+    }
+    if (momentum == "antisymmetric" && pressure == "difference") {
+      options->fail("momentum",
+                    "\"antisymmetric\" adds the reaction of the reverse pair to the printed "
+                    "term, which with pressure = \"difference\" (q_ji = -q_ij) doubles the "
+                    "pressure force: take pressure = \"literal\"");
+    }
+    if (energy == "compatible" && heatGradient == "rkpm") {
+      options->fail("heat_gradient",
+                    "\"rkpm\" is not antisymmetric in the pair, so it does not conserve energy "
+                    "under energy = \"compatible\": take \"kernel\"");
+    }
   }
+  antisymmetricMomentum_ = momentum == "antisymmetric";
+  compatibleEnergy_ = energy == "compatible";
   rkHeatGradient_ = heatGradient == "rkpm";
   kernelViscousWork_ = viscousWork == "kernel";
   differencePressure_ = pressure == "difference";
@@ -65,9 +87,11 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
         using K = decltype(k);
         if (order_ == 1) {
           ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
+          if (antisymmetricMomentum_) mass1_.extendToGhosts(s);  // the reverse pair's C_j
           sweep<K, 1>(s, volume1_, mass1_);
         } else {
           ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
+          if (antisymmetricMomentum_) mass2_.extendToGhosts(s);
           sweep<K, 2>(s, volume2_, mass2_);
         }
       },
@@ -83,7 +107,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     // The readings as the owner's locals: kept in registers through the pair loop.
     const bool fullGradient = fullGradient_, rkHeatGradient = rkHeatGradient_,
-               kernelViscousWork = kernelViscousWork_, heat = heat_, adjust = adjust_;
+               kernelViscousWork = kernelViscousWork_, heat = heat_, adjust = adjust_,
+               antisymmetric = antisymmetricMomentum_, compatible = compatibleEnergy_;
     const PairState pairState = pairState_;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -91,10 +116,12 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
     const double rhoi = s.rho[i], pi = s.p[i], ci = s.c[i], hi = s.h[i], ei = s.e[i];
     const std::int32_t matterI = s.matter[i];
     const double shift = differencePressure_ ? pi : 0.0;  // k p_i
-    double drho = 0.0, de = 0.0, muMax = 0.0;
+    const double mi = s.m[i];
+    double drho = 0.0, de = 0.0, deWork = 0.0, muMax = 0.0;
     Vec<D> acc = Vec<D>::Zero();
-    // The self term j = i of the momentum sum (v_ii = 0, x_ii = 0 elsewhere).
-    if (!differencePressure_) {
+    // The self term j = i of the momentum sum (v_ii = 0, x_ii = 0 elsewhere); the
+    // antisymmetric form has none (its pair force with itself is zero).
+    if (!differencePressure_ && !antisymmetric) {
       const double Wii = kernelValue<K, D>(0.0, hi);
       const Vec<D> g = fullGradient ? massRk.selfGradient(i, Wii)
                                     : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
@@ -124,11 +151,30 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         muMax = std::max(muMax, std::abs(q.mu));
       }
       drho += b[j] * q.u.dot(gradRk);
-      acc -= (b[j] * q.pressure) * gradPecm;
+      if (antisymmetric) {
+        // a_ij = -[b_j q_ij grad_i W^PECM_ij - (m_j/m_i) b_i q_ji grad_j W^PECM_ji]: the
+        // owner's printed term less the reaction of the reverse pair's, so that
+        // m_i a_ij = -m_j a_ji (with q = p_j + Pi the reverse sum is p_i sum_j b_j grad W ~ 0:
+        // the printed force is kept, as SPH's (p_i + p_j) / (rho_i rho_j) form keeps grad p).
+        const Vec<D> xji = -xij;
+        Vec<D> gradPecmJi = massRk.kernelGradient(j, xji, W, Vec<D>(-gradW));
+        if (fullGradient) {
+          gradPecmJi += W * massRk.coefficientGradient(j, Basis::values(xji, massRk[j].h));
+        }
+        const double qji = q.pressure + (pi - s.p[j]);  // q_ji = p_i + Pi_ij (literal pressure)
+        const Vec<D> aij =
+            -((b[j] * q.pressure) * gradPecm - (s.m[j] / mi * b[i] * qji) * gradPecmJi);
+        acc += aij;
+        // Compatible energy: the pair's work -m_i a_ij . u_ij, half to each particle.
+        if (compatible) deWork -= 0.5 * aij.dot(q.u);
+      } else {
+        acc -= (b[j] * q.pressure) * gradPecm;
+      }
       // The viscous work's and the heat flux's gradients (viscous_work, heat_gradient).
       const Vec<D>& viscousGradient = kernelViscousWork ? gradW : gradRk;
       const Vec<D>& heatGradient = rkHeatGradient ? gradRk : gradW;
-      double work = pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(viscousGradient);
+      double work =
+          compatible ? 0.0 : pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(viscousGradient);
       if (heat) {
         work += pecmHeatFlux(0.5 * (zeta_[i] + zeta_[j]), rhoij, pair.r2, pair.hij, f.eta,
                              xij.dot(heatGradient), ei, s.energy(pair.j));
@@ -138,7 +184,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
     OwnerRates<D> r;
     r.drho = rhoi * drho;
     r.dv = acc;
-    r.de = de / rhoi;
+    r.de = de / rhoi + deWork;
     const ModularizingFactors& own = factors_.own(matterI);
     r.signal = monaghanSignalSpeed(ci, own.alpha, own.beta, muMax);
     return r;

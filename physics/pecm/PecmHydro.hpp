@@ -23,6 +23,14 @@
 //   viscous_work = "rkpm" (default, as printed: (Pi_ij / 2) u . grad W^RKPM) | "kernel"
 //              ((Pi_ij / 2) u . grad W_ij >= 0: viscosity only heats; the corrected gradient
 //              can point against x_ij and cool a cold particle next to a hot one: Sedov stops)
+//   momentum = "printed" (default) | "antisymmetric" (with pressure = "literal"): the pair's
+//              acceleration a_ij = -[b_j q_ij grad_i W^PECM_ij - (m_j/m_i) b_i q_ji
+//              grad_j W^PECM_ji], the printed term less the reaction of the reverse pair's, so
+//              that m_i a_ij = -m_j a_ji (momentum conserved to round-off)
+//   energy   = "printed" (default) | "compatible" (with momentum = "antisymmetric"): each
+//              pair's work split between its particles, de_i/dt = -(1/2) sum_j a_ij . u_ij
+//              plus the heat flux (CRKSPH's compatible energy, Owen 2014): total energy
+//              conserved to the integrator's error
 //   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
 //              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
 //              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
@@ -61,8 +69,10 @@ class PecmHydro final : public PhysicsModule<D> {
   int order_ = 2;
   bool differencePressure_ = false;
   bool fullGradient_ = true;
-  bool rkHeatGradient_ = false;     // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
-  bool kernelViscousWork_ = false;  // viscous_work = "kernel" (Pi/2 u . grad W)
+  bool rkHeatGradient_ = false;         // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
+  bool kernelViscousWork_ = false;      // viscous_work = "kernel" (Pi/2 u . grad W)
+  bool antisymmetricMomentum_ = false;  // momentum = "antisymmetric"
+  bool compatibleEnergy_ = false;       // energy = "compatible"
   PairState pairState_ = PairState::Mean;
   MatterPairFactors factors_;
   bool heat_ = false;

@@ -1,0 +1,103 @@
+// PECM's readings beyond the paper's equations (docs/methods.md, "PECM term by term"): the
+// antisymmetric momentum conserves momentum to round-off and, with the compatible energy,
+// total energy to the integrator's error, where the printed equations gain energy; the
+// readings' Sod errors at small N; the option checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "framework/base/Errors.hpp"
+#include "framework/run/Simulation.hpp"
+#include "tests/SourceScene.hpp"
+
+using namespace pecm;
+
+namespace {
+
+const std::vector<std::string> kCompatible = {"pecm.momentum=\"antisymmetric\"",
+                                              "pecm.energy=\"compatible\""};
+
+// test::kPeriodicSod at dx = 0.01 on pecm, h from the density.
+RunSummary runPeriodic(std::vector<std::string> set) {
+  set.insert(set.begin(), {"run.method=\"pecm\"", "discretization.dx=0.01",
+                           "discretization.smoothing=\"density\""});
+  test::TextScene s(test::kPeriodicSod, set);
+  Simulation<1> sim(s.scene, s.catalog);
+  RunOptions options;
+  options.writeOutput = false;
+  return sim.run(options);
+}
+
+double energyDrift(const RunSummary& r) {
+  return std::abs(r.final.total - r.initial.total) / r.initial.total;
+}
+
+double momentumDrift(const RunSummary& r) {
+  return std::abs(r.final.momentum[0] - r.initial.momentum[0]) / r.momentumScale;
+}
+
+}  // namespace
+
+TEST(PecmReadings, CompatibleEnergyConservesOnPeriodicSod) {
+  // The printed equations gain energy; the antisymmetric momentum with the compatible energy
+  // keeps momentum to round-off and energy to SSP-RK3's error, which falls at about its order
+  // as the step halves (measured at cfl 0.4, 0.2, 0.1: order 1 2.6e-6, 2.4e-7, 2.6e-8; order 2
+  // 3.2e-5, 1.4e-6, 1.1e-7).
+  const RunSummary printed = runPeriodic({});
+  EXPECT_GT(energyDrift(printed), 1e-3);
+  for (const std::string order : {"1", "2"}) {
+    SCOPED_TRACE("order " + order);
+    auto set = kCompatible;
+    set.push_back("pecm.order=" + order);
+    auto coarse = set, fine = set;
+    coarse.push_back("integrator.cfl=0.4");
+    fine.push_back("integrator.cfl=0.2");
+    const RunSummary a = runPeriodic(coarse), b = runPeriodic(fine);
+    ASSERT_NEAR(a.endTime, 0.05, 1e-12);
+    EXPECT_GT(a.momentumScale, 0.01);
+    EXPECT_LT(momentumDrift(a), 1e-12);
+    EXPECT_LT(energyDrift(a), 5e-5);
+    EXPECT_LT(energyDrift(b), 2e-6);
+    EXPECT_GT(energyDrift(a) / energyDrift(b), 6.0);
+  }
+}
+
+TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
+  // scenes/sod.toml at N = 100 (dx = 0.01), L1 rho at t = 0.2 (docs/methods.md's table):
+  // printed 3.14e-2, compatible 2.15e-2, compatible at order 1 with the full gradient 1.55e-2.
+  auto l1 = [](std::vector<std::string> set) {
+    set.push_back("discretization.dx=0.01");
+    set.push_back("run.method=\"pecm\"");
+    test::SourceScene s("scenes/sod.toml", set);
+    Simulation<1> sim(s.scene, s.catalog);
+    return test::runWithoutOutput(sim).report.errors.l1[0];
+  };
+  EXPECT_NEAR(l1({}), 3.139e-2, 3e-4);
+  EXPECT_NEAR(l1(kCompatible), 2.145e-2, 2e-4);
+  auto best = kCompatible;
+  best.push_back("pecm.order=1");
+  best.push_back("pecm.gradient=\"full\"");
+  EXPECT_NEAR(l1(best), 1.554e-2, 2e-4);
+}
+
+TEST(PecmReadings, IncompatibleOptionsAreRefused) {
+  auto message = [](std::vector<std::string> set) {
+    try {
+      runPeriodic(set);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({"pecm.energy=\"compatible\""}).find("momentum = \"antisymmetric\""),
+            std::string::npos);
+  EXPECT_NE(message({"pecm.momentum=\"antisymmetric\"", "pecm.pressure=\"difference\""})
+                .find("doubles the pressure force"),
+            std::string::npos);
+  EXPECT_NE(message({"pecm.momentum=\"antisymmetric\"", "pecm.energy=\"compatible\"",
+                     "pecm.heat_gradient=\"rkpm\""})
+                .find("not antisymmetric"),
+            std::string::npos);
+}
