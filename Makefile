@@ -114,11 +114,16 @@ PECM_TERM_SETS_compatible = --set 'pecm.momentum="antisymmetric"' --set 'pecm.en
 PECM_TERM_SETS_compatible-full = $(PECM_TERM_SETS_compatible) $(PECM_TERM_SETS_full-gradient)
 PECM_TERM_SETS_compatible-order-1 = $(PECM_TERM_SETS_compatible) $(PECM_TERM_SETS_order-1)
 PECM_TERM_SETS_compatible-order-1-full = $(PECM_TERM_SETS_compatible-order-1) $(PECM_TERM_SETS_full-gradient)
+PECM_TERM_SETS_compatible-within-no-g1 = $(PECM_TERM_SETS_compatible) \
+  --set 'pecm.gradient="full-within"' $(call pecm_both,g1=0)
+PECM_TERM_SETS_compatible-within-no-g1-weighted = $(PECM_TERM_SETS_compatible-within-no-g1) \
+  --set 'pecm.work_split="energy-weighted"'
 PECM_TERM_METHOD_sph = sph
 PECM_TERM_METHOD_crksph = crksph
 PECM_TERMS = literal no-phi no-heat no-phi-no-heat no-viscosity difference \
   difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann \
-  compatible compatible-full compatible-order-1 compatible-order-1-full sph crksph
+  compatible compatible-full compatible-order-1 compatible-order-1-full \
+  compatible-within-no-g1 compatible-within-no-g1-weighted sph crksph
 
 pecm-terms: build
 	@rm -rf $(PECM_TERMS_DIR)

@@ -36,6 +36,8 @@ VARIANTS = [
     ("compatible-full", "the same, full gradient"),
     ("compatible-order-1", "the same, order 1"),
     ("compatible-order-1-full", "the same, order 1, full gradient"),
+    ("compatible-within-no-g1", "compatible, full gradient within a matter, H only in compression (g1 = 0)"),
+    ("compatible-within-no-g1-weighted", "the same, energy-weighted work split"),
     ("sph", "reference: sph"),
     ("crksph", "reference: crksph"),
 ]

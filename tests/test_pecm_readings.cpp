@@ -47,10 +47,15 @@ TEST(PecmReadings, CompatibleEnergyConservesOnPeriodicSod) {
   // 3.2e-5, 1.4e-6, 1.1e-7).
   const RunSummary printed = runPeriodic({});
   EXPECT_GT(energyDrift(printed), 1e-3);
-  for (const std::string order : {"1", "2"}) {
-    SCOPED_TRACE("order " + order);
+  // The energy-weighted split and the gradient within a matter: 2.9e-5 and 1.8e-6.
+  const std::vector<std::vector<std::string>> readings = {
+      {"pecm.order=1"},
+      {"pecm.order=2"},
+      {"pecm.work_split=\"energy-weighted\"", "pecm.gradient=\"full-within\""}};
+  for (const auto& reading : readings) {
+    SCOPED_TRACE(reading.front());
     auto set = kCompatible;
-    set.push_back("pecm.order=" + order);
+    set.insert(set.end(), reading.begin(), reading.end());
     auto coarse = set, fine = set;
     coarse.push_back("integrator.cfl=0.4");
     fine.push_back("integrator.cfl=0.2");
@@ -80,6 +85,14 @@ TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
   best.push_back("pecm.order=1");
   best.push_back("pecm.gradient=\"full\"");
   EXPECT_NEAR(l1(best), 1.554e-2, 2e-4);
+  // The interface-keeping reading: the full gradient within a matter, H only in compression,
+  // the energy-weighted split.
+  auto within = kCompatible;
+  for (const char* o : {"pecm.gradient=\"full-within\"", "pecm.work_split=\"energy-weighted\"",
+                        "matter.0.factors.g1=0", "matter.1.factors.g1=0"}) {
+    within.push_back(o);
+  }
+  EXPECT_NEAR(l1(within), 2.005e-2, 2e-4);
 }
 
 TEST(PecmReadings, IncompatibleOptionsAreRefused) {

@@ -7,9 +7,15 @@
 #include "framework/scene/Scene.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/HydroSweep.hpp"
+#include "physics/crksph/CrkPairPhysics.hpp"
 #include "physics/pecm/PecmPairPhysics.hpp"
 
 namespace pecm {
+
+namespace {
+// The energy-weighted split's width on the smaller of the two energies (as gsph's).
+constexpr double kSplitWidth = 0.1;
+}  // namespace
 
 template <int D>
 PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
@@ -26,7 +32,7 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
     }
     order_ = static_cast<int>(order);
     pressure = options->choice("pressure", pressure, {"literal", "difference"});
-    gradient = options->choice("gradient", gradient, {"full", "kernel"});
+    gradient = options->choice("gradient", gradient, {"full", "kernel", "full-within"});
   }
   pairState_ = readPairState(options);
   std::string momentum = "printed", energy = "printed";
@@ -35,6 +41,8 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
     viscousWork = options->choice("viscous_work", viscousWork, {"rkpm", "kernel"});
     momentum = options->choice("momentum", momentum, {"printed", "antisymmetric"});
     energy = options->choice("energy", energy, {"printed", "compatible"});
+    energyWeightedSplit_ =
+        options->choice("work_split", "equal", {"equal", "energy-weighted"}) == "energy-weighted";
     if (energy == "compatible" && momentum != "antisymmetric") {
       options->fail("energy",
                     "\"compatible\" splits each pair's work between its two particles, which "
@@ -59,7 +67,8 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
   kernelViscousWork_ = viscousWork == "kernel";
   differencePressure_ = pressure == "difference";
   summation_ = setup.requirements.densitySummation;
-  fullGradient_ = gradient == "full";
+  fullGradient_ = gradient != "kernel";
+  fullWithinOnly_ = gradient == "full-within";
   heat_ = factors_.anyHeatFlux();
   adjust_ = factors_.anyVelocityAdjustment();
 }
@@ -108,7 +117,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
     // The readings as the owner's locals: kept in registers through the pair loop.
     const bool fullGradient = fullGradient_, rkHeatGradient = rkHeatGradient_,
                kernelViscousWork = kernelViscousWork_, heat = heat_, adjust = adjust_,
-               antisymmetric = antisymmetricMomentum_, compatible = compatibleEnergy_;
+               antisymmetric = antisymmetricMomentum_, compatible = compatibleEnergy_,
+               fullWithinOnly = fullWithinOnly_, energyWeightedSplit = energyWeightedSplit_;
     const PairState pairState = pairState_;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -136,8 +146,10 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const typename Basis::Jacobian dP = Basis::gradients(xij, hi);
       const Vec<D> gradRk = volumeRk.gradient(i, P, dP, W, gradW);
       Vec<D> gradPecm = massRk.kernelGradient(i, P, dP, W, gradW);
-      if (fullGradient) gradPecm += W * massRk.coefficientGradient(i, P);
       const std::int32_t matterJ = s.matter[j];
+      // gradient = "full-within": the coefficients' share only between particles of a matter.
+      const bool full = fullGradient && (!fullWithinOnly || matterI == matterJ);
+      if (full) gradPecm += W * massRk.coefficientGradient(i, P);
       const ModularizingFactors& f = factors_.pair(matterI, matterJ);
       const double rhoij = 0.5 * (rhoi + s.density(pair.j));
       PecmPairState<D> q;
@@ -158,15 +170,25 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         // the printed force is kept, as SPH's (p_i + p_j) / (rho_i rho_j) form keeps grad p).
         const Vec<D> xji = -xij;
         Vec<D> gradPecmJi = massRk.kernelGradient(j, xji, W, Vec<D>(-gradW));
-        if (fullGradient) {
+        if (full) {
           gradPecmJi += W * massRk.coefficientGradient(j, Basis::values(xji, massRk[j].h));
         }
         const double qji = q.pressure + (pi - s.p[j]);  // q_ji = p_i + Pi_ij (literal pressure)
         const Vec<D> aij =
             -((b[j] * q.pressure) * gradPecm - (s.m[j] / mi * b[i] * qji) * gradPecmJi);
         acc += aij;
-        // Compatible energy: the pair's work -m_i a_ij . u_ij, half to each particle.
-        if (compatible) deWork -= 0.5 * aij.dot(q.u);
+        // Compatible energy: the pair's work -m_i a_ij . v_ij split between the two (half
+        // each, or CRKSPH's energy-weighted shares, which sum to 1 over the pair), and the
+        // velocity adjustment's share -m_i a_ij . (u_ij - v_ij) / 2, which the reverse pair's
+        // cancels (u_ij - v_ij is symmetric in the pair).
+        if (compatible) {
+          const Vec<D> vij = vi - s.velocity(pair.j);
+          const double pairWork = -mi * aij.dot(vij);
+          const double share = energyWeightedSplit ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j),
+                                                                  pairWork, kSplitWidth, true)
+                                                   : 0.5;
+          deWork += share * pairWork / mi - 0.5 * aij.dot(Vec<D>(q.u - vij));
+        }
       } else {
         acc -= (b[j] * q.pressure) * gradPecm;
       }

@@ -15,7 +15,8 @@
 //   order    = 2                      n_c (Table 3)
 //   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
 //   gradient = "kernel" (C_i held fixed, default) | "full" (C_i differentiated too) for
-//              grad W^PECM
+//              grad W^PECM | "full-within" (full between particles of one matter, kernel
+//              between two matters: the kernel-only gradient is what holds an interface closed)
 //   heat_gradient = "kernel" (default: H_ij . grad W_ij, x . grad W <= 0, heat flows from hot
 //              to cold only) | "rkpm" (H_ij . grad W^RKPM as printed; the order-2 corrected
 //              gradient changes sign inside the support and is anti-diffusive for some pairs:
@@ -31,6 +32,9 @@
 //              pair's work split between its particles, de_i/dt = -(1/2) sum_j a_ij . u_ij
 //              plus the heat flux (CRKSPH's compatible energy, Owen 2014): total energy
 //              conserved to the integrator's error
+//   work_split = "equal" (default) | "energy-weighted" (energy = "compatible"): the pair's
+//              work -m_i a_ij . v_ij half to each, or CRKSPH's shares (crkWorkShare), which
+//              heat the colder and cool the hotter and keep a cold particle's energy positive
 //   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
 //              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
 //              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
@@ -69,10 +73,12 @@ class PecmHydro final : public PhysicsModule<D> {
   int order_ = 2;
   bool differencePressure_ = false;
   bool fullGradient_ = true;
+  bool fullWithinOnly_ = false;         // gradient = "full-within"
   bool rkHeatGradient_ = false;         // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
   bool kernelViscousWork_ = false;      // viscous_work = "kernel" (Pi/2 u . grad W)
   bool antisymmetricMomentum_ = false;  // momentum = "antisymmetric"
   bool compatibleEnergy_ = false;       // energy = "compatible"
+  bool energyWeightedSplit_ = false;    // work_split = "energy-weighted"
   PairState pairState_ = PairState::Mean;
   MatterPairFactors factors_;
   bool heat_ = false;
