@@ -93,6 +93,11 @@ TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
     within.push_back(o);
   }
   EXPECT_NEAR(l1(within), 2.005e-2, 2e-4);
+  // The corrections kept through each step's stages: another answer (3.1360e-2 against
+  // 3.1394e-2), within 1 % of it.
+  const double perStep = l1({"pecm.corrections=\"per-step\""});
+  EXPECT_NE(perStep, l1({}));
+  EXPECT_NEAR(perStep, 3.136e-2, 3e-4);
 }
 
 TEST(PecmReadings, IncompatibleOptionsAreRefused) {

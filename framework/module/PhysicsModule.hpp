@@ -71,6 +71,10 @@ class PhysicsModule {
   virtual std::string report() const { return {}; }
   // True if evaluate() honours StageContext::active and ownStep (individual time steps).
   virtual bool evaluatesSubsets() const { return false; }
+  // Called before each step of the integrator (not before its stages): a module that keeps
+  // state through a step (PECM's corrections under corrections = "per-step") refreshes it at
+  // the next evaluation.
+  virtual void beginStep() {}
 };
 
 }  // namespace pecm

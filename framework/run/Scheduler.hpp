@@ -32,6 +32,10 @@ class Scheduler {
     }
   }
   StepLimit stableTimeStep() const;
+  // Every module's PhysicsModule::beginStep.
+  void beginStep() const {
+    for (const auto& m : modules_) m->beginStep();
+  }
   // Every module's mass transfer at the end of a step (PhysicsModule::transferMatter); true if
   // some particle changed matter.
   bool transferMatter(double t, const std::int64_t* id, std::int32_t* matter, std::size_t n) const;

@@ -102,6 +102,7 @@ void Simulation<D>::startFromMass(double t) {
 template <int D>
 void Simulation<D>::beginStep() {
   if (variableH_ && densitySummation_) updateSmoothingLengths(summedRho_.data());
+  scheduler_->beginStep();
 }
 
 template <int D>

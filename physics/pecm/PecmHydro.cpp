@@ -41,6 +41,8 @@ PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
     viscousWork = options->choice("viscous_work", viscousWork, {"rkpm", "kernel"});
     momentum = options->choice("momentum", momentum, {"printed", "antisymmetric"});
     energy = options->choice("energy", energy, {"printed", "compatible"});
+    perStepCorrections_ =
+        options->choice("corrections", "per-stage", {"per-stage", "per-step"}) == "per-step";
     energyWeightedSplit_ =
         options->choice("work_split", "equal", {"equal", "energy-weighted"}) == "energy-weighted";
     if (energy == "compatible" && momentum != "antisymmetric") {
@@ -94,12 +96,21 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
+        // Under corrections = "per-step" the coefficients of the step's first evaluation are
+        // kept through its stages (the ghosts' are taken again: a rebuild may change them).
+        const bool compute = !perStepCorrections_ || correctionsStale_ || correctedOwners_ != s.n;
+        correctionsStale_ = false;
+        correctedOwners_ = s.n;
         if (order_ == 1) {
-          ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
+          if (compute) {
+            ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
+          }
           if (antisymmetricMomentum_) mass1_.extendToGhosts(s);  // the reverse pair's C_j
           sweep<K, 1>(s, volume1_, mass1_);
         } else {
-          ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
+          if (compute) {
+            ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
+          }
           if (antisymmetricMomentum_) mass2_.extendToGhosts(s);
           sweep<K, 2>(s, volume2_, mass2_);
         }

@@ -35,6 +35,9 @@
 //   work_split = "equal" (default) | "energy-weighted" (energy = "compatible"): the pair's
 //              work -m_i a_ij . v_ij half to each, or CRKSPH's shares (crkWorkShare), which
 //              heat the colder and cool the hotter and keep a cold particle's energy positive
+//   corrections = "per-stage" (default) | "per-step": the two reproducing kernels' coefficients
+//              computed at each stage, or at the first evaluation of each step and kept
+//              through its stages
 //   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
 //              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
 //              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
@@ -61,6 +64,7 @@ class PecmHydro final : public PhysicsModule<D> {
   }
   void evaluate(StageContext<D>& s) override;
   StepLimit stableTimeStep() const override { return stableStep_; }
+  void beginStep() override { correctionsStale_ = true; }
   long fallbacks() const;
 
  private:
@@ -79,6 +83,9 @@ class PecmHydro final : public PhysicsModule<D> {
   bool antisymmetricMomentum_ = false;  // momentum = "antisymmetric"
   bool compatibleEnergy_ = false;       // energy = "compatible"
   bool energyWeightedSplit_ = false;    // work_split = "energy-weighted"
+  bool perStepCorrections_ = false;     // corrections = "per-step"
+  bool correctionsStale_ = true;
+  std::size_t correctedOwners_ = 0;
   PairState pairState_ = PairState::Mean;
   MatterPairFactors factors_;
   bool heat_ = false;
