@@ -118,13 +118,16 @@ PECM_TERM_SETS_compatible-within-no-g1 = $(PECM_TERM_SETS_compatible) \
   --set 'pecm.gradient="full-within"' $(call pecm_both,g1=0)
 PECM_TERM_SETS_compatible-within-no-g1-weighted = $(PECM_TERM_SETS_compatible-within-no-g1) \
   --set 'pecm.work_split="energy-weighted"'
+PECM_TERM_SETS_compatible-within-no-g1-no-phi-weighted = \
+  $(PECM_TERM_SETS_compatible-within-no-g1-weighted) $(PECM_TERM_SETS_no-phi)
 PECM_TERM_SETS_per-step = --set 'pecm.corrections="per-step"'
 PECM_TERM_METHOD_sph = sph
 PECM_TERM_METHOD_crksph = crksph
 PECM_TERMS = literal no-phi no-heat no-phi-no-heat no-viscosity difference \
   difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann \
   compatible compatible-full compatible-order-1 compatible-order-1-full \
-  compatible-within-no-g1 compatible-within-no-g1-weighted per-step sph crksph
+  compatible-within-no-g1 compatible-within-no-g1-weighted \
+  compatible-within-no-g1-no-phi-weighted per-step sph crksph
 
 pecm-terms: build
 	@rm -rf $(PECM_TERMS_DIR)

@@ -38,6 +38,7 @@ VARIANTS = [
     ("compatible-order-1-full", "the same, order 1, full gradient"),
     ("compatible-within-no-g1", "compatible, full gradient within a matter, H only in compression (g1 = 0)"),
     ("compatible-within-no-g1-weighted", "the same, energy-weighted work split"),
+    ("compatible-within-no-g1-no-phi-weighted", "the same, Phi off (delta = 0)"),
     ("per-step", "the corrections once per step, kept through its stages"),
     ("sph", "reference: sph"),
     ("crksph", "reference: crksph"),

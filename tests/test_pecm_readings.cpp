@@ -93,6 +93,10 @@ TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
     within.push_back(o);
   }
   EXPECT_NEAR(l1(within), 2.005e-2, 2e-4);
+  // And without the velocity adjustment (delta = 0): order 0.98 from N = 400 to 1600.
+  within.push_back("matter.0.factors.delta=0");
+  within.push_back("matter.1.factors.delta=0");
+  EXPECT_NEAR(l1(within), 1.385e-2, 2e-4);
   // The corrections kept through each step's stages: another answer (3.1360e-2 against
   // 3.1394e-2), within 1 % of it.
   const double perStep = l1({"pecm.corrections=\"per-step\""});
