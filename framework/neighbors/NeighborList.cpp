@@ -270,6 +270,7 @@ void NeighborList<D>::build(std::span<const double> x, std::size_t nOwners,
   start_.assign(nOwners, 0);
   count_.assign(nOwners, 0);
   ready_.assign(nOwners, 0);
+  gatheredSinceBuild_ = 0;
   neighbors_.clear();
   if (!onDemand_) gatherAll();
 }
@@ -316,10 +317,9 @@ template <int D>
 
 template <int D>
 void NeighborList<D>::gatherAll() {
-  pending_.clear();
-  for (std::size_t i = 0; i < owners_; ++i) {
-    if (!ready_[i]) pending_.push_back(static_cast<Index>(i));
-  }
+  if (gatheredSinceBuild_ == owners_) return;
+  pending_.resize(owners_);
+  for (std::size_t i = 0; i < owners_; ++i) pending_[i] = static_cast<Index>(i);
   gather(pending_);
 }
 
@@ -329,13 +329,8 @@ void NeighborList<D>::gatherAll() {
 // of threads.
 template <int D>
 void NeighborList<D>::gather(std::span<const Index> owners) {
-  if (owners.data() != pending_.data()) {
-    pending_.clear();
-    for (Index i : owners) {
-      if (!ready_[static_cast<std::size_t>(i)]) pending_.push_back(i);
-    }
-  }
-  // Repeats are taken once.
+  if (owners.data() != pending_.data()) pending_.assign(owners.begin(), owners.end());
+  // The owners not gathered since the build, each once.
   std::size_t np = 0;
   for (Index i : pending_) {
     auto& ready = ready_[static_cast<std::size_t>(i)];
@@ -345,6 +340,7 @@ void NeighborList<D>::gather(std::span<const Index> owners) {
   pending_.resize(np);
   if (np == 0) return;
   gatheredLists_ += static_cast<long>(np);
+  gatheredSinceBuild_ += np;
   const std::size_t chunks = (np + kChunk - 1) / kChunk;
   if (chunkLists_.size() < chunks) chunkLists_.resize(chunks);
   gathered_.resize(np);

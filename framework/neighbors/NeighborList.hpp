@@ -107,6 +107,7 @@ class NeighborList {
   std::vector<Index> neighbors_;      // the lists, in the order they were gathered
   std::vector<Index> pending_;        // the owners a gather() takes
   bool onDemand_ = false;
+  std::size_t gatheredSinceBuild_ = 0;  // the owners whose ready_ is set
   long gatheredLists_ = 0;
   std::vector<double> builtPositions_;  // owners, at the build
   std::vector<double> extended_;        // E_k of every point, at the build

@@ -111,11 +111,7 @@ class ReproducingKernel {
       RkCoefficients<D, Order> c = coefficients_[static_cast<std::size_t>(images[k].source)];
       if (images[k].scale < 0.0) {
         const int m = images[k].axis;
-        if constexpr (Order >= 1) {
-          for (int a = 0; a < D; ++a) {
-            if (a == m) flipRow(c, 1 + a);
-          }
-        }
+        if constexpr (Order >= 1) flipRow(c, 1 + m);
         if constexpr (Order >= 2) {
           int row = 1 + D;
           for (int a = 0; a < D; ++a) {

@@ -163,14 +163,15 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       if (full) gradPecm += W * massRk.coefficientGradient(i, P);
       const ModularizingFactors& f = factors_.pair(matterI, matterJ);
       const double rhoij = 0.5 * (rhoi + s.density(pair.j));
+      const Vec<D> vij = vi - s.velocity(pair.j);
       PecmPairState<D> q;
       if (usesRiemann(pairState, matterI, matterJ)) {
         const RiemannPairState<D> star = acousticPairState<D>(
             xij, pair.r, vi, s.velocity(pair.j), pi, s.p[j], rhoi * ci, s.density(pair.j) * s.c[j]);
         q = pecmRiemannPair<D>(vi, pi, star, shift);
       } else {
-        q = pecmMeanPair<D>(vi - s.velocity(pair.j), xij, pair.r2, pair.hij, pi, s.p[j],
-                            0.5 * (ci + s.c[j]), rhoij, f, shift, adjust);
+        q = pecmMeanPair<D>(vij, xij, pair.r2, pair.hij, pi, s.p[j], 0.5 * (ci + s.c[j]), rhoij, f,
+                            shift, adjust);
         muMax = std::max(muMax, std::abs(q.mu));
       }
       drho += b[j] * q.u.dot(gradRk);
@@ -193,7 +194,6 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         // velocity adjustment's share -m_i a_ij . (u_ij - v_ij) / 2, which the reverse pair's
         // cancels (u_ij - v_ij is symmetric in the pair).
         if (compatible) {
-          const Vec<D> vij = vi - s.velocity(pair.j);
           const double pairWork = -mi * aij.dot(vij);
           const double share = energyWeightedSplit ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j),
                                                                   pairWork, kSplitWidth, true)
