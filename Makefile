@@ -86,7 +86,7 @@ format: deps
 
 # The paper's examples, every method, at the paper's resolution (Table 3: dx = 0.5 mm):
 # results/paper/<scene>-compare.{csv,md,png}; the scenes run JOBS at a time.
-METHODS ?= sph,rkpm,cspm,msph,pecm,pecm-consistent,crksph
+METHODS ?= sph,rkpm,cspm,msph,pecm,pecm-literal,pecm-consistent,crksph
 PAPER_SCENES = ex1 ex2 ex3 ex4 ex4-ideal ex5 ex5-ideal
 PAPER_DX ?= 5.0e-4
 

@@ -16,6 +16,7 @@ add_library(pecm_physics SHARED
   msph/MsphCorrection.cpp
   msph/MsphHydro.cpp
   pecm/PecmHydro.cpp
+  pecm/PecmReading.cpp
   rkpm/RkpmHydro.cpp
   sph/SphHydro.cpp
 )

@@ -59,8 +59,13 @@ void registerBuiltinPhysics(Catalog& catalog) {
       sphFamily(MsphHydro<1>::kName));
   catalog.addModule<MsphHydro>("SPH equations with MSPH gradients");
   catalog.addMethod("pecm",
+                    "PECM (Ma & Zhao 2017), its compatible reading: mass-weighted momentum "
+                    "kernel with antisymmetric pair forces, compatible energy, Pi, H in "
+                    "convergence, Phi on approach ([pecm] reading)",
+                    sphFamily(PecmHydro<1>::kName));
+  catalog.addMethod("pecm-literal",
                     "PECM as printed (Ma & Zhao 2017): mass-weighted momentum kernel, p_j, "
-                    "modularizing factors Pi, H, Phi",
+                    "modularizing factors Pi, H, Phi (pecm with reading = \"literal\")",
                     sphFamily(PecmHydro<1>::kName));
   catalog.addMethod("pecm-consistent",
                     "PECM with p_j - p_i in the momentum equation (keeps a pressure "

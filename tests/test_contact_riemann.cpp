@@ -22,9 +22,10 @@ V1 v1(double a) {
 
 // Example 5 at dx = 2 mm with `method`: expects the run with the option `alternative` to stop
 // (UnstableError), and returns the run with the scene's own settings.
-RunSummary exampleFiveStopsWith(const std::string& method, const std::string& alternative) {
-  const std::vector<std::string> coarse = {"discretization.dx=2e-3",
-                                           "run.method=\"" + method + "\""};
+RunSummary exampleFiveStopsWith(const std::string& method, const std::string& alternative,
+                                const std::string& reading = "") {
+  std::vector<std::string> coarse = {"discretization.dx=2e-3", "run.method=\"" + method + "\""};
+  if (!reading.empty()) coarse.push_back(reading);
   auto other = coarse;
   other.push_back(alternative);
   EXPECT_THROW(runWithoutOutput("scenes/paper/ex5.toml", other), UnstableError) << alternative;
@@ -110,7 +111,9 @@ TEST(AcousticRiemann, EveryPairRiemannStateConserves) {
 // gas particle to e < 0 within nanoseconds (anti-diffusion); with the kernel gradient (x . grad W
 // <= 0, heat flows from hot to cold only; the default) PECM runs example 5 to t_end.
 TEST(AcousticRiemann, PecmHeatFluxNeedsAMonotoneGradient) {
-  const RunSummary r = exampleFiveStopsWith("pecm", "pecm.heat_gradient=\"rkpm\"");
+  // (The literal reading: the compatible one refuses the RK heat gradient.)
+  const RunSummary r =
+      exampleFiveStopsWith("pecm", "pecm.heat_gradient=\"rkpm\"", "pecm.reading=\"literal\"");
   EXPECT_NEAR(r.endTime, 5e-5, 1e-12);
   EXPECT_LT(r.report.errors.l1[0], 20.0);  // L1 rho (measured 8.32 at dx = 1 mm)
 }

@@ -97,8 +97,10 @@ eos = { type = "ideal-gas", gamma = 1.4 }
 )";
 
 // The largest |v| at t_end, or infinity if the run stopped as unstable.
-double spuriousVelocity(const std::string& method, bool heatFlux) {
+double spuriousVelocity(const std::string& method, bool heatFlux,
+                        const std::vector<std::string>& extra = {}) {
   std::vector<std::string> set = {"run.method=\"" + method + "\""};
+  set.insert(set.end(), extra.begin(), extra.end());
   if (!heatFlux) {
     set.push_back("matter.heavy.factors={g1=0.0,g2=0.0}");
     set.push_back("matter.light.factors={g1=0.0,g2=0.0}");
@@ -128,8 +130,12 @@ TEST(Contact, PressureEquilibriumAcrossADensityJump) {
   EXPECT_LT(spuriousVelocity("pecm-consistent", false), 1e-12);
   // Measured defects, recorded (docs/methods.md): the heat flux conducts between the matters
   // and sets the contact moving (cspm: |v| = 12 at t = 0.01) or unstable (pecm-consistent);
-  // literal PECM (p_j) and SPH with eq. 1 and eq. 3 do not hold the equilibrium at all.
+  // literal PECM (p_j), its compatible reading and SPH with eq. 1 and eq. 3 do not hold the
+  // equilibrium at all.
   EXPECT_GT(spuriousVelocity("cspm", true), 1.0);
+  EXPECT_GT(spuriousVelocity("pecm", false, {"pecm.reading=\"literal\""}), 1.0);
+  // pecm's compatible reading keeps the literal p_j, and with it the push (|v| = 18 at
+  // t = 0.01; with the heat flux on it goes unstable).
   EXPECT_GT(spuriousVelocity("pecm", false), 1.0);
   EXPECT_GT(spuriousVelocity("sph", false), 1.0);
 }

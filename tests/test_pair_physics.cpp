@@ -209,7 +209,8 @@ TEST(PairPhysics, PecmVelocityAdjustmentIsSymmetricAndVanishesWithoutSound) {
   // The mean pair adds it to v_ij and the viscous pressure to p_j.
   const ModularizingFactors f;
   const V3 vij = t.i.v - t.j.v;
-  const auto q = pecmMeanPair<D>(vij, t.xij, t.r2, t.hij, t.i.p, t.j.p, cij, rhoij, f, 0.0, true);
+  const auto q = pecmMeanPair<D>(vij, t.xij, t.r2, t.hij, t.i.p, t.j.p, cij, rhoij, f, 0.0, true,
+                                 vij.dot(t.xij));
   EXPECT_LT((q.u - (vij + a)).norm(), 1e-12 * q.u.norm());
   const double Pi = pecmViscousPressure(vij.dot(t.xij), t.r2, t.hij, cij, rhoij, 1.0, 2.0, 0.01).pi;
   EXPECT_DOUBLE_EQ(q.pressure, t.j.p + Pi);

@@ -47,16 +47,19 @@ TEST_P(PaperRegression, MatchesTheRecordedErrors) {
   }
 }
 
-// Recorded with `pecm compare scenes/paper/exN.toml --methods sph,pecm,pecm-consistent,crksph
+// Recorded with `pecm compare scenes/paper/exN.toml --methods
+// sph,pecm,pecm-literal,pecm-consistent, crksph
 // --set discretization.dx=2e-3`.
 INSTANTIATE_TEST_SUITE_P(
     Examples, PaperRegression,
     ::testing::Values(Recorded{"ex1", "sph", 12.80644, 1.126892, 5.045876e-02},
-                      Recorded{"ex1", "pecm", 25.59744, 1.171097, 9.120303e-02},
+                      Recorded{"ex1", "pecm", 5.6162, 1.0, 9.4572e-02},
+                      Recorded{"ex1", "pecm-literal", 25.59744, 1.171097, 9.120303e-02},
                       Recorded{"ex1", "pecm-consistent", 136.5439, 82.93361, 4.451125e-01},
                       Recorded{"ex1", "crksph", 9.530987, 1.0, 9.845965e-03},
                       Recorded{"ex4", "sph", 48.71893, 1.610603, NAN},
-                      Recorded{"ex4", "pecm", 62.90792, 1.020223, NAN},
+                      Recorded{"ex4", "pecm", 46.238, 1.0, NAN},
+                      Recorded{"ex4", "pecm-literal", 62.90792, 1.020223, NAN},
                       Recorded{"ex4", "pecm-consistent", 59.40606, 1.039609, NAN},
                       Recorded{"ex4", "crksph", 53.58657, 1.0, NAN}),
     [](const ::testing::TestParamInfo<Recorded>& p) {

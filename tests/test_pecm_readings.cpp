@@ -16,7 +16,9 @@ using namespace pecm;
 
 namespace {
 
-const std::vector<std::string> kCompatible = {"pecm.momentum=\"antisymmetric\"",
+// The literal reading, and on it the antisymmetric momentum with the compatible energy.
+const std::string kLiteral = "pecm.reading=\"literal\"";
+const std::vector<std::string> kCompatible = {kLiteral, "pecm.momentum=\"antisymmetric\"",
                                               "pecm.energy=\"compatible\""};
 
 // test::kPeriodicSod at dx = 0.01 on pecm, h from the density.
@@ -45,13 +47,14 @@ TEST(PecmReadings, CompatibleEnergyConservesOnPeriodicSod) {
   // keeps momentum to round-off and energy to SSP-RK3's error, which falls at about its order
   // as the step halves (measured at cfl 0.4, 0.2, 0.1: order 1 2.6e-6, 2.4e-7, 2.6e-8; order 2
   // 3.2e-5, 1.4e-6, 1.1e-7).
-  const RunSummary printed = runPeriodic({});
+  const RunSummary printed = runPeriodic({kLiteral});
   EXPECT_GT(energyDrift(printed), 1e-3);
   // The energy-weighted split and the gradient within a matter: 2.9e-5 and 1.8e-6.
   const std::vector<std::vector<std::string>> readings = {
       {"pecm.order=1"},
       {"pecm.order=2"},
-      {"pecm.work_split=\"energy-weighted\"", "pecm.gradient=\"full-within\""}};
+      {"pecm.work_split=\"energy-weighted\"", "pecm.gradient=\"full-within\""},
+      {"pecm.reading=\"compatible\""}};
   for (const auto& reading : readings) {
     SCOPED_TRACE(reading.front());
     auto set = kCompatible;
@@ -79,7 +82,7 @@ TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
     Simulation<1> sim(s.scene, s.catalog);
     return test::runWithoutOutput(sim).report.errors.l1[0];
   };
-  EXPECT_NEAR(l1({}), 3.139e-2, 3e-4);
+  EXPECT_NEAR(l1({kLiteral}), 3.139e-2, 3e-4);
   EXPECT_NEAR(l1(kCompatible), 2.145e-2, 2e-4);
   auto best = kCompatible;
   best.push_back("pecm.order=1");
@@ -99,8 +102,8 @@ TEST(PecmReadings, SodErrorsOfTheReadingsAtSmallN) {
   EXPECT_NEAR(l1(within), 1.385e-2, 2e-4);
   // The corrections kept through each step's stages: another answer (3.1360e-2 against
   // 3.1394e-2), within 1 % of it.
-  const double perStep = l1({"pecm.corrections=\"per-step\""});
-  EXPECT_NE(perStep, l1({}));
+  const double perStep = l1({kLiteral, "pecm.corrections=\"per-step\""});
+  EXPECT_NE(perStep, l1({kLiteral}));
   EXPECT_NEAR(perStep, 3.136e-2, 3e-4);
 }
 
@@ -113,7 +116,7 @@ TEST(PecmReadings, IncompatibleOptionsAreRefused) {
     }
     return std::string();
   };
-  EXPECT_NE(message({"pecm.energy=\"compatible\""}).find("momentum = \"antisymmetric\""),
+  EXPECT_NE(message({kLiteral, "pecm.energy=\"compatible\""}).find("momentum = \"antisymmetric\""),
             std::string::npos);
   EXPECT_NE(message({"pecm.momentum=\"antisymmetric\"", "pecm.pressure=\"difference\""})
                 .find("doubles the pressure force"),
@@ -122,4 +125,58 @@ TEST(PecmReadings, IncompatibleOptionsAreRefused) {
                      "pecm.heat_gradient=\"rkpm\""})
                 .find("not antisymmetric"),
             std::string::npos);
+}
+
+// pecm's default is the compatible reading: the same bits as its options spelt out; pecm-literal
+// is pecm with reading = "literal".
+TEST(PecmReadings, TheDefaultIsTheCompatibleReading) {
+  auto l1 = [](const std::string& method, std::vector<std::string> set) {
+    set.push_back("discretization.dx=0.01");
+    set.push_back("run.method=\"" + method + "\"");
+    test::SourceScene s("scenes/sod.toml", set);
+    Simulation<1> sim(s.scene, s.catalog);
+    return test::runWithoutOutput(sim).report.errors.l1[0];
+  };
+  const double byDefault = l1("pecm", {});
+  EXPECT_EQ(byDefault,
+            l1("pecm", {"pecm.momentum=\"antisymmetric\"", "pecm.energy=\"compatible\"",
+                        "pecm.work_split=\"energy-weighted\"", "pecm.gradient=\"full-within\"",
+                        "pecm.adjust_switch=\"approach\"", "pecm.heat_switch=\"convergence\""}));
+  EXPECT_NEAR(byDefault, 1.4842e-2, 1.5e-4);  // docs/methods.md: order 0.9 to N = 3200
+  EXPECT_EQ(l1("pecm-literal", {}), l1("pecm", {kLiteral}));
+  // heat_switch = "convergence" is g1 = 0: the same bits.
+  EXPECT_EQ(byDefault, l1("pecm", {"pecm.heat_switch=\"always\"", "matter.0.factors.g1=0",
+                                   "matter.1.factors.g1=0"}));
+  // The switches' other settings, each another answer (measured at N = 100): Phi on every pair
+  // 2.005e-2, between matters only 2.254e-2, between matters always and within on approach
+  // 2.329e-2; H on approach only 1.518e-2; the limited viscosity 1.359e-2.
+  EXPECT_NEAR(l1("pecm", {"pecm.adjust_switch=\"always\""}), 2.005e-2, 2e-4);
+  EXPECT_NEAR(l1("pecm", {"pecm.adjust_switch=\"interface\""}), 2.254e-2, 2e-4);
+  EXPECT_NEAR(l1("pecm", {"pecm.adjust_switch=\"approach-within\""}), 2.329e-2, 2e-4);
+  EXPECT_NEAR(l1("pecm", {"pecm.heat_switch=\"approach\""}), 1.518e-2, 1.5e-4);
+  EXPECT_NEAR(l1("pecm", {"pecm.viscosity=\"limited\""}), 1.359e-2, 1.5e-4);
+}
+
+// The compatible reading's conservation on periodic Sod with its switches and the limited
+// viscosity: momentum to round-off, energy to SSP-RK3's error (it falls with the step).
+TEST(PecmReadings, TheSwitchedReadingsConserve) {
+  for (const char* option :
+       {"pecm.viscosity=\"mean\"", "pecm.viscosity=\"limited\"", "pecm.heat_switch=\"approach\""}) {
+    SCOPED_TRACE(option);
+    const RunSummary a = runPeriodic({option, "integrator.cfl=0.4"});
+    const RunSummary b = runPeriodic({option, "integrator.cfl=0.2"});
+    ASSERT_NEAR(a.endTime, 0.05, 1e-12);
+    EXPECT_LT(momentumDrift(a), 1e-12);
+    EXPECT_LT(energyDrift(a), 5e-5);
+    EXPECT_GT(energyDrift(a) / energyDrift(b), 6.0);
+  }
+}
+
+TEST(PecmReadings, PecmConsistentHasNoCompatibleReading) {
+  try {
+    runPeriodic({"run.method=\"pecm-consistent\"", "pecm-consistent.reading=\"compatible\""});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("reading"), std::string::npos) << e.what();
+  }
 }

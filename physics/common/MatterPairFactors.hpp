@@ -35,14 +35,16 @@ class MatterPairFactors {
   bool anyHeatFlux() const { return any(&ModularizingFactors::heatFluxOn); }
   bool anyVelocityAdjustment() const { return any(&ModularizingFactors::velocityAdjustmentOn); }
 
-  // zeta of every particle of s (size nAll), from the stage's velocity divergence.
+  // zeta of every particle of s (size nAll), from the stage's velocity divergence;
+  // convergenceOnly drops the g1 h c part (only the converging flow's g2 part is kept).
   template <int D>
-  void fillHeatDiffusivity(const StageContext<D>& s, std::vector<double>& zeta) const {
+  void fillHeatDiffusivity(const StageContext<D>& s, std::vector<double>& zeta,
+                           bool convergenceOnly = false) const {
     const double* divv = s.field(Field::VelocityDivergence);
     zeta.resize(s.nAll);
     for (std::size_t j = 0; j < s.nAll; ++j) {
       const ModularizingFactors& f = own(s.matter[j]);
-      zeta[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], f.g1, f.g2);
+      zeta[j] = heatDiffusivity(s.h[j], s.c[j], divv[j], convergenceOnly ? 0.0 : f.g1, f.g2);
     }
   }
 

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/base/Parallel.hpp"
 #include "framework/scene/Scene.hpp"
 #include "physics/common/AcousticRiemann.hpp"
 #include "physics/common/HydroSweep.hpp"
+#include "physics/common/RkVelocityGradient.hpp"
 #include "physics/crksph/CrkPairPhysics.hpp"
 
 namespace pecm {
@@ -31,43 +31,13 @@ CrkHydro<D>::CrkHydro(const RunSetup<D>& setup) {
 }
 
 template <int D>
-template <class K>
-void CrkHydro<D>::velocityGradient(const StageContext<D>& s) {
-  using Tensor = Eigen::Matrix<double, D, D>;
-  gradV_.resize(s.nAll);
-  parallelFor(s.n, [&](std::size_t i) {
-    const Vec<D> xi = s.position(static_cast<Index>(i));
-    const Vec<D> vi = s.velocity(static_cast<Index>(i));
-    Tensor g = Tensor::Zero();
-    forEachPair<K>(s, i, xi, s.h[i], [&](const PairGeometry<D>& pair) {
-      const Vec<D> gi =
-          rk_.gradient(i, pair.xij, kernelValue<K, D>(pair.r, pair.hij), kernelGradient<K>(pair));
-      g += (s.volume(pair.j) * (s.velocity(pair.j) - vi)) * gi.transpose();
-    });
-    gradV_[i] = g;
-  });
-  // Ghosts: a periodic image copies its source; a mirror across axis a flips v_a and x_a, so
-  // the entries with exactly one index a change sign.
-  const auto& images = s.ghosts->images();
-  for (std::size_t k = 0; k < images.size(); ++k) {
-    Tensor g = gradV_[static_cast<std::size_t>(images[k].source)];
-    if (images[k].scale < 0.0) {
-      const int a = images[k].axis;
-      g.row(a) *= -1.0;
-      g.col(a) *= -1.0;
-    }
-    gradV_[s.n + k] = g;
-  }
-}
-
-template <int D>
 void CrkHydro<D>::evaluate(StageContext<D>& s) {
   std::visit(
       [&](auto k) {
         using K = decltype(k);
         rk_.template compute<K>(s, s.volumes());
         rk_.extendToGhosts(s);
-        if (reconstruct_) velocityGradient<K>(s);
+        if (reconstruct_) rkVelocityGradient<K>(s, rk_, gradV_);
         sweep<K>(s);
       },
       s.kernel);

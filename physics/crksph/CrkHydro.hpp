@@ -65,8 +65,6 @@ class CrkHydro final : public PhysicsModule<D> {
   // during the sweep. The pair interaction is CrkPairPhysics.hpp's.
   template <class K>
   void sweep(StageContext<D>& s);
-  template <class K>
-  void velocityGradient(const StageContext<D>& s);
 
   double cl_ = 2.0, cq_ = 1.0;
   bool energyWeighted_ = true;

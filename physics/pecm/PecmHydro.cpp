@@ -7,70 +7,20 @@
 #include "framework/scene/Scene.hpp"
 #include "physics/common/ArtificialHeatFlux.hpp"
 #include "physics/common/HydroSweep.hpp"
+#include "physics/common/RkVelocityGradient.hpp"
 #include "physics/crksph/CrkPairPhysics.hpp"
 #include "physics/pecm/PecmPairPhysics.hpp"
 
 namespace pecm {
 
-namespace {
-// The energy-weighted split's width on the smaller of the two energies (as gsph's).
-constexpr double kSplitWidth = 0.1;
-}  // namespace
-
 template <int D>
-PecmHydro<D>::PecmHydro(const RunSetup<D>& setup) : factors_(setup.matters) {
-  const std::string& method = setup.scene.method;
-  std::string pressure = method == "pecm-consistent" ? "difference" : "literal";
-  std::string gradient = "kernel";
-  std::string heatGradient = "kernel";
-  std::string viscousWork = "rkpm";
-  const auto options = setup.scene.root.optionalTable(method);
-  if (options) {
-    const long order = options->integer("order", 2);
-    if (order < 1 || order > 2) {
-      options->fail("order", "must be 1 or 2 (got " + std::to_string(order) + ")");
-    }
-    order_ = static_cast<int>(order);
-    pressure = options->choice("pressure", pressure, {"literal", "difference"});
-    gradient = options->choice("gradient", gradient, {"full", "kernel", "full-within"});
-  }
-  pairState_ = readPairState(options);
-  std::string momentum = "printed", energy = "printed";
-  if (options) {
-    heatGradient = options->choice("heat_gradient", heatGradient, {"kernel", "rkpm"});
-    viscousWork = options->choice("viscous_work", viscousWork, {"rkpm", "kernel"});
-    momentum = options->choice("momentum", momentum, {"printed", "antisymmetric"});
-    energy = options->choice("energy", energy, {"printed", "compatible"});
-    perStepCorrections_ =
-        options->choice("corrections", "per-stage", {"per-stage", "per-step"}) == "per-step";
-    energyWeightedSplit_ =
-        options->choice("work_split", "equal", {"equal", "energy-weighted"}) == "energy-weighted";
-    if (energy == "compatible" && momentum != "antisymmetric") {
-      options->fail("energy",
-                    "\"compatible\" splits each pair's work between its two particles, which "
-                    "conserves energy only with equal and opposite pair forces: set momentum = "
-                    "\"antisymmetric\" too");
-    }
-    if (momentum == "antisymmetric" && pressure == "difference") {
-      options->fail("momentum",
-                    "\"antisymmetric\" adds the reaction of the reverse pair to the printed "
-                    "term, which with pressure = \"difference\" (q_ji = -q_ij) doubles the "
-                    "pressure force: take pressure = \"literal\"");
-    }
-    if (energy == "compatible" && heatGradient == "rkpm") {
-      options->fail("heat_gradient",
-                    "\"rkpm\" is not antisymmetric in the pair, so it does not conserve energy "
-                    "under energy = \"compatible\": take \"kernel\"");
-    }
-  }
-  antisymmetricMomentum_ = momentum == "antisymmetric";
-  compatibleEnergy_ = energy == "compatible";
-  rkHeatGradient_ = heatGradient == "rkpm";
-  kernelViscousWork_ = viscousWork == "kernel";
-  differencePressure_ = pressure == "difference";
+PecmHydro<D>::PecmHydro(const RunSetup<D>& setup)
+    : reading_(PecmReading::read(setup.scene.method,
+                                 setup.scene.root.optionalTable(setup.scene.method))),
+      factors_(setup.matters) {
   summation_ = setup.requirements.densitySummation;
-  fullGradient_ = gradient != "kernel";
-  fullWithinOnly_ = gradient == "full-within";
+  etaCrit_ = 1.0 / setup.scene.hOverDx;
+  etaFold_ = 0.2 * etaCrit_;
   heat_ = factors_.anyHeatFlux();
   adjust_ = factors_.anyVelocityAdjustment();
 }
@@ -90,7 +40,7 @@ long PecmHydro<D>::fallbacks() const {
 
 template <int D>
 void PecmHydro<D>::evaluate(StageContext<D>& s) {
-  if (heat_) factors_.fillHeatDiffusivity(s, zeta_);
+  if (heat_) factors_.fillHeatDiffusivity(s, zeta_, reading_.heatOnConvergence);
   const std::array<std::span<const double>, 2> weights{s.volumes(),
                                                        std::span<const double>(s.m, s.nAll)};
   std::visit(
@@ -98,20 +48,23 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
         using K = decltype(k);
         // Under corrections = "per-step" the coefficients of the step's first evaluation are
         // kept through its stages (the ghosts' are taken again: a rebuild may change them).
-        const bool compute = !perStepCorrections_ || correctionsStale_ || correctedOwners_ != s.n;
+        const bool compute =
+            !reading_.perStepCorrections || correctionsStale_ || correctedOwners_ != s.n;
         correctionsStale_ = false;
         correctedOwners_ = s.n;
-        if (order_ == 1) {
+        if (reading_.order == 1) {
           if (compute) {
             ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
           }
-          if (antisymmetricMomentum_) mass1_.extendToGhosts(s);  // the reverse pair's C_j
+          if (reading_.antisymmetricMomentum) mass1_.extendToGhosts(s);  // the reverse pair's C_j
+          if (reading_.limitedViscosity) rkVelocityGradient<K>(s, volume1_, gradV_);
           sweep<K, 1>(s, volume1_, mass1_);
         } else {
           if (compute) {
             ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
           }
-          if (antisymmetricMomentum_) mass2_.extendToGhosts(s);
+          if (reading_.antisymmetricMomentum) mass2_.extendToGhosts(s);
+          if (reading_.limitedViscosity) rkVelocityGradient<K>(s, volume2_, gradV_);
           sweep<K, 2>(s, volume2_, mass2_);
         }
       },
@@ -126,23 +79,27 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
   const double* b = s.ghosts->volumeAll();  // b_j = m_j / rho_j
   stableStep_ = hydroSweep(s, summation_, [&](std::size_t i) {
     // The readings as the owner's locals: kept in registers through the pair loop.
-    const bool fullGradient = fullGradient_, rkHeatGradient = rkHeatGradient_,
-               kernelViscousWork = kernelViscousWork_, heat = heat_, adjust = adjust_,
-               antisymmetric = antisymmetricMomentum_, compatible = compatibleEnergy_,
-               fullWithinOnly = fullWithinOnly_, energyWeightedSplit = energyWeightedSplit_;
-    const PairState pairState = pairState_;
+    const bool fullGradient = reading_.fullGradient, rkHeatGradient = reading_.rkHeatGradient,
+               kernelViscousWork = reading_.kernelViscousWork, heat = heat_, adjust = adjust_,
+               antisymmetric = reading_.antisymmetricMomentum,
+               compatible = reading_.compatibleEnergy, fullWithinOnly = reading_.fullWithinOnly,
+               energyWeightedSplit = reading_.energyWeightedSplit,
+               limitedViscosity = reading_.limitedViscosity,
+               adjustOnApproach = reading_.adjustOnApproach,
+               heatOnApproach = reading_.heatOnApproach;
+    const PairState pairState = reading_.pairState;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
     const Vec<D> vi = s.velocity(ii);
     const double rhoi = s.rho[i], pi = s.p[i], ci = s.c[i], hi = s.h[i], ei = s.e[i];
     const std::int32_t matterI = s.matter[i];
-    const double shift = differencePressure_ ? pi : 0.0;  // k p_i
+    const double shift = reading_.differencePressure ? pi : 0.0;  // k p_i
     const double mi = s.m[i];
     double drho = 0.0, de = 0.0, deWork = 0.0, muMax = 0.0;
     Vec<D> acc = Vec<D>::Zero();
     // The self term j = i of the momentum sum (v_ii = 0, x_ii = 0 elsewhere); the
     // antisymmetric form has none (its pair force with itself is zero).
-    if (!differencePressure_ && !antisymmetric) {
+    if (!reading_.differencePressure && !antisymmetric) {
       const double Wii = kernelValue<K, D>(0.0, hi);
       const Vec<D> g = fullGradient ? massRk.selfGradient(i, Wii)
                                     : massRk.kernelGradient(i, Vec<D>::Zero(), Wii, Vec<D>::Zero());
@@ -170,8 +127,16 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
             xij, pair.r, vi, s.velocity(pair.j), pi, s.p[j], rhoi * ci, s.density(pair.j) * s.c[j]);
         q = pecmRiemannPair<D>(vi, pi, star, shift);
       } else {
+        const double approach =
+            limitedViscosity ? crkReconstructedApproach<D>(vij, xij, gradV_[i], gradV_[j], pair.r,
+                                                           hi, s.h[j], etaCrit_, etaFold_)
+                             : vij.dot(xij);
+        const bool across = matterI != matterJ;
+        const bool adjustPair =
+            adjust && (!reading_.adjustAcrossOnly || across) &&
+            (!adjustOnApproach || vij.dot(xij) < 0.0 || (reading_.adjustAcrossAlways && across));
         q = pecmMeanPair<D>(vij, xij, pair.r2, pair.hij, pi, s.p[j], 0.5 * (ci + s.c[j]), rhoij, f,
-                            shift, adjust);
+                            shift, adjustPair, approach);
         muMax = std::max(muMax, std::abs(q.mu));
       }
       drho += b[j] * q.u.dot(gradRk);
@@ -195,9 +160,10 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         // cancels (u_ij - v_ij is symmetric in the pair).
         if (compatible) {
           const double pairWork = -mi * aij.dot(vij);
-          const double share = energyWeightedSplit ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j),
-                                                                  pairWork, kSplitWidth, true)
-                                                   : 0.5;
+          const double share = energyWeightedSplit
+                                   ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j), pairWork,
+                                                  reading_.splitWidth, reading_.splitOfSmaller)
+                                   : 0.5;
           deWork += share * pairWork / mi - 0.5 * aij.dot(Vec<D>(q.u - vij));
         }
       } else {
@@ -208,7 +174,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
       const Vec<D>& heatGradient = rkHeatGradient ? gradRk : gradW;
       double work =
           compatible ? 0.0 : pi * q.u.dot(gradRk) + q.viscousWork * q.u.dot(viscousGradient);
-      if (heat) {
+      if (heat && (!heatOnApproach || vij.dot(xij) < 0.0)) {
         work += pecmHeatFlux(0.5 * (zeta_[i] + zeta_[j]), rhoij, pair.r2, pair.hij, f.eta,
                              xij.dot(heatGradient), ei, s.energy(pair.j));
       }

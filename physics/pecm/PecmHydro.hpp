@@ -11,7 +11,11 @@
 //   Phi_ij = delta h_ij x_ij (p_i - p_j) / ((r_ij^2 + theta h_ij^2) c_ij rho_ij)
 // mu_ij and zeta_i as in SPH; the pair interaction is PecmPairPhysics.hpp's. Sums include
 // j = i (the paper's sum_{j=1}^N).
-// Readings (docs/methods.md), options of the method's table ([pecm] or [pecm-consistent]):
+// Readings (docs/methods.md), options of the method's table ([pecm] or [pecm-consistent]),
+// read by PecmReading.hpp; "(default)" below marks the literal reading's form, and
+// reading = "compatible" (pecm's default) takes momentum = "antisymmetric", energy =
+// "compatible", work_split = "energy-weighted", gradient = "full-within", adjust_switch =
+// "approach" and heat_switch = "convergence":
 //   order    = 2                      n_c (Table 3)
 //   pressure = "literal" (pecm: p_j) | "difference" (pecm-consistent: p_j - p_i)
 //   gradient = "kernel" (C_i held fixed, default) | "full" (C_i differentiated too) for
@@ -38,6 +42,17 @@
 //   corrections = "per-stage" (default) | "per-step": the two reproducing kernels' coefficients
 //              computed at each stage, or at the first evaluation of each step and kept
 //              through its stages
+//   viscosity = "mean" (default: Pi_ij from v_ij . x_ij) | "limited": from the velocities
+//              reconstructed to the pair's midpoint with the limited linear reconstruction
+//              of CRKSPH (crkReconstructedApproach, the volume-weighted kernel's velocity
+//              gradient): Pi_ij vanishes in a linear velocity field and keeps its strength
+//              at a shock
+//   adjust_switch = "always" (default: Phi_ij on every pair) | "approach" (only on an
+//              approaching pair, v_ij . x_ij < 0) | "approach-within" (between two matters
+//              always, within a matter on approach) | "interface" (between two matters only)
+//   heat_switch = "always" (default: zeta as printed) | "convergence" (the g1 h c part
+//              dropped: H only where the flow converges, g2 h^2 (|div v| - div v)) |
+//              "approach" (H_ij only on an approaching pair)
 //   pair_state = "mean" (default: Pi and Phi as above) | "riemann" | "riemann-interface":
 //              on every pair, or on pairs of two matters, the acoustic Riemann state replaces
 //              Pi and Phi: v_ij + Phi_ij -> 2 (v_i - v*_ij), p_j + Pi_ij -> 2 P*_ij - p_i
@@ -47,8 +62,8 @@
 #include "framework/module/PhysicsModule.hpp"
 #include "framework/module/RunSetup.hpp"
 #include "physics/common/MatterPairFactors.hpp"
-#include "physics/common/PairState.hpp"
 #include "physics/common/ReproducingKernel.hpp"
+#include "physics/pecm/PecmReading.hpp"
 
 namespace pecm {
 
@@ -74,19 +89,11 @@ class PecmHydro final : public PhysicsModule<D> {
   void sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& volumeRk,
              const ReproducingKernel<D, Order>& massRk);
 
-  int order_ = 2;
-  bool differencePressure_ = false;
-  bool fullGradient_ = true;
-  bool fullWithinOnly_ = false;         // gradient = "full-within"
-  bool rkHeatGradient_ = false;         // heat_gradient = "rkpm" (the literal H . grad W^RKPM)
-  bool kernelViscousWork_ = false;      // viscous_work = "kernel" (Pi/2 u . grad W)
-  bool antisymmetricMomentum_ = false;  // momentum = "antisymmetric"
-  bool compatibleEnergy_ = false;       // energy = "compatible"
-  bool energyWeightedSplit_ = false;    // work_split = "energy-weighted"
-  bool perStepCorrections_ = false;     // corrections = "per-step"
+  PecmReading reading_;
   bool correctionsStale_ = true;
   std::size_t correctedOwners_ = 0;
-  PairState pairState_ = PairState::Mean;
+  double etaCrit_ = 1.0 / 1.5, etaFold_ = 0.2 / 1.5;  // the limiter's fold (CrkHydro's)
+  std::vector<Eigen::Matrix<double, D, D>> gradV_;    // dv_a / dx_b, real then ghost
   MatterPairFactors factors_;
   bool heat_ = false;
   bool adjust_ = false;

@@ -40,16 +40,19 @@ inline Vec<D> velocityAdjustment(const Vec<D>& xij, double r2, double hij, doubl
   return (delta * hij * (pi - pj) / ((r2 + theta * hij * hij) * cij * rhoij)) * xij;
 }
 
-// shift: k p_i; adjust: whether any matter has delta != 0.
+// shift: k p_i; adjust: whether Phi_ij is added (some matter has delta != 0, and the pair
+// passes the velocity adjustment's switch); approach: the v_ij . x_ij that Pi_ij sees (v_ij's,
+// or the velocities reconstructed to the midpoint: viscosity = "limited").
 template <int D>
 inline PecmPairState<D> pecmMeanPair(const Vec<D>& vij, const Vec<D>& xij, double r2, double hij,
                                      double pi, double pj, double cij, double rhoij,
-                                     const ModularizingFactors& f, double shift, bool adjust) {
+                                     const ModularizingFactors& f, double shift, bool adjust,
+                                     double approach) {
   PecmPairState<D> state;
   state.u = vij;
   state.pressure = pj - shift;
   const ViscosityTerm q =
-      pecmViscousPressure(vij.dot(xij), r2, hij, cij, rhoij, f.alpha, f.beta, f.eps);
+      pecmViscousPressure(approach, r2, hij, cij, rhoij, f.alpha, f.beta, f.eps);
   state.pressure += q.pi;  // Pi_ij = 0 for a receding pair
   state.viscousWork = 0.5 * q.pi;
   state.mu = q.mu;
