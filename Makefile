@@ -94,7 +94,8 @@ PAPER_DX ?= 5.0e-4
 # switched off, on Sod's ladder (N = 100 to 3200) and ex4 at 1 and 0.5 mm, one run each, two
 # variants at a time; apps/pecm_terms_doc.py writes the tables. PECM_TERM_SETS_V are variant
 # V's overrides (of both matters' factors, or of the [pecm] table), PECM_TERM_METHOD_V its
-# method if not pecm (the references).
+# method if not pecm (the references), PECM_TERM_READING_V the [pecm] reading it starts from
+# (literal unless said: the variants are one change to the paper's equations each).
 PECM_TERMS_DIR = results/pecm-terms
 PECM_TERMS_SOD_DX ?= 0.01 0.005 0.0025 0.00125 0.000625 0.0003125
 PECM_TERMS_EX4_DX ?= 0.001 0.0005
@@ -121,13 +122,25 @@ PECM_TERM_SETS_compatible-within-no-g1-weighted = $(PECM_TERM_SETS_compatible-wi
 PECM_TERM_SETS_compatible-within-no-g1-no-phi-weighted = \
   $(PECM_TERM_SETS_compatible-within-no-g1-weighted) $(PECM_TERM_SETS_no-phi)
 PECM_TERM_SETS_per-step = --set 'pecm.corrections="per-step"'
+PECM_TERM_READING_default = compatible
+PECM_TERM_SETS_default-phi-always = --set 'pecm.adjust_switch="always"'
+PECM_TERM_SETS_default-phi-interface = --set 'pecm.adjust_switch="interface"'
+PECM_TERM_SETS_default-no-phi = $(PECM_TERM_SETS_no-phi)
+PECM_TERM_SETS_default-limited = --set 'pecm.viscosity="limited"'
+PECM_TERM_SETS_default-heat-approach = --set 'pecm.heat_switch="approach"'
+PECM_TERM_SETS_default-per-step = $(PECM_TERM_SETS_per-step)
+$(foreach v,phi-always phi-interface no-phi limited heat-approach per-step,  $(eval PECM_TERM_READING_default-$(v) = compatible))
 PECM_TERM_METHOD_sph = sph
 PECM_TERM_METHOD_crksph = crksph
 PECM_TERMS = literal no-phi no-heat no-phi-no-heat no-viscosity difference \
   difference-no-phi-no-heat full-gradient order-1 viscous-work-kernel heat-rkpm riemann \
   compatible compatible-full compatible-order-1 compatible-order-1-full \
   compatible-within-no-g1 compatible-within-no-g1-weighted \
-  compatible-within-no-g1-no-phi-weighted per-step sph crksph
+  compatible-within-no-g1-no-phi-weighted per-step default default-phi-always \
+  default-phi-interface default-no-phi default-limited default-heat-approach default-per-step \
+  sph crksph
+
+pecm-term-%: PECM_TERM_BASE = --set 'pecm.reading="$(or $(PECM_TERM_READING_$*),literal)"'
 
 pecm-terms: build
 	@rm -rf $(PECM_TERMS_DIR)
@@ -138,11 +151,11 @@ pecm-term-%:
 	@mkdir -p $(PECM_TERMS_DIR)/$*
 	@for dx in $(PECM_TERMS_SOD_DX); do \
 	  $(BUILD)/bin/pecm run scenes/sod.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet --threads 1 \
-	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
+	    --set discretization.dx=$$dx $(PECM_TERM_BASE) $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
 	    > $(PECM_TERMS_DIR)/$*/sod-$$dx.log 2>&1 || true; done
 	@for dx in $(PECM_TERMS_EX4_DX); do \
 	  $(BUILD)/bin/pecm run scenes/paper/ex4.toml --method $(or $(PECM_TERM_METHOD_$*),pecm) --quiet --threads 1 \
-	    --set discretization.dx=$$dx $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
+	    --set discretization.dx=$$dx $(PECM_TERM_BASE) $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
 	    > $(PECM_TERMS_DIR)/$*/ex4-$$dx.log 2>&1 || true; done
 	@echo "pecm-terms: $* done"
 

@@ -20,7 +20,7 @@ from doc_blocks import fill_blocks  # noqa: E402
 
 # The variants in the order of the table, with what each changes (Makefile: PECM_TERMS).
 VARIANTS = [
-    ("literal", "the paper's equations (pecm's defaults)"),
+    ("literal", "the paper's equations (pecm-literal)"),
     ("no-phi", "velocity adjustment off (delta = 0)"),
     ("no-heat", "heat flux off (g1 = g2 = 0)"),
     ("no-phi-no-heat", "both off"),
@@ -40,6 +40,13 @@ VARIANTS = [
     ("compatible-within-no-g1-weighted", "the same, energy-weighted work split"),
     ("compatible-within-no-g1-no-phi-weighted", "the same, Phi off (delta = 0)"),
     ("per-step", "the corrections once per step, kept through its stages"),
+    ("default", "pecm's default: compatible, full within, Phi on approach, H in convergence"),
+    ("default-phi-always", "the default, Phi on every pair"),
+    ("default-phi-interface", "the default, Phi between two matters only"),
+    ("default-no-phi", "the default, Phi off (delta = 0)"),
+    ("default-limited", "the default, viscosity from the limited reconstruction"),
+    ("default-heat-approach", "the default, H (g1 and g2) on approaching pairs only"),
+    ("default-per-step", "the default, corrections once per step"),
     ("sph", "reference: sph"),
     ("crksph", "reference: crksph"),
 ]

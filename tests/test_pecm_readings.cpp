@@ -119,7 +119,7 @@ TEST(PecmReadings, IncompatibleOptionsAreRefused) {
   EXPECT_NE(message({kLiteral, "pecm.energy=\"compatible\""}).find("momentum = \"antisymmetric\""),
             std::string::npos);
   EXPECT_NE(message({"pecm.momentum=\"antisymmetric\"", "pecm.pressure=\"difference\""})
-                .find("doubles the pressure force"),
+                .find("cancel to first order"),
             std::string::npos);
   EXPECT_NE(message({"pecm.momentum=\"antisymmetric\"", "pecm.energy=\"compatible\"",
                      "pecm.heat_gradient=\"rkpm\""})
@@ -157,11 +157,12 @@ TEST(PecmReadings, TheDefaultIsTheCompatibleReading) {
   EXPECT_NEAR(l1("pecm", {"pecm.viscosity=\"limited\""}), 1.359e-2, 1.5e-4);
 }
 
-// The compatible reading's conservation on periodic Sod with its switches and the limited
-// viscosity: momentum to round-off, energy to SSP-RK3's error (it falls with the step).
+// The compatible reading's conservation on periodic Sod with its switches, the limited
+// viscosity, and without Phi's energy exchange: momentum to round-off, energy to SSP-RK3's
+// error (it falls with the step).
 TEST(PecmReadings, TheSwitchedReadingsConserve) {
-  for (const char* option :
-       {"pecm.viscosity=\"mean\"", "pecm.viscosity=\"limited\"", "pecm.heat_switch=\"approach\""}) {
+  for (const char* option : {"pecm.viscosity=\"mean\"", "pecm.viscosity=\"limited\"",
+                             "pecm.heat_switch=\"approach\"", "pecm.adjust_work=\"none\""}) {
     SCOPED_TRACE(option);
     const RunSummary a = runPeriodic({option, "integrator.cfl=0.4"});
     const RunSummary b = runPeriodic({option, "integrator.cfl=0.2"});

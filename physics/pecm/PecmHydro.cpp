@@ -86,7 +86,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                energyWeightedSplit = reading_.energyWeightedSplit,
                limitedViscosity = reading_.limitedViscosity,
                adjustOnApproach = reading_.adjustOnApproach,
-               heatOnApproach = reading_.heatOnApproach;
+               heatOnApproach = reading_.heatOnApproach,
+               adjustWorkExchanged = reading_.adjustWorkExchanged;
     const PairState pairState = reading_.pairState;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -157,14 +158,15 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
         // Compatible energy: the pair's work -m_i a_ij . v_ij split between the two (half
         // each, or CRKSPH's energy-weighted shares, which sum to 1 over the pair), and the
         // velocity adjustment's share -m_i a_ij . (u_ij - v_ij) / 2, which the reverse pair's
-        // cancels (u_ij - v_ij is symmetric in the pair).
+        // cancels (u_ij - v_ij is symmetric in the pair): an exchange, or none (adjust_work).
         if (compatible) {
           const double pairWork = -mi * aij.dot(vij);
           const double share = energyWeightedSplit
                                    ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j), pairWork,
                                                   reading_.splitWidth, reading_.splitOfSmaller)
                                    : 0.5;
-          deWork += share * pairWork / mi - 0.5 * aij.dot(Vec<D>(q.u - vij));
+          deWork += share * pairWork / mi -
+                    (adjustWorkExchanged ? 0.5 * aij.dot(Vec<D>(q.u - vij)) : 0.0);
         }
       } else {
         acc -= (b[j] * q.pressure) * gradPecm;

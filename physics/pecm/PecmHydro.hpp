@@ -50,6 +50,10 @@
 //   adjust_switch = "always" (default: Phi_ij on every pair) | "approach" (only on an
 //              approaching pair, v_ij . x_ij < 0) | "approach-within" (between two matters
 //              always, within a matter on approach) | "interface" (between two matters only)
+//   adjust_work = "exchange" (default) | "none" (energy = "compatible"): Phi's share of the
+//              energy, -(1/2) a_ij . Phi_ij to each side (an exchange that sums to zero over
+//              the pair, and that heats a light particle by a heavy neighbour's force), or
+//              none: the continuity equation keeps Phi, the energy equation does not
 //   heat_switch = "always" (default: zeta as printed) | "convergence" (the g1 h c part
 //              dropped: H only where the flow converges, g2 h^2 (|div v| - div v)) |
 //              "approach" (H_ij only on an approaching pair)

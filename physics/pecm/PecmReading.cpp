@@ -16,10 +16,11 @@ void refuseInconsistent(const SceneNode& options, const std::string& pressure,
   }
   if (momentum == "antisymmetric" && pressure == "difference") {
     options.fail(options.has("momentum") ? "momentum" : "reading",
-                 "\"antisymmetric\" momentum (the compatible reading's) adds the reaction of "
-                 "the reverse pair to the printed term, which with pressure = \"difference\" "
-                 "(q_ji = -q_ij) doubles the pressure force: take pressure = \"literal\", or "
-                 "reading = \"literal\"");
+                 "\"antisymmetric\" momentum (the compatible reading's) takes the reaction of "
+                 "the reverse pair, whose difference q_ji = p_i - p_j estimates the same force "
+                 "as q_ij = p_j - p_i, so the two cancel to first order (measured: Sod does not "
+                 "move, ex1 is torn apart): take pressure = \"literal\", or reading = "
+                 "\"literal\"");
   }
   if (energy == "compatible" && heatGradient == "rkpm") {
     options.fail("heat_gradient",
@@ -67,6 +68,8 @@ PecmReading PecmReading::read(const std::string& method, const std::optional<Sce
     adjustSwitch = options->choice("adjust_switch", adjustSwitch,
                                    {"always", "approach", "approach-within", "interface"});
     heatSwitch = options->choice("heat_switch", heatSwitch, {"always", "convergence", "approach"});
+    r.adjustWorkExchanged =
+        options->choice("adjust_work", "exchange", {"exchange", "none"}) == "exchange";
     refuseInconsistent(*options, pressure, momentum, energy, heatGradient);
   }
   r.pairState = readPairState(options);

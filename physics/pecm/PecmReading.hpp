@@ -14,7 +14,8 @@
 //   work_split = "equal" | "energy-weighted" (split_scale = "smaller" | "sum", split_width);
 //   corrections = "per-stage" | "per-step"; viscosity = "mean" | "limited";
 //   adjust_switch = "always" | "approach" | "approach-within" | "interface";
-//   heat_switch = "always" | "convergence" | "approach"; pair_state (PairState.hpp).
+//   heat_switch = "always" | "convergence" | "approach"; adjust_work = "exchange" | "none";
+//   pair_state (PairState.hpp).
 #include <optional>
 #include <string>
 
@@ -43,6 +44,7 @@ struct PecmReading {
   bool adjustAcrossOnly = false;       // "interface"
   bool heatOnConvergence = false;      // heat_switch = "convergence"
   bool heatOnApproach = false;         // heat_switch = "approach"
+  bool adjustWorkExchanged = true;     // adjust_work = "exchange" (or "none")
   PairState pairState = PairState::Mean;
 
   // method: "pecm", "pecm-literal" or "pecm-consistent"; options: its table, if any.
