@@ -158,11 +158,12 @@ TEST(PecmReadings, TheDefaultIsTheCompatibleReading) {
 }
 
 // The compatible reading's conservation on periodic Sod with its switches, the limited
-// viscosity, and without Phi's energy exchange: momentum to round-off, energy to SSP-RK3's
-// error (it falls with the step).
+// viscosity, and Phi's energy without the exchange or as each side's p dV: momentum to
+// round-off, energy to SSP-RK3's error (it falls with the step).
 TEST(PecmReadings, TheSwitchedReadingsConserve) {
-  for (const char* option : {"pecm.viscosity=\"mean\"", "pecm.viscosity=\"limited\"",
-                             "pecm.heat_switch=\"approach\"", "pecm.adjust_work=\"none\""}) {
+  for (const char* option :
+       {"pecm.viscosity=\"mean\"", "pecm.viscosity=\"limited\"", "pecm.heat_switch=\"approach\"",
+        "pecm.adjust_work=\"none\"", "pecm.adjust_work=\"isentropic\""}) {
     SCOPED_TRACE(option);
     const RunSummary a = runPeriodic({option, "integrator.cfl=0.4"});
     const RunSummary b = runPeriodic({option, "integrator.cfl=0.2"});

@@ -57,6 +57,7 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
             ReproducingKernel<D, 1>::template computeMany<K, 2>(s, weights, {&volume1_, &mass1_});
           }
           if (reading_.antisymmetricMomentum) mass1_.extendToGhosts(s);  // the reverse pair's C_j
+          if (reading_.adjustWork == AdjustWork::Isentropic) volume1_.extendToGhosts(s);
           if (reading_.limitedViscosity) rkVelocityGradient<K>(s, volume1_, gradV_);
           sweep<K, 1>(s, volume1_, mass1_);
         } else {
@@ -64,6 +65,7 @@ void PecmHydro<D>::evaluate(StageContext<D>& s) {
             ReproducingKernel<D, 2>::template computeMany<K, 2>(s, weights, {&volume2_, &mass2_});
           }
           if (reading_.antisymmetricMomentum) mass2_.extendToGhosts(s);
+          if (reading_.adjustWork == AdjustWork::Isentropic) volume2_.extendToGhosts(s);
           if (reading_.limitedViscosity) rkVelocityGradient<K>(s, volume2_, gradV_);
           sweep<K, 2>(s, volume2_, mass2_);
         }
@@ -86,8 +88,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                energyWeightedSplit = reading_.energyWeightedSplit,
                limitedViscosity = reading_.limitedViscosity,
                adjustOnApproach = reading_.adjustOnApproach,
-               heatOnApproach = reading_.heatOnApproach,
-               adjustWorkExchanged = reading_.adjustWorkExchanged;
+               heatOnApproach = reading_.heatOnApproach;
+    const AdjustWork adjustWork = reading_.adjustWork;
     const PairState pairState = reading_.pairState;
     const Index ii = static_cast<Index>(i);
     const Vec<D> xi = s.position(ii);
@@ -165,8 +167,20 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                                    ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j), pairWork,
                                                   reading_.splitWidth, reading_.splitOfSmaller)
                                    : 0.5;
-          deWork += share * pairWork / mi -
-                    (adjustWorkExchanged ? 0.5 * aij.dot(Vec<D>(q.u - vij)) : 0.0);
+          const Vec<D> phi = q.u - vij;  // Phi_ij (zero where the switch keeps it off)
+          double phiCooling = 0.0;       // minus Phi's share of de_i/dt
+          if (adjustWork == AdjustWork::Exchange) {
+            phiCooling = 0.5 * aij.dot(phi);
+          } else if (adjustWork == AdjustWork::Isentropic) {
+            // Each side's own p dV of Phi's expansion, (p/rho) b Phi . grad W^RKPM, and the
+            // pair's remainder (what makes the two sum to zero) shared by mass.
+            const double ownI = pi / rhoi * b[j] * phi.dot(gradRk);
+            const Vec<D> gradRkJi = volumeRk.gradient(j, Vec<D>(-xij), W, Vec<D>(-gradW));
+            const double ownJ = s.p[j] / s.density(pair.j) * b[i] * phi.dot(gradRkJi);
+            const double remainder = -(mi * ownI + s.m[j] * ownJ);
+            phiCooling = -(ownI + remainder / (mi + s.m[j]));
+          }
+          deWork += share * pairWork / mi - phiCooling;
         }
       } else {
         acc -= (b[j] * q.pressure) * gradPecm;

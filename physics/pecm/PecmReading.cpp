@@ -68,8 +68,11 @@ PecmReading PecmReading::read(const std::string& method, const std::optional<Sce
     adjustSwitch = options->choice("adjust_switch", adjustSwitch,
                                    {"always", "approach", "approach-within", "interface"});
     heatSwitch = options->choice("heat_switch", heatSwitch, {"always", "convergence", "approach"});
-    r.adjustWorkExchanged =
-        options->choice("adjust_work", "exchange", {"exchange", "none"}) == "exchange";
+    const std::string adjustWork =
+        options->choice("adjust_work", "exchange", {"exchange", "none", "isentropic"});
+    r.adjustWork = adjustWork == "none"         ? AdjustWork::None
+                   : adjustWork == "isentropic" ? AdjustWork::Isentropic
+                                                : AdjustWork::Exchange;
     refuseInconsistent(*options, pressure, momentum, energy, heatGradient);
   }
   r.pairState = readPairState(options);

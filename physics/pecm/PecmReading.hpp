@@ -14,7 +14,8 @@
 //   work_split = "equal" | "energy-weighted" (split_scale = "smaller" | "sum", split_width);
 //   corrections = "per-stage" | "per-step"; viscosity = "mean" | "limited";
 //   adjust_switch = "always" | "approach" | "approach-within" | "interface";
-//   heat_switch = "always" | "convergence" | "approach"; adjust_work = "exchange" | "none";
+//   heat_switch = "always" | "convergence" | "approach"; adjust_work = "exchange" | "none" |
+//   "isentropic";
 //   pair_state (PairState.hpp).
 #include <optional>
 #include <string>
@@ -24,27 +25,31 @@
 
 namespace pecm {
 
+// Phi's share of the compatible energy (adjust_work): the exchange -(1/2) a_ij . Phi_ij to
+// each side, none, or each side's own p dV with the pair's remainder shared by mass.
+enum class AdjustWork { Exchange, None, Isentropic };
+
 struct PecmReading {
   bool compatiblePreset = true;  // reading = "compatible"
   int order = 2;
   bool differencePressure = false;
   bool fullGradient = false;
-  bool fullWithinOnly = false;         // gradient = "full-within"
-  bool rkHeatGradient = false;         // heat_gradient = "rkpm"
-  bool kernelViscousWork = false;      // viscous_work = "kernel"
-  bool antisymmetricMomentum = false;  // momentum = "antisymmetric"
-  bool compatibleEnergy = false;       // energy = "compatible"
-  bool energyWeightedSplit = false;    // work_split = "energy-weighted"
-  bool splitOfSmaller = true;          // split_scale = "smaller"
-  double splitWidth = 0.1;             // split_width
-  bool perStepCorrections = false;     // corrections = "per-step"
-  bool limitedViscosity = false;       // viscosity = "limited"
-  bool adjustOnApproach = false;       // adjust_switch = "approach" or "approach-within"
-  bool adjustAcrossAlways = false;     // "approach-within"
-  bool adjustAcrossOnly = false;       // "interface"
-  bool heatOnConvergence = false;      // heat_switch = "convergence"
-  bool heatOnApproach = false;         // heat_switch = "approach"
-  bool adjustWorkExchanged = true;     // adjust_work = "exchange" (or "none")
+  bool fullWithinOnly = false;                   // gradient = "full-within"
+  bool rkHeatGradient = false;                   // heat_gradient = "rkpm"
+  bool kernelViscousWork = false;                // viscous_work = "kernel"
+  bool antisymmetricMomentum = false;            // momentum = "antisymmetric"
+  bool compatibleEnergy = false;                 // energy = "compatible"
+  bool energyWeightedSplit = false;              // work_split = "energy-weighted"
+  bool splitOfSmaller = true;                    // split_scale = "smaller"
+  double splitWidth = 0.1;                       // split_width
+  bool perStepCorrections = false;               // corrections = "per-step"
+  bool limitedViscosity = false;                 // viscosity = "limited"
+  bool adjustOnApproach = false;                 // adjust_switch = "approach" or "approach-within"
+  bool adjustAcrossAlways = false;               // "approach-within"
+  bool adjustAcrossOnly = false;                 // "interface"
+  bool heatOnConvergence = false;                // heat_switch = "convergence"
+  bool heatOnApproach = false;                   // heat_switch = "approach"
+  AdjustWork adjustWork = AdjustWork::Exchange;  // adjust_work
   PairState pairState = PairState::Mean;
 
   // method: "pecm", "pecm-literal" or "pecm-consistent"; options: its table, if any.
