@@ -70,8 +70,7 @@ if(PECM_FUZZ)
                -DTOML_HEADER_ONLY=1 "-DTOML_ASSERT(expr)=static_assert(true)")
 endif()
 
-add_compile_definitions(PECM_VERSION="${PROJECT_VERSION}"
-                        PECM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+add_compile_definitions(PECM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                         PECM_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 
 add_subdirectory(framework)

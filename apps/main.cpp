@@ -9,18 +9,26 @@
 //   --variant NAME:KEY=V;...]
 //              [--repeat N] [--set KEY=VALUE]... [--out DIR]
 //   pecm stress --methods LIST --scenes A.toml,... --axis KEY=V1,V2,... [--jobs N] [--out DIR]
+//   pecm help [COMMAND]; pecm --version
+// An option that does not apply to the command is refused (exit 2).
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 130/143 stopped by
 // SIGINT/SIGTERM (after a final snapshot), 1 anything else.
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "apps/Commands.hpp"
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
+#include "framework/run/Version.hpp"
 
 namespace po = boost::program_options;
 
@@ -31,30 +39,109 @@ extern "C" void onSignal(int signal) {
   gInterrupted = signal;
 }
 
-const char* kUsage =
-    "usage: pecm <command> [options]\n"
-    "commands:\n"
-    "  run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet] [--threads N]\n"
-    "      [--restart FILE.h5] [--explain]\n"
-    "  check SCENE.toml [--method NAME] [--set KEY=VALUE]...\n"
-    "  list [SCENE.toml] [--plugin FILE]...\n"
-    "  exact SCENE.toml --t T [--n N] --out FILE.csv\n"
-    "  compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]\n"
-    "  bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,leapfrog-bins,\n"
-    "        heun-euler-adaptive,bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant "
-    "NAME:KEY=V;KEY=V]...\n"
-    "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]\n"
-    "  stress --methods LIST --scenes A.toml,B.toml --axis KEY=V1,V2,... [--axis ...]\n"
-    "        [--jobs N] [--timeout S] [--set ...] [--out DIR]\n";
+// Each command's usage line(s), in the order `pecm --help` lists them.
+const std::vector<std::pair<std::string, std::string>> kCommands = {
+    {"run",
+     "run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet] [--threads N]\n"
+     "      [--restart FILE.h5] [--explain]"},
+    {"check", "check SCENE.toml [--method NAME] [--set KEY=VALUE]..."},
+    {"list", "list [SCENE.toml] [--plugin FILE]..."},
+    {"exact", "exact SCENE.toml --t T [--n N] --out FILE.csv [--method NAME] [--set KEY=VALUE]..."},
+    {"compare", "compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]"},
+    {"bench",
+     "bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,leapfrog-bins,\n"
+     "        heun-euler-adaptive,bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant "
+     "NAME:KEY=V;KEY=V]...\n"
+     "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]"},
+    {"stress",
+     "stress --methods LIST --scenes A.toml,B.toml --axis KEY=V1,V2,... [--axis ...]\n"
+     "        [--jobs N] [--timeout S] [--set ...] [--out DIR]"},
+    {"help", "help [COMMAND]       this text, or one command's options"}};
+
+// The commands each option applies to; any other command refuses it (exit 2).
+const std::map<std::string, std::vector<std::string>> kOptionCommands = {
+    {"method", {"run", "check", "exact"}},
+    {"set", {"run", "check", "exact", "compare", "bench", "stress"}},
+    {"out", {"run", "exact", "compare", "bench", "stress"}},
+    {"quiet", {"run", "compare", "bench", "stress"}},
+    {"explain", {"run"}},
+    {"restart", {"run"}},
+    {"t", {"exact"}},
+    {"n", {"exact"}},
+    {"methods", {"compare", "bench", "stress"}},
+    {"integrators", {"bench"}},
+    {"ladder", {"bench"}},
+    {"variant", {"bench"}},
+    {"repeat", {"bench"}},
+    {"append", {"bench"}},
+    {"tag", {"bench"}},
+    {"scenes", {"stress"}},
+    {"axis", {"stress"}},
+    {"jobs", {"stress"}},
+    {"timeout", {"stress"}},
+    {"threads", {"run", "compare", "bench", "stress"}},
+    {"plugin", {"list"}}};
+
+bool applies(const std::string& option, const std::string& command) {
+  const auto it = kOptionCommands.find(option);
+  if (it == kOptionCommands.end()) return true;  // help, the scene
+  return std::find(it->second.begin(), it->second.end(), command) != it->second.end();
+}
+
+std::string joined(const std::vector<std::string>& words, const std::string& prefix = "") {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + prefix + w;
+  return out;
+}
+
+std::string usage() {
+  std::string text =
+      "usage: pecm <command> [options]   (pecm --version; pecm help COMMAND)\n"
+      "commands:\n";
+  for (const auto& [name, line] : kCommands) text += "  " + line + "\n";
+  return text;
+}
+
+// One command's usage and the options it takes.
+void printCommandHelp(const std::string& command, const po::options_description& all) {
+  for (const auto& [name, line] : kCommands) {
+    if (name == command) std::cout << "usage: pecm " << line << "\n";
+  }
+  po::options_description mine("options of pecm " + command);
+  for (const auto& option : all.options()) {
+    const std::string name = option->long_name();
+    if (name != "scene" && (name == "help" || applies(name, command))) mine.add(option);
+  }
+  std::cout << mine;
+}
+
+bool knownCommand(const std::string& command) {
+  for (const auto& entry : kCommands) {
+    if (entry.first == command) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::cout << kUsage;
+    std::cout << usage();
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
+  if (command == "--version") {
+    std::cout << "pecm " << pecm::programVersion() << "\nbuild: " << pecm::buildFlags() << "\n";
+    return 0;
+  }
+  std::vector<std::string> names;
+  for (const auto& entry : kCommands) names.push_back(entry.first);
+  if (!knownCommand(command)) {
+    std::cerr << "pecm: unknown command '" << command << "'. Valid commands: " << joined(names)
+              << "\n"
+              << usage();
+    return 2;
+  }
   pecm::CommandOptions options;
   std::string methods, integrators;
   po::options_description desc("options");
@@ -101,12 +188,38 @@ int main(int argc, char** argv) {
     options.outGiven = !vm["out"].defaulted();
     options.methods = pecm::splitList(methods);
     options.integrators = pecm::splitList(integrators);
-    if (vm.count("help")) {
-      std::cout << kUsage << desc;
+    if (command == "help") {
+      if (options.scene.empty()) {
+        std::cout << usage();
+        return 0;
+      }
+      if (!knownCommand(options.scene)) {
+        std::cerr << "pecm help: unknown command '" << options.scene
+                  << "'. Valid commands: " << joined(names) << "\n";
+        return 2;
+      }
+      printCommandHelp(options.scene, desc);
       return 0;
     }
+    if (vm.count("help")) {
+      printCommandHelp(command, desc);
+      return 0;
+    }
+    for (const auto& [name, value] : vm) {
+      if (value.defaulted() || applies(name, command)) continue;
+      std::vector<std::string> takers, own;
+      for (const auto& c : kOptionCommands.at(name)) takers.push_back(c);
+      for (const auto& [option, commands] : kOptionCommands) {
+        if (applies(option, command)) own.push_back(option);
+      }
+      std::cerr << "pecm " << command << ": --" << name << " does not apply to " << command
+                << " (it is an option of " << joined(takers) << "); " << command << " takes "
+                << (own.empty() ? std::string("no options") : joined(own, "--")) << " (pecm help "
+                << command << ")\n";
+      return 2;
+    }
   } catch (const po::error& e) {
-    std::cerr << "pecm " << command << ": " << e.what() << "\n" << kUsage;
+    std::cerr << "pecm " << command << ": " << e.what() << " (pecm help " << command << ")\n";
     return 2;
   }
   options.progress = !options.quiet && isatty(STDERR_FILENO);
@@ -127,11 +240,7 @@ int main(int argc, char** argv) {
     if (command == "exact") return pecm::commandExact(options);
     if (command == "compare") return pecm::commandCompare(options);
     if (command == "bench") return pecm::commandBench(options);
-    if (command == "stress") return pecm::commandStress(options);
-    std::cerr << "pecm: unknown command '" << command
-              << "'. Valid commands: bench, check, compare, exact, list, run, stress\n"
-              << kUsage;
-    return 2;
+    return pecm::commandStress(options);
   } catch (const pecm::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -73,7 +73,24 @@ target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
 pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
-          run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp)
+          run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp
+          run/Version.cpp)
+
+# The program's version (the commit) and build flags, rewritten at every build when they
+# change: only run/Version.cpp includes them.
+set(pecm_version_file ${CMAKE_BINARY_DIR}/generated/PecmVersion.inc)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" pecm_build_type)
+set(pecm_flags "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${pecm_build_type}}")
+string(STRIP "${pecm_flags}" pecm_flags)
+add_custom_target(pecm_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          "-DFLAGS=${pecm_flags}" -DOUT=${pecm_version_file}
+          -P ${PROJECT_SOURCE_DIR}/cmake/PecmVersion.cmake
+  BYPRODUCTS ${pecm_version_file}
+  COMMENT "Recording the program version")
+add_dependencies(pecm_run pecm_version)
+target_include_directories(pecm_run PRIVATE ${CMAKE_BINARY_DIR}/generated)
+set_source_files_properties(run/Version.cpp PROPERTIES OBJECT_DEPENDS ${pecm_version_file})
 
 # The whole framework, for materials, physics, plugins and tests.
 add_library(pecm_framework INTERFACE)

@@ -17,6 +17,7 @@
 #include "framework/run/RunGuards.hpp"
 #include "framework/run/RunOutput.hpp"
 #include "framework/run/Simulation.hpp"
+#include "framework/run/Version.hpp"
 
 #include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
@@ -83,7 +84,7 @@ RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoin
   summary.h5File = options.outDir / (stem + ".h5");
   summary.xdmfFile = options.outDir / (stem + ".xdmf");
   io::RunInfo info;
-  info.version = PECM_VERSION;
+  info.version = programVersion();
   info.method = scene_.method;
   info.dimension = D;
   info.sceneText = scene_.document->text();
