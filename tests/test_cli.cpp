@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "framework/io/Hdf5Reader.hpp"
@@ -63,4 +64,37 @@ TEST(Cli, AnOptionOfAnotherCommandIsRefused) {
   const auto u = runPecm("frobnicate");
   EXPECT_EQ(u.code, 2);
   EXPECT_NE(u.output.find("unknown command 'frobnicate'"), std::string::npos) << u.output;
+}
+
+// Where a scene is wrong: an override's error names the --set (not the one-line text it was
+// parsed from), a misspelt required key is named before the key it hides, and names are
+// suggested whatever their case.
+TEST(Cli, SceneErrorsNameTheOverrideAndTheMisspeltKey) {
+  const auto method = runPecm("check " + kSod + " --method SPH");
+  EXPECT_EQ(method.code, 2);
+  EXPECT_NE(method.output.find("sod.toml (--set run.method=\"SPH\"): run.method: unknown method "
+                               "'SPH'; did you mean 'sph'?"),
+            std::string::npos)
+      << method.output;
+  const auto key = runPecm("check " + kSod + " --set 'discretization.kernl=\"cubic_spline\"'");
+  EXPECT_EQ(key.code, 2);
+  EXPECT_NE(key.output.find("(--set discretization.kernl=\"cubic_spline\"): unknown key "
+                            "'discretization.kernl'"),
+            std::string::npos)
+      << key.output;
+  const auto file = std::filesystem::temp_directory_path() / "pecm_cli_t_ned.toml";
+  {
+    std::ifstream in(kSod);
+    std::ofstream out(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      out << (line.rfind("t_end", 0) == 0 ? "t_ned" + line.substr(5) : line) << "\n";
+    }
+  }
+  const auto missing = runPecm("check " + file.string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("unknown key 'run.t_ned' in [run]; did you mean 't_end'? (the "
+                                "required key 'run.t_end' is missing)"),
+            std::string::npos)
+      << missing.output;
 }

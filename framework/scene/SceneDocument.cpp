@@ -110,7 +110,30 @@ void SceneDocument::applyOverride(const std::string& assignment) {
   if (!target) throw InputError("--set " + key + ": the parent of the last key is not a table");
   toml::table parsed = parseValue(assignment.substr(eq + 1));
   target->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
-  // Overridden values carry no source position; SceneNode::location names the --set instead.
+  // The parsed value carries positions in the one-line text "value = ...", not in the file:
+  // its nodes are located by the --set instead (locate).
+  markOverride(*target->get(parts.back()), assignment);
+}
+
+void SceneDocument::markOverride(const toml::node& node, const std::string& assignment) {
+  overrides_[&node] = assignment;
+  if (const auto* t = node.as_table()) {
+    for (const auto& [k, v] : *t) markOverride(v, assignment);
+  } else if (const auto* a = node.as_array()) {
+    for (const auto& v : *a) markOverride(v, assignment);
+  }
+}
+
+const std::string* SceneDocument::overrideOf(const toml::node* node) const {
+  const auto it = overrides_.find(node);
+  return it == overrides_.end() ? nullptr : &it->second;
+}
+
+std::string SceneDocument::locate(const toml::node& node) const {
+  if (const std::string* a = overrideOf(&node)) return file_.string() + " (--set " + *a + ")";
+  const auto& b = node.source().begin;
+  if (b.line == 0) return file_.string();
+  return file_.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
 }
 
 SceneNode SceneDocument::root() const {
@@ -127,12 +150,9 @@ void SceneDocument::checkUnknownKeys() const {
       std::string where = known.path.empty() ? "at the top level" : "in [" + known.path + "]";
       std::string list;
       for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
-      const auto& b = value.source().begin;
-      const std::string loc = b.line > 0 ? file_.string() + ":" + std::to_string(b.line) + ":" +
-                                               std::to_string(b.column)
-                                         : file_.string() + " (--set)";
-      throw InputError(loc + ": unknown key '" + (known.path.empty() ? k : known.path + "." + k) +
-                       "' " + where + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+      throw InputError(locate(value) + ": unknown key '" +
+                       (known.path.empty() ? k : known.path + "." + k) + "' " + where +
+                       (near.empty() ? "" : "; did you mean '" + near + "'?") +
                        " Valid keys: " + list);
     }
   }

@@ -1,5 +1,7 @@
 #include "framework/scene/SceneNode.hpp"
 
+#include <cctype>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -54,10 +56,16 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 }
 
 std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+  auto lower = [](std::string_view w) {
+    std::string out(w);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  const std::string key = lower(word);
   std::string best;
   std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
-    const std::size_t d = editDistance(word, c);
+    const std::size_t d = editDistance(key, lower(c));
     if (d < bestDistance) {
       bestDistance = d;
       best = c;
@@ -94,6 +102,18 @@ const toml::node& SceneNode::require(std::string_view key) const {
   const toml::node* n = find(key);
   if (!n) {
     const std::string where = path_.empty() ? "the scene" : "[" + path_ + "]";
+    // A misspelt key is the likelier mistake: name it first ("t_ned" for "t_end").
+    const auto& known = doc_->known_[table_].keys;
+    for (const auto& [k, v] : *table_) {
+      const std::string present(k.str());
+      if (known.count(present) || present.size() < 3 || key.size() < 3 ||
+          closestMatch(present, {std::string(key)}).empty()) {
+        continue;
+      }
+      throw InputError(doc_->locate(v) + ": unknown key '" + keyPath(present) + "' in " + where +
+                       "; did you mean '" + std::string(key) + "'? (the required key '" +
+                       keyPath(key) + "' is missing)");
+    }
     throw InputError(location() + ": missing required key '" + keyPath(key) + "' in " + where);
   }
   return *n;
@@ -101,13 +121,8 @@ const toml::node& SceneNode::require(std::string_view key) const {
 
 std::string SceneNode::location(std::string_view key) const {
   const toml::node* n = key.empty() ? static_cast<const toml::node*>(table_) : table_->get(key);
-  const std::string file = doc_->file().string();
-  if (n && n->source().begin.line > 0) {
-    return file + ":" + std::to_string(n->source().begin.line) + ":" +
-           std::to_string(n->source().begin.column);
-  }
-  if (n && !key.empty()) return file + " (--set " + keyPath(key) + ")";
-  return file;
+  if (n) return doc_->locate(*n);
+  return doc_->file().string();
 }
 
 void SceneNode::fail(std::string_view key, const std::string& what) const {

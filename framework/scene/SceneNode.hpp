@@ -87,10 +87,16 @@ class SceneDocument : public std::enable_shared_from_this<SceneDocument> {
 
   const std::filesystem::path& file() const { return file_; }
   const std::string& text() const { return text_; }
+  // The `--set KEY=VALUE` that put `node` (or the table or array holding it) into the scene,
+  // or null for a node of the file.
+  const std::string* overrideOf(const toml::node* node) const;
+  // "file:line:column" of a node of the file, "file (--set KEY=VALUE)" of an override's.
+  std::string locate(const toml::node& node) const;
 
  private:
   friend class SceneNode;
   void applyOverride(const std::string& assignment);
+  void markOverride(const toml::node& node, const std::string& assignment);
 
   toml::table table_;
   std::filesystem::path file_;
@@ -100,11 +106,13 @@ class SceneDocument : public std::enable_shared_from_this<SceneDocument> {
     std::set<std::string, std::less<>> keys;
   };
   mutable std::map<const toml::table*, Known> known_;
+  std::map<const toml::node*, std::string> overrides_;
 };
 
 // Edit distance, for "did you mean" suggestions.
 std::size_t editDistance(std::string_view a, std::string_view b);
-// The closest of `candidates` to `word`, or empty if none is close.
+// The closest of `candidates` to `word` (case-insensitive: "SPH" finds "sph"), or empty if none
+// is close.
 std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace pecm
