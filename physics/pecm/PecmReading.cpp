@@ -39,8 +39,7 @@ PecmReading PecmReading::read(const std::string& method, const std::optional<Sce
     preset = consistent ? options->choice("reading", preset, {"literal"})
                         : options->choice("reading", preset, {"compatible", "literal"});
   }
-  r.compatiblePreset = preset == "compatible";
-  const bool c = r.compatiblePreset;
+  const bool c = preset == "compatible";
   std::string pressure = consistent ? "difference" : "literal";
   std::string gradient = c ? "full-within" : "kernel";
   std::string heatGradient = "kernel", viscousWork = "rkpm";

@@ -30,7 +30,6 @@ namespace pecm {
 enum class AdjustWork { Exchange, None, Isentropic };
 
 struct PecmReading {
-  bool compatiblePreset = true;  // reading = "compatible"
   int order = 2;
   bool differencePressure = false;
   bool fullGradient = false;
