@@ -3,6 +3,7 @@
 // a restart from a snapshot reproduces the uninterrupted run bitwise; the same run twice writes
 // the same numbers.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -12,6 +13,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "framework/base/Errors.hpp"
 #include "framework/catalog/EosModule.hpp"
@@ -319,6 +322,62 @@ TEST(Restart, BadRestartFilesAreInputErrors) {
                   "--restart " + (out / "sod.h5").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("raise run.t_end"), std::string::npos) << r.output;
+}
+
+// A damaged restart file is bad input (exit 2) that names the snapshot and the dataset: a
+// missing dataset (it ended with exit 1 and HDF5's own words), a NaN, duplicate ids.
+TEST(Restart, DamagedRestartFilesAreInputErrors) {
+  const fs::path out = freshDir("restart-damaged");
+  const std::string sod = scene("scenes/sod.toml");
+  ASSERT_EQ(pecmCommand("run " + sod + " --set run.t_end=0.05 --out " + out.string()).code, 0);
+  const std::string last = io::Hdf5Reader(out / "sod.h5").snapshots().back().name;
+  // Each damage on a copy of the file, through the HDF5 library.
+  auto damaged = [&](const std::string& name, auto&& damage) {
+    const fs::path file = out / (name + ".h5");
+    fs::copy_file(out / "sod.h5", file, fs::copy_options::overwrite_existing);
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    damage(f, "snapshots/" + last + "/");
+    H5Fclose(f);
+    return pecmCommand("run " + sod + " --out " + (out / name).string() + " --restart " +
+                       file.string());
+  };
+  // Reads dataset `path` of type `type`, changes it with `change`, writes it back.
+  auto rewrite = [](hid_t f, const std::string& path, hid_t type, auto&& change) {
+    const hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    std::vector<typename std::decay_t<decltype(change)>::value_type> values(
+        static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    change.apply(values);
+    H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Sclose(space);
+    H5Dclose(d);
+  };
+  struct NanAt3 {
+    using value_type = double;
+    void apply(std::vector<double>& v) const { v[3] = std::nan(""); }
+  };
+  struct FirstIdTwice {
+    using value_type = std::int64_t;
+    void apply(std::vector<std::int64_t>& v) const { v[1] = v[0]; }
+  };
+  const std::string prefix = "snapshot " + last + ": ";
+  Result r = damaged(
+      "no-e", [](hid_t f, const std::string& g) { H5Ldelete(f, (g + "e").c_str(), H5P_DEFAULT); });
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(prefix), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'e'"), std::string::npos) << r.output;
+  r = damaged("nan-rho", [&](hid_t f, const std::string& g) {
+    rewrite(f, g + "rho", H5T_NATIVE_DOUBLE, NanAt3{});
+  });
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(prefix + "dataset 'rho' holds nan at particle 3"), std::string::npos)
+      << r.output;
+  r = damaged("twice", [&](hid_t f, const std::string& g) {
+    rewrite(f, g + "id", H5T_NATIVE_INT64, FirstIdTwice{});
+  });
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(prefix + "dataset 'id' holds 0 twice"), std::string::npos) << r.output;
 }
 
 // The same scene run twice writes the same numbers in every snapshot and the history.

@@ -1,13 +1,71 @@
 #include "framework/run/Restart.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "framework/base/Errors.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 
 namespace pecm {
+
+namespace {
+
+// The snapshot a restart continues from, checked as the output contract has it (every dataset
+// present, N x D or N values, finite, rho, h and m positive, ids unique): a damaged file is bad
+// input that names the snapshot and the dataset, not a crash inside HDF5 or a run from NaN.
+io::SnapshotData readChecked(const io::Hdf5Reader& reader, std::size_t index, int dimension,
+                             const std::string& where) {
+  const std::string snapshot = "snapshot " + reader.snapshots()[index].name + ": ";
+  io::SnapshotData s;
+  try {
+    s = reader.read(index);
+  } catch (const std::exception& e) {
+    throw InputError(where + snapshot + e.what() + "; the file is damaged");
+  }
+  const std::size_t n = s.rho.size(), d = static_cast<std::size_t>(dimension);
+  auto check = [&](const char* name, const std::vector<double>& values, std::size_t per,
+                   bool positive) {
+    if (values.size() != n * per) {
+      throw InputError(where + snapshot + "dataset '" + name + "' has " +
+                       std::to_string(values.size()) + " values, not " + std::to_string(n * per) +
+                       " (" + std::to_string(n) + " particles); the file is damaged");
+    }
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (std::isfinite(values[k]) && (!positive || values[k] > 0.0)) continue;
+      std::ostringstream m;
+      m << where << snapshot << "dataset '" << name << "' holds " << values[k] << " at particle "
+        << k / per << (positive ? " (it must be finite and > 0)" : " (it must be finite)")
+        << "; the file is damaged";
+      throw InputError(m.str());
+    }
+  };
+  check("x", s.x, d, false);
+  check("v", s.v, d, false);
+  check("rho", s.rho, 1, true);
+  check("e", s.e, 1, false);
+  check("p", s.p, 1, false);
+  check("c", s.c, 1, false);
+  check("h", s.h, 1, true);
+  check("m", s.m, 1, true);
+  if (s.id.size() != n || s.matter.size() != n) {
+    throw InputError(where + snapshot + "datasets 'id' and 'matter' have " +
+                     std::to_string(s.id.size()) + " and " + std::to_string(s.matter.size()) +
+                     " values, not " + std::to_string(n) + "; the file is damaged");
+  }
+  std::vector<std::int64_t> ids(s.id);
+  std::sort(ids.begin(), ids.end());
+  const auto twice = std::adjacent_find(ids.begin(), ids.end());
+  if (twice != ids.end()) {
+    throw InputError(where + snapshot + "dataset 'id' holds " + std::to_string(*twice) +
+                     " twice; the file is damaged");
+  }
+  return s;
+}
+
+}  // namespace
 
 RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, std::size_t n,
                               const std::int64_t* id, const std::int32_t* matter, double tEnd,
@@ -38,7 +96,7 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
   RestartPoint r;
   r.index = index;
   r.kept.assign(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(index) + 1);
-  r.state = reader->read(index);
+  r.state = readChecked(*reader, index, dimension, where);
   const io::SnapshotData& s = r.state;
   bool same = s.rho.size() == n;
   if (transfers && same) {
@@ -65,13 +123,18 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
       << " s; raise run.t_end to continue the run";
     throw InputError(m.str());
   }
-  const auto history = reader->history();
+  std::vector<io::HistoryRow> history;
+  try {
+    history = reader->history();
+  } catch (const std::exception& e) {
+    throw InputError(where + "the history: " + e.what() + "; the file is damaged");
+  }
   if (history.size() < index + 1) {
     throw InputError(where + "the history has fewer rows than snapshots; the file is damaged");
   }
   r.initial = history.front();
   r.external = history[index].external;
-  const io::SnapshotData first = index == 0 ? s : reader->read(0);
+  const io::SnapshotData first = index == 0 ? s : readChecked(*reader, 0, dimension, where);
   for (std::size_t i = 0; i < n; ++i) {
     double v2 = 0.0;
     for (int d = 0; d < dimension; ++d) v2 += std::pow(first.v[dimension * i + d], 2);
@@ -79,7 +142,7 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
   }
   if (gapMatters) {
     for (std::size_t k = 0; k <= index; ++k) {
-      const io::SnapshotData earlier = k == index ? s : reader->read(k);
+      const io::SnapshotData earlier = k == index ? s : readChecked(*reader, k, dimension, where);
       r.gapTimes.push_back(earlier.time);
       r.gaps.push_back(
           interfaceGap(earlier.view(), dimension, gapMatters->first, gapMatters->second));
