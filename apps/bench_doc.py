@@ -13,6 +13,7 @@ import shutil
 import sys
 
 from doc_blocks import fill_blocks
+from script_usage import check_usage
 
 
 def rows(path):
@@ -73,6 +74,5 @@ def main(results, doc, figures):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
-        raise SystemExit(__doc__)
-    main(*sys.argv[1:])
+    check_usage(__doc__, 3)
+    main(*sys.argv[1:4])

@@ -18,6 +18,7 @@ import sys
 import time
 
 from doc_blocks import fill_blocks
+from script_usage import check_usage
 
 METHODS = ["sph", "rkpm", "cspm", "msph", "pecm", "pecm-consistent", "crksph"]
 # name, scene, overrides, kind
@@ -169,6 +170,5 @@ def main(pecm, results, doc, figures):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 5:
-        raise SystemExit(__doc__)
-    main(*sys.argv[1:])
+    check_usage(__doc__, 4)
+    main(*sys.argv[1:5])

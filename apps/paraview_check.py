@@ -9,6 +9,10 @@ Exit 0 when everything matches, 1 with the first difference otherwise.
 """
 import sys
 
+from script_usage import check_usage
+
+check_usage(__doc__, 1)
+
 import h5py
 import numpy as np
 from paraview import servermanager

@@ -7,6 +7,10 @@ usage: particle_order.py FILE.h5 [FILE.h5 ...]
 """
 import sys
 
+from script_usage import check_usage
+
+check_usage(__doc__, 1)
+
 import h5py
 import numpy as np
 

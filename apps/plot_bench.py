@@ -14,6 +14,10 @@ import math
 import os
 import sys
 
+from script_usage import check_usage
+
+check_usage(__doc__, 1)
+
 import matplotlib
 
 matplotlib.use("Agg")

@@ -11,6 +11,10 @@ import csv
 import os
 import sys
 
+from script_usage import check_usage
+
+check_usage(__doc__, 1)
+
 import h5py
 import matplotlib
 

@@ -14,6 +14,10 @@ import glob
 import os
 import sys
 
+from script_usage import check_usage
+
+check_usage(__doc__, 2)
+
 import h5py
 import matplotlib
 

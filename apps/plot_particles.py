@@ -19,6 +19,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 COLOURS = ["#3b6fb6", "#d9822b", "#4c9a2a", "#a23b72", "#7f7f7f", "#c4a000"]
+# The colour bar's label of each field, with its SI unit (docs/output-format.md).
+LABELS = {"rho": "density rho [kg/m^3]", "p": "pressure p [Pa]", "e": "specific energy e [J/kg]",
+          "v": "speed |v| [m/s]", "h": "smoothing length h [m]"}
 
 
 def main():
@@ -93,12 +96,14 @@ def main():
         ax.set_ylim(ylo, ys.max())
         ax.set_aspect("equal")
         ax.tick_params(labelsize=7)
+        ax.set_xlabel("x [m]", fontsize=8)
+        ax.set_ylabel("y [m]", fontsize=8)
         if k == 0 and a.field == "matter":
             ax.legend(loc="upper right", fontsize=7, markerscale=4)
     for k in range(len(snaps), rows * cols):
         axes[k // cols][k % cols].axis("off")
     if a.field != "matter":
-        fig.colorbar(sc, ax=axes.ravel().tolist(), shrink=0.8, label=a.field)
+        fig.colorbar(sc, ax=axes.ravel().tolist(), shrink=0.8, label=LABELS.get(a.field, a.field))
     if a.title:
         fig.suptitle(a.title)
     out = a.out or os.path.splitext(a.file)[0] + f"-{a.field}.png"

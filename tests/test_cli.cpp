@@ -98,3 +98,21 @@ TEST(Cli, SceneErrorsNameTheOverrideAndTheMisspeltKey) {
             std::string::npos)
       << missing.output;
 }
+
+// Every script of apps/ answers --help with its usage (six of them crashed on it), and the
+// helpers they import are the only exceptions.
+TEST(Cli, EveryScriptAnswersHelp) {
+  int scripts = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(PECM_SOURCE_DIR) + "/apps")) {
+    const auto name = entry.path().filename().string();
+    if (entry.path().extension() != ".py" || name == "doc_blocks.py" || name == "script_usage.py") {
+      continue;
+    }
+    ++scripts;
+    const auto r = pecm::test::runShell("/usr/bin/python3 " + entry.path().string() + " --help");
+    EXPECT_EQ(r.code, 0) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("usage"), std::string::npos) << name << ": " << r.output;
+  }
+  EXPECT_GE(scripts, 11);
+}
