@@ -207,15 +207,14 @@ int main(int argc, char** argv) {
     }
     for (const auto& [name, value] : vm) {
       if (value.defaulted() || applies(name, command)) continue;
-      std::vector<std::string> takers, own;
-      for (const auto& c : kOptionCommands.at(name)) takers.push_back(c);
+      std::vector<std::string> own;
       for (const auto& [option, commands] : kOptionCommands) {
         if (applies(option, command)) own.push_back(option);
       }
       std::cerr << "pecm " << command << ": --" << name << " does not apply to " << command
-                << " (it is an option of " << joined(takers) << "); " << command << " takes "
-                << (own.empty() ? std::string("no options") : joined(own, "--")) << " (pecm help "
-                << command << ")\n";
+                << " (it is an option of " << joined(kOptionCommands.at(name)) << "); " << command
+                << " takes " << (own.empty() ? std::string("no options") : joined(own, "--"))
+                << " (pecm help " << command << ")\n";
       return 2;
     }
   } catch (const po::error& e) {

@@ -117,8 +117,10 @@ TEST_P(PlanarSod, EveryMethodRunsTheStripAndTheSlab) {
     EXPECT_NEAR(r.endTime, tEnd, 1e-12) << what;
     const auto [transverse, spread] = planarity(sim);
     EXPECT_LT(transverse, 1e-9) << what;
-    // pecm's compatible reading: measured 2.8e-9 on the strip (the literal one stays below
-    // 1e-9).
+    // pecm's compatible reading: measured 2.8e-9 on the slab (the strip 5e-15, the literal
+    // reading 2e-15 on both). Its Phi acts on approaching pairs, v_ij . x_ij < 0, a sign that
+    // round-off decides for some pairs and differently from row to row; with Phi on every pair
+    // the slab stays at 3e-15.
     EXPECT_LT(spread, method == "pecm" ? 1e-8 : 1e-9) << what;
     const auto& c = sim.cloud();
     for (std::size_t i = 0; i < c.size(); ++i) ASSERT_GT(c.rho()[i], 0.0) << what << " " << i;

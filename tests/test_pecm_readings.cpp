@@ -27,9 +27,7 @@ RunSummary runPeriodic(std::vector<std::string> set) {
                            "discretization.smoothing=\"density\""});
   test::TextScene s(test::kPeriodicSod, set);
   Simulation<1> sim(s.scene, s.catalog);
-  RunOptions options;
-  options.writeOutput = false;
-  return sim.run(options);
+  return test::runWithoutOutput(sim);
 }
 
 double energyDrift(const RunSummary& r) {

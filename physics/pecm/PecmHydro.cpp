@@ -88,7 +88,11 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                energyWeightedSplit = reading_.energyWeightedSplit,
                limitedViscosity = reading_.limitedViscosity,
                adjustOnApproach = reading_.adjustOnApproach,
-               heatOnApproach = reading_.heatOnApproach;
+               heatOnApproach = reading_.heatOnApproach,
+               adjustAcrossAlways = reading_.adjustAcrossAlways,
+               adjustAcrossOnly = reading_.adjustAcrossOnly,
+               splitOfSmaller = reading_.splitOfSmaller;
+    const double splitWidth = reading_.splitWidth;
     const AdjustWork adjustWork = reading_.adjustWork;
     const PairState pairState = reading_.pairState;
     const Index ii = static_cast<Index>(i);
@@ -136,8 +140,8 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
                              : vij.dot(xij);
         const bool across = matterI != matterJ;
         const bool adjustPair =
-            adjust && (!reading_.adjustAcrossOnly || across) &&
-            (!adjustOnApproach || vij.dot(xij) < 0.0 || (reading_.adjustAcrossAlways && across));
+            adjust && (!adjustAcrossOnly || across) &&
+            (!adjustOnApproach || vij.dot(xij) < 0.0 || (adjustAcrossAlways && across));
         q = pecmMeanPair<D>(vij, xij, pair.r2, pair.hij, pi, s.p[j], 0.5 * (ci + s.c[j]), rhoij, f,
                             shift, adjustPair, approach);
         muMax = std::max(muMax, std::abs(q.mu));
@@ -165,7 +169,7 @@ void PecmHydro<D>::sweep(StageContext<D>& s, const ReproducingKernel<D, Order>& 
           const double pairWork = -mi * aij.dot(vij);
           const double share = energyWeightedSplit
                                    ? crkWorkShare(mi, s.m[j], ei, s.energy(pair.j), pairWork,
-                                                  reading_.splitWidth, reading_.splitOfSmaller)
+                                                  splitWidth, splitOfSmaller)
                                    : 0.5;
           const Vec<D> phi = q.u - vij;  // Phi_ij (zero where the switch keeps it off)
           double phiCooling = 0.0;       // minus Phi's share of de_i/dt
