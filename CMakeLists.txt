@@ -7,6 +7,7 @@ option(PECM_BUILD_BENCH "Build benchmarks" OFF)
 option(PECM_WERROR "Treat warnings as errors" OFF)
 option(PECM_NATIVE "Compile with -march=native" OFF)
 option(PECM_FUZZ "Build the libFuzzer targets (clang; make fuzz)" OFF)
+option(PECM_WITH_PYTHON "Build the pecm Python module (pybind11; docs/python.md)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -87,3 +88,9 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(PECM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# The installed CMake package for plugins built outside the tree (find_package(pecm)).
+include(cmake/PecmInstall.cmake)

@@ -4,10 +4,10 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-program-options-dev \
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
-  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format
+  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format pybind11-dev python3-pybind11
 
 .PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 pecm-terms bench-3d-sedov bench-3d-box bench-micro \
-  test-asan fuzz deps-clang stress multid multiphysics
+  test-asan fuzz deps-clang stress multid multiphysics scene-reference
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -158,6 +158,11 @@ pecm-term-%:
 	    --set discretization.dx=$$dx $(PECM_TERM_BASE) $(PECM_TERM_SETS_$*) --out $(PECM_TERMS_DIR)/$* \
 	    > $(PECM_TERMS_DIR)/$*/ex4-$$dx.log 2>&1 || true; done
 	@echo "pecm-terms: $* done"
+
+# The scene key reference, generated from the program's key registry (a test compares them).
+scene-reference: build
+	$(BUILD)/bin/pecm keys --markdown > docs/scene-reference.md.partial
+	mv docs/scene-reference.md.partial docs/scene-reference.md
 
 paper: build
 	@$(MAKE) --no-print-directory -j $(JOBS) $(PAPER_SCENES:%=paper-%)

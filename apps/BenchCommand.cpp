@@ -23,6 +23,8 @@
 #include "apps/ChildRun.hpp"
 #include "apps/Commands.hpp"
 #include "framework/base/Errors.hpp"
+#include "framework/run/Provenance.hpp"
+#include "framework/run/Version.hpp"
 
 namespace pecm {
 
@@ -123,19 +125,22 @@ int commandBench(const CommandOptions& options) {
   // a copy that the other is running cannot be overwritten ("Text file busy").
   useProgramCopy(out / "bench-runs" / ("program-" + stem));
   const std::filesystem::path csv = out / (stem + "-bench.csv");
+  const std::string sceneSha256 = fileSha256(options.scene);
   const std::filesystem::path partial = csv.string() + ".partial";
   std::ofstream f(partial);
   if (!f) throw InputError("--out: cannot write " + csv.string());
   const std::string header =
       "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
       "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,updates,dE_rel,"
-      "shock_radius_err,peak_rho,message";
+      "shock_radius_err,peak_rho,message,overrides,scene_sha256,pecm_version,build_flags";
   f << header << "\n";
   if (options.append && std::filesystem::exists(csv)) {  // keep the earlier rows
     std::ifstream old(csv);
     std::string line;
     if (!std::getline(old, line) || line != header) {
-      throw InputError("--append: " + csv.string() + " is not a pecm bench table");
+      throw InputError("--append: " + csv.string() +
+                       " is not a pecm bench table with this version's columns (" + header +
+                       "); write to another --out or without --append");
     }
     while (std::getline(old, line)) f << line << "\n";
   }
@@ -189,7 +194,9 @@ int commandBench(const CommandOptions& options) {
         if (ok && !radius.empty() && !exact.empty() && std::stod(exact) > 0.0) {
           f << std::stod(radius) / std::stod(exact) - 1.0;
         }
-        f << "," << last.field("plateau_rho") << "," << csvQuote(ok ? "" : last.lastError) << "\n";
+        f << "," << last.field("plateau_rho") << "," << csvQuote(ok ? "" : last.lastError) << ","
+          << csvQuote(joinOverrides(overridesFor(i, value))) << "," << sceneSha256 << ","
+          << csvQuote(programVersion()) << "," << csvQuote(buildFlags()) << "\n";
       }
     }
   }

@@ -12,23 +12,71 @@
 #include "framework/base/Errors.hpp"
 #include "framework/catalog/Catalog.hpp"
 #include "framework/kernels/Kernels.hpp"
+#include "framework/run/Restart.hpp"
 #include "framework/run/Simulation.hpp"
 #include "framework/time/ButcherTables.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 
 namespace pecm {
 
+namespace {
+
+// A restart without a scene file rebuilds the run from the restart file's recorded effective
+// scene (the earlier run's overrides are in it; new ones go on top). With or without a scene
+// file, buffers keep the size the recorded run gave them (boundary.buffer_time), so a later
+// run.t_end continues the same particles instead of being refused.
+std::shared_ptr<SceneDocument> restartDocument(const CommandOptions& options,
+                                               std::vector<std::string> overrides,
+                                               std::filesystem::path& sceneDir) {
+  const RecordedScene recorded = readRecordedScene(options.restart);
+  if (options.scene.empty() && recorded.text.empty()) {
+    throw InputError("--restart " + options.restart +
+                     ": the file records no effective scene (it was written by an older pecm); "
+                     "give the scene too: pecm run SCENE.toml --restart " +
+                     options.restart);
+  }
+  auto load = [&](const std::vector<std::string>& set) {
+    if (!options.scene.empty()) return SceneDocument::load(options.scene, set);
+    auto doc =
+        SceneDocument::fromString(recorded.text, options.restart + " (scene_effective)", set);
+    doc->setStem(std::filesystem::path(options.restart).stem().string());
+    doc->setOrigin(recorded.file, recorded.fileText);
+    return doc;
+  };
+  auto document = load(overrides);
+  sceneDir = std::filesystem::absolute(options.scene.empty() ? recorded.file : options.scene)
+                 .parent_path();
+  const auto boundary = document->root().optionalTable("boundary");
+  if (recorded.bufferTime > 0.0 && !(boundary && boundary->has("buffer_time"))) {
+    char assignment[64];
+    std::snprintf(assignment, sizeof assignment, "boundary.buffer_time=%.17g", recorded.bufferTime);
+    overrides.emplace_back(assignment);
+    document = load(overrides);
+  }
+  return document;
+}
+
+}  // namespace
+
 LoadedScene loadScene(const CommandOptions& options) {
-  if (options.scene.empty()) throw InputError("no scene file given (pecm run SCENE.toml)");
+  if (options.scene.empty() && options.restart.empty()) {
+    throw InputError("no scene file given (pecm run SCENE.toml)");
+  }
   std::vector<std::string> overrides;
   if (!options.method.empty()) overrides.push_back("run.method=\"" + options.method + "\"");
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
-  auto document = SceneDocument::load(options.scene, overrides);
+  std::filesystem::path dir;
+  std::shared_ptr<SceneDocument> document;
+  if (options.restart.empty()) {
+    document = SceneDocument::load(options.scene, overrides);
+    dir = std::filesystem::absolute(options.scene).parent_path();
+  } else {
+    document = restartDocument(options, overrides, dir);
+  }
   LoadedScene l;
   l.scene = std::make_unique<Scene>(Scene::parse(document));
   l.catalog = std::make_unique<Catalog>();
   registerBuiltins(*l.catalog);
-  const auto dir = std::filesystem::absolute(options.scene).parent_path();
   for (const auto& p : l.scene->plugins) {
     l.catalog->loadPlugin(p, dir, l.scene->root.location("plugins") + ": plugins");
   }
@@ -54,6 +102,11 @@ int commandRun(const CommandOptions& options) {
   run.outDir = options.outDir;
   run.interrupt = options.interrupt;
   run.restartFile = options.restart;
+  run.strict = options.strict;
+  run.force = options.force;
+  run.warn = [](const std::string& finding) {
+    std::fprintf(stderr, "warning: %s\n", finding.c_str());
+  };
   if (options.explain) {
     run.explain = [](const std::string& graph) {
       std::printf("%s", graph.c_str());
@@ -79,8 +132,9 @@ int commandRun(const CommandOptions& options) {
   const ErrorReport& r = s.report;
   std::string modules;
   for (const auto& m : s.modules) modules += (modules.empty() ? "" : ", ") + m;
-  std::printf("scene %s: %zu particles, D = %d, %d thread(s), modules: %s\n", options.scene.c_str(),
-              s.particles, l.scene->dimension, threadCount(), modules.c_str());
+  std::printf("scene %s: %zu particles, D = %d, %d thread(s), modules: %s\n",
+              l.scene->document->file().c_str(), s.particles, l.scene->dimension, threadCount(),
+              modules.c_str());
   std::printf("  %-8s %10s %10s %9s %12s %12s %14s %14s\n", "method", "steps", "rhs evals",
               "rejected", "wall [s]", "mass drift", "momentum drift", "energy drift");
   std::printf("  %-8s %10ld %10ld %9ld %12.3f %12.2e %14.2e %14.2e\n", s.method.c_str(), s.steps,
@@ -108,6 +162,16 @@ int commandRun(const CommandOptions& options) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " L1_%s=%.4e", kErrorFields[k], r.errors.l1[k]);
     errors += buf;
+  }
+  bool allNaN = r.haveExact;
+  for (double l1 : r.errors.l1) allNaN &= !std::isfinite(l1);
+  if (allNaN) {
+    std::printf("  note: every error is NaN: %s\n",
+                r.errors.count == 0
+                    ? "no particle lies where the errors are measured at the end (metrics.window "
+                      "or metrics.radius, by default the initial domain): the particles left it, "
+                      "or the window misses the domain"
+                    : "the particles measured have no finite volume m / rho");
   }
   if (radial) {
     const RadialReport& q = r.radial;
@@ -158,6 +222,15 @@ int commandRun(const CommandOptions& options) {
     std::printf("  no exact solution: %s\n", s.exactFailure.c_str());
   }
   for (const std::string& line : s.moduleReports) std::printf("  module %s\n", line.c_str());
+  if (s.implicitEvaluations > 0 && s.steps > 0) {
+    std::printf(
+        "  note: the implicit part took %ld evaluations and %ld GMRES iterations for %ld steps "
+        "of %.3e s on average; where its module's explicit stable step (above) is within a few "
+        "times of that, integration = \"explicit\" is faster (docs/multiphysics.md, "
+        "\"Implicit or explicit\")\n",
+        s.implicitEvaluations, s.linearIterations, s.steps,
+        s.endTime / static_cast<double>(s.steps));
+  }
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }
@@ -177,6 +250,12 @@ int commandRun(const CommandOptions& options) {
   return 0;
 }
 
+std::string joinOverrides(const std::vector<std::string>& overrides) {
+  std::string text;
+  for (const auto& o : overrides) text += (text.empty() ? "" : "; ") + o;
+  return text;
+}
+
 std::string csvQuote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -193,11 +272,13 @@ std::vector<std::string> splitList(const std::string& list) {
   return out;
 }
 
-LoadedScene checkScene(const CommandOptions& options) {
+LoadedScene checkScene(const CommandOptions& options, RunSummary* summary) {
   LoadedScene l = loadScene(options);
   RunOptions run;
   run.writeOutput = false;
-  runScene(*l.scene, *l.catalog, run, /*run=*/false);
+  run.strict = options.strict;
+  const RunSummary s = runScene(*l.scene, *l.catalog, run, /*run=*/false);
+  if (summary) *summary = s;
   return l;
 }
 
@@ -220,9 +301,15 @@ void runPlotScript(const std::string& script, const std::string& argument) {
 }
 
 int commandCheck(const CommandOptions& options) {
-  const LoadedScene l = checkScene(options);
-  std::printf("%s: ok (D = %d, method %s, %zu matter tables)\n", options.scene.c_str(),
-              l.scene->dimension, l.scene->method.c_str(), l.scene->matters.size());
+  RunSummary s;
+  const LoadedScene l = checkScene(options, &s);
+  std::printf("%s: ok (D = %d, method %s, %zu matter tables)\n  run time: %s\n",
+              l.scene->document->file().c_str(), l.scene->dimension, l.scene->method.c_str(),
+              l.scene->matters.size(), s.estimate.c_str());
+  for (const auto& w : s.warnings) std::printf("warning: %s\n", w.c_str());
+  if (!s.warnings.empty()) {
+    std::printf("%zu warning(s); pecm check --strict makes them errors\n", s.warnings.size());
+  }
   return 0;
 }
 
@@ -301,6 +388,31 @@ void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t,
     default:
       return writeExactSamples<3>(l, sceneName, t, n, out);
   }
+}
+
+int commandKeys(const CommandOptions& options) {
+  Catalog catalog;
+  registerBuiltins(catalog);
+  for (const auto& p : options.plugins) {
+    catalog.loadPlugin(p, std::filesystem::current_path(), "--plugin");
+  }
+  if (options.markdown) {
+    std::printf("%s", catalog.keys().markdown().c_str());
+    return 0;
+  }
+  const std::string table = referenceTable(options.scene);
+  if (catalog.keys().tables(table).empty()) {
+    std::vector<std::string> names;
+    for (const KeyInfo& k : catalog.keys().all()) {
+      if (std::find(names.begin(), names.end(), k.table) == names.end()) names.push_back(k.table);
+    }
+    const std::string near = closestMatch(table, names);
+    throw InputError("pecm keys: no table '" + options.scene + "'" +
+                     (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                     " Tables: " + joinOverrides(names));
+  }
+  std::printf("%s", catalog.keys().text(table).c_str());
+  return 0;
 }
 
 int commandList(const CommandOptions& options) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "framework/catalog/Catalog.hpp"
+#include "framework/run/Simulation.hpp"
 #include "framework/scene/Scene.hpp"
 
 namespace pecm {
@@ -34,7 +35,10 @@ struct CommandOptions {
   double timeout = 1800.0;               // pecm stress --timeout (s per run)
   long threads = 0;  // --threads: 0 = OMP_NUM_THREADS or all cores (bench, stress: 1 per run)
   bool quiet = false;
-  bool explain = false;  // pecm run --explain: print the module graph first
+  bool explain = false;   // pecm run --explain: print the module graph first
+  bool strict = false;    // --strict: the plausibility findings are errors
+  bool markdown = false;  // pecm keys --markdown
+  bool force = false;     // pecm run --force: replace another scene's output of the same name
   bool progress = false;
   const volatile std::sig_atomic_t* interrupt = nullptr;
 };
@@ -55,11 +59,15 @@ void writeExactCsv(const LoadedScene& l, const std::string& sceneName, double t,
 // The items of a comma-separated list, empty items dropped.
 std::vector<std::string> splitList(const std::string& list);
 
+// The --set assignments joined by "; " (a table's overrides column).
+std::string joinOverrides(const std::vector<std::string>& overrides);
+
 // A CSV field in double quotes, inner quotes doubled.
 std::string csvQuote(const std::string& s);
 
 // Loads the scene and builds everything a run would, without running; throws on bad input.
-LoadedScene checkScene(const CommandOptions& options);
+// With a summary: the plausibility findings and the run-time estimate into it.
+LoadedScene checkScene(const CommandOptions& options, RunSummary* summary = nullptr);
 
 // Runs apps/<script> with Debian's Python and one argument, if it and matplotlib, h5py and
 // numpy are there (otherwise says so).
@@ -71,6 +79,11 @@ int commandBench(const CommandOptions& options);
 int commandStress(const CommandOptions& options);
 int commandCheck(const CommandOptions& options);
 int commandList(const CommandOptions& options);
+// pecm keys [TABLE] [--markdown]: the scene key reference, or one table's keys.
+int commandKeys(const CommandOptions& options);
 int commandExact(const CommandOptions& options);
+// The EOS consistency of every matter of the scene (apps/CheckEosCommand.cpp): 0, or 3 when a
+// check fails.
+int commandCheckEos(const CommandOptions& options);
 
 }  // namespace pecm

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 
 #include "apps/Commands.hpp"
 #include "framework/base/Errors.hpp"
+#include "framework/run/Provenance.hpp"
 #include "framework/run/Simulation.hpp"
 
 namespace pecm {
@@ -31,14 +33,16 @@ std::string number(double v) {
   return buf;
 }
 
-void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& rows) {
+void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& rows,
+              const Provenance& provenance) {
   const std::filesystem::path partial = path.string() + ".partial";
   std::ofstream f(partial);
   if (!f) throw InputError("--out: cannot write " + path.string());
   f << "method,status,end_time";
   for (const char* q : kErrorFields) f << ",L1_" << q;
   for (const char* q : kErrorFields) f << ",L1n_" << q;
-  f << ",mean_rho,gap_max,overheat,dE_rel,dP_rel,steps,rhs_evals,rejected_steps,wall_s,message\n";
+  f << ",mean_rho,gap_max,overheat,dE_rel,dP_rel,steps,rhs_evals,rejected_steps,wall_s,message,"
+       "overrides,scene_sha256,pecm_version\n";
   for (const auto& r : rows) {
     const RunSummary& s = r.summary;
     const ErrorReport& e = s.report;
@@ -57,7 +61,8 @@ void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& 
     } else {
       f << ",,,,,,,,,";
     }
-    f << csvQuote(r.message) << "\n";
+    f << csvQuote(r.message) << "," << csvQuote(provenance.overridesText()) << ","
+      << provenance.sceneSha256 << "," << csvQuote(provenance.version) << "\n";
   }
   f.close();
   if (!f) throw InputError("--out: write failed for " + path.string());
@@ -72,7 +77,7 @@ std::string cell(double v, const char* format = "%.3g") {
 }
 
 void writeMarkdown(const std::filesystem::path& path, const std::string& title,
-                   const std::vector<CompareRow>& rows) {
+                   const std::vector<CompareRow>& rows, const Provenance& provenance) {
   const std::filesystem::path partial = path.string() + ".partial";
   std::ofstream f(partial);
   if (!f) throw InputError("--out: cannot write " + path.string());
@@ -103,6 +108,10 @@ void writeMarkdown(const std::filesystem::path& path, const std::string& title,
       << r.message << "\n";
     first = false;
   }
+  // How the table was made: every method ran this scene with run.method set to its own.
+  f << "\n#### Provenance\n\n```\n"
+    << provenance.summary() << "```\n\nThe effective scene (run.method set per row):\n\n```toml\n"
+    << provenance.effectiveScene << "```\n";
   f.close();
   if (!f) throw InputError("--out: write failed for " + path.string());
   std::filesystem::rename(partial, path);
@@ -115,31 +124,46 @@ int commandCompare(const CommandOptions& options) {
     throw InputError("pecm compare: give the methods with --methods sph,pecm,...");
   }
   // Check the scene with every method before anything runs or is written.
+  std::set<std::string> warned;
   for (const auto& m : options.methods) {
     CommandOptions o = options;
     o.method = m;
-    LoadedScene l = loadScene(o);
-    RunOptions check;
-    check.writeOutput = false;
-    runScene(*l.scene, *l.catalog, check, /*run=*/false);
+    RunSummary check;
+    checkScene(o, &check);
+    for (const auto& w : check.warnings) {
+      if (warned.insert(w).second) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
   }
   const std::filesystem::path dir = options.outDir;
   std::filesystem::create_directories(dir);
   std::string stem;
   std::vector<CompareRow> rows;
+  Provenance provenance;
   double tEnd = 0.0;
   int dimension = 1;
+  std::string title;
   for (const auto& m : options.methods) {
     CommandOptions o = options;
     o.method = m;
     LoadedScene l = loadScene(o);
     stem = l.scene->stem();
     tEnd = l.scene->tEnd;
+    if (rows.empty()) {
+      LoadedScene plain = loadScene(options);  // the overrides without --method
+      provenance = provenanceOf(*plain.scene, *plain.catalog);
+      for (const auto& name : options.methods) {
+        provenance.method += (provenance.method.empty() ? "" : ", ") + name;
+      }
+      title = options.scene + " (t_end = " + cell(tEnd, "%.4g") +
+              " s, dx = " + cell(l.scene->dx, "%.4g") + " m" +
+              (options.overrides.empty() ? "" : ", " + joinOverrides(options.overrides)) + ")";
+    }
     dimension = l.scene->dimension;
     RunOptions run;
     run.outDir = dir;
     run.outStem = stem + "-" + m;
     run.interrupt = options.interrupt;
+    run.force = options.force;
     CompareRow row;
     row.method = m;
     std::printf("%-16s ", m.c_str());
@@ -158,8 +182,8 @@ int commandCompare(const CommandOptions& options) {
     rows.push_back(std::move(row));
   }
   const std::filesystem::path csv = dir / (stem + "-compare.csv");
-  writeCsv(csv, rows);
-  writeMarkdown(dir / (stem + "-compare.md"), options.scene, rows);
+  writeCsv(csv, rows, provenance);
+  writeMarkdown(dir / (stem + "-compare.md"), title, rows, provenance);
   std::printf("wrote %s and %s\n", csv.c_str(), (dir / (stem + "-compare.md")).c_str());
   if (dimension == 1) {
     try {

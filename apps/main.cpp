@@ -1,8 +1,11 @@
 // The pecm command line program (contract: ARCHITECTURE.md section 3).
 //   pecm run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet]
 //            [--restart FILE.h5] [--explain]
+//   pecm run --restart FILE.h5 [--set KEY=VALUE]...   (the scene recorded in the file)
 //   pecm check SCENE.toml [--method NAME] [--set KEY=VALUE]...
+//   pecm check-eos SCENE.toml [--plugin FILE]... [--set KEY=VALUE]...
 //   pecm list [SCENE.toml] [--plugin FILE]...
+//   pecm keys [TABLE] [--markdown] [--plugin FILE]...
 //   pecm exact SCENE.toml --t T [--n N] --out FILE.csv
 //   pecm compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]
 //   pecm bench SCENE.toml --methods sph,... [--integrators LIST] [--ladder KEY=V1,V2,... |
@@ -43,11 +46,15 @@ extern "C" void onSignal(int signal) {
 const std::vector<std::pair<std::string, std::string>> kCommands = {
     {"run",
      "run SCENE.toml [--method NAME] [--set KEY=VALUE]... [--out DIR] [--quiet] [--threads N]\n"
-     "      [--restart FILE.h5] [--explain]"},
-    {"check", "check SCENE.toml [--method NAME] [--set KEY=VALUE]..."},
+     "      [--restart FILE.h5] [--explain] [--strict]\n"
+     "      (or run --restart FILE.h5 [--set KEY=VALUE]...: the scene recorded in FILE.h5)"},
+    {"check", "check SCENE.toml [--method NAME] [--set KEY=VALUE]... [--strict]"},
+    {"check-eos", "check-eos SCENE.toml [--plugin FILE]... [--set KEY=VALUE]..."},
     {"list", "list [SCENE.toml] [--plugin FILE]..."},
+    {"keys", "keys [TABLE] [--markdown] [--plugin FILE]...   the scene keys (of one table)"},
     {"exact", "exact SCENE.toml --t T [--n N] --out FILE.csv [--method NAME] [--set KEY=VALUE]..."},
-    {"compare", "compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR]"},
+    {"compare",
+     "compare SCENE.toml --methods sph,pecm,... [--set KEY=VALUE]... [--out DIR] [--strict]"},
     {"bench",
      "bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,leapfrog-bins,\n"
      "        heun-euler-adaptive,bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant "
@@ -61,10 +68,11 @@ const std::vector<std::pair<std::string, std::string>> kCommands = {
 // The commands each option applies to; any other command refuses it (exit 2).
 const std::map<std::string, std::vector<std::string>> kOptionCommands = {
     {"method", {"run", "check", "exact"}},
-    {"set", {"run", "check", "exact", "compare", "bench", "stress"}},
+    {"set", {"run", "check", "check-eos", "exact", "compare", "bench", "stress"}},
     {"out", {"run", "exact", "compare", "bench", "stress"}},
     {"quiet", {"run", "compare", "bench", "stress"}},
     {"explain", {"run"}},
+    {"strict", {"run", "check", "compare"}},
     {"restart", {"run"}},
     {"t", {"exact"}},
     {"n", {"exact"}},
@@ -80,7 +88,9 @@ const std::map<std::string, std::vector<std::string>> kOptionCommands = {
     {"jobs", {"stress"}},
     {"timeout", {"stress"}},
     {"threads", {"run", "compare", "bench", "stress"}},
-    {"plugin", {"list"}}};
+    {"markdown", {"keys"}},
+    {"force", {"run", "compare"}},
+    {"plugin", {"list", "check-eos", "keys"}}};
 
 bool applies(const std::string& option, const std::string& command) {
   const auto it = kOptionCommands.find(option);
@@ -151,6 +161,9 @@ int main(int argc, char** argv) {
       "override a scene key: --set discretization.dx=2.5e-4")(
       "out", po::value<std::string>(&options.outDir)->default_value("results"), "output directory")(
       "quiet,q", po::bool_switch(&options.quiet), "no progress line")(
+      "strict", po::bool_switch(&options.strict),
+      "the plausibility warnings (density far from the EOS's, too few particles across a "
+      "region, an hours-long run, ...) are errors (exit 2)")(
       "explain", po::bool_switch(&options.explain),
       "print the module graph (fields read and written, ARKODE part) before running (pecm run)")(
       "restart", po::value<std::string>(&options.restart),
@@ -177,7 +190,12 @@ int main(int argc, char** argv) {
       "threads of the particle loops (0: OMP_NUM_THREADS, else all cores; pecm bench and "
       "stress give each run 1 unless set)")(
       "plugin", po::value<std::vector<std::string>>(&options.plugins)->composing(),
-      "load a plugin (pecm list)")("scene", po::value<std::string>(&options.scene), "scene file");
+      "load a plugin (pecm list, check-eos, keys)")(
+      "force", po::bool_switch(&options.force),
+      "replace DIR/<stem>.h5 written by another scene with the same name (pecm run, compare)")(
+      "markdown", po::bool_switch(&options.markdown),
+      "the whole reference as Markdown (docs/scene-reference.md)")(
+      "scene", po::value<std::string>(&options.scene), "scene file");
   po::positional_options_description positional;
   positional.add("scene", 1);
   try {
@@ -235,7 +253,9 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return pecm::commandRun(options);
     if (command == "check") return pecm::commandCheck(options);
+    if (command == "check-eos") return pecm::commandCheckEos(options);
     if (command == "list") return pecm::commandList(options);
+    if (command == "keys") return pecm::commandKeys(options);
     if (command == "exact") return pecm::commandExact(options);
     if (command == "compare") return pecm::commandCompare(options);
     if (command == "bench") return pecm::commandBench(options);

@@ -10,6 +10,7 @@ Reads DIR/<scene>-<method>.h5 (last snapshot) and DIR/<scene>-exact.csv next to 
 import csv
 import os
 import sys
+import tomllib
 
 from script_usage import check_usage
 
@@ -31,10 +32,43 @@ def last_snapshot(path):
         names = sorted(f["snapshots"].keys())
         s = f["snapshots"][names[-1]]
         x = s["x"][:, 0]
+        # The domain's particles only: a buffer's (region 1) continue the outer states beyond
+        # the domain and would stretch the axes.
+        keep = s["region"][:] == 0 if "region" in s else np.ones(len(x), dtype=bool)
         order = np.argsort(x)
+        order = order[keep[order]]
         data = {"x": x[order], "rho": s["rho"][:][order], "u": s["v"][:, 0][order],
                 "p": s["p"][:][order], "e": s["e"][:][order]}
         return float(s.attrs["time"]), data
+
+
+def figure_title(directory, stem, rows):
+    """The scene, its final time and resolution, the methods and the overrides."""
+    methods = [r["method"] for r in rows]
+    time, dx = None, None
+    for m in methods:
+        path = os.path.join(directory, stem + "-" + m + ".h5")
+        if not os.path.exists(path):
+            continue
+        with h5py.File(path, "r") as f:
+            names = sorted(f["snapshots"].keys())
+            time = float(f["snapshots"][names[-1]].attrs["time"]) if names else None
+            effective = f.attrs.get("scene_effective", "")
+            if isinstance(effective, bytes):
+                effective = effective.decode()
+            if effective:
+                dx = tomllib.loads(effective).get("discretization", {}).get("dx")
+        break
+    title = stem
+    if time is not None:
+        title += " at t = %.4g s" % time
+    if dx is not None:
+        title += ", dx = %.4g m" % dx
+    title += "; " + ", ".join(methods)
+    overrides = rows[0].get("overrides", "") if rows else ""
+    if overrides:
+        title += "\n" + overrides
+    return title
 
 
 def main():
@@ -86,7 +120,7 @@ def main():
             axes[1, k].set_ylim(a - pad, b + pad)
         axes[1, k].set_title("interface region", fontsize=9)
     axes[0, 0].legend(fontsize=8)
-    title = stem + " (t_end)"
+    title = figure_title(directory, stem, rows)
     if stopped:
         title += "; stopped before t_end, not shown: " + ", ".join(stopped)
     fig.suptitle(title)

@@ -24,7 +24,9 @@ function(pecm_layer name)
     add_library(${target} INTERFACE)
     set(scope INTERFACE)
   endif()
-  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR})
+  # The source tree in the build; an installed package gives its own include directory
+  # (cmake/PecmInstall.cmake).
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   foreach(dep IN LISTS arg_DEPENDS)
     if(NOT TARGET pecm_${dep})
       message(FATAL_ERROR "layer ${name}: depends on '${dep}', which is not defined below it")
@@ -52,9 +54,11 @@ pecm_layer(kernels DEPENDS base SOURCES kernels/Kernels.cpp)
 pecm_layer(io DEPENDS base PUBLIC_LIBS HDF5::HDF5
   SOURCES io/Hdf5Reader.cpp io/Hdf5Writer.cpp io/XdmfWriter.cpp)
 pecm_layer(scene DEPENDS base kernels PUBLIC_LIBS tomlplusplus::tomlplusplus
-  SOURCES scene/Scene.cpp scene/SceneDocument.cpp scene/SceneNode.cpp scene/TomlSafety.cpp)
+  SOURCES scene/KeyReference.cpp scene/Scene.cpp scene/SceneDocument.cpp scene/SceneNode.cpp
+          scene/SceneKeys.cpp scene/TomlSafety.cpp)
 pecm_layer(core DEPENDS base scene
-  SOURCES core/ModularizingFactors.cpp core/Shape.cpp core/SubstantialMatter.cpp)
+  SOURCES core/EosConsistency.cpp core/ModularizingFactors.cpp core/Shape.cpp
+          core/SubstantialMatter.cpp)
 pecm_layer(exact DEPENDS core PCH ${pecm_pch_exact}
   SOURCES exact/ChapmanJouguet.cpp exact/ExactRiemannSolver.cpp exact/Hugoniot.cpp
           exact/Isentrope.cpp exact/RadialProblem.cpp exact/RiemannProblem.cpp
@@ -74,7 +78,7 @@ pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
   SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
           run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp
-          run/Version.cpp)
+          run/Plausibility.cpp run/Provenance.cpp run/Version.cpp)
 
 # The program's version (the commit) and build flags, rewritten at every build when they
 # change: only run/Version.cpp includes them.

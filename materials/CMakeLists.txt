@@ -5,6 +5,7 @@ add_library(pecm_materials SHARED
   JwlEos.cpp
   LinearMieGruneisenEos.cpp
   MaterialsBuiltins.cpp
+  MaterialsKeys.cpp
   RayBeam.cpp
 )
 target_link_libraries(pecm_materials PUBLIC pecm_framework PRIVATE pecm_warnings)

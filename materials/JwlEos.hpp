@@ -47,6 +47,8 @@ class JwlEos final : public Eos {
   }
   const Parameters& parameters() const { return q_; }
 
+  double referenceDensity() const override { return q_.rho0; }
+
  private:
   Parameters q_;
 };

@@ -47,6 +47,8 @@ class LinearMieGruneisenEos final : public Eos {
     for (std::size_t i = 0; i < rho.size(); ++i) eMin[i] = minimumEnergy(rho[i]);
   }
 
+  double referenceDensity() const override { return rho0_; }
+
  private:
   double c0_, gamma_, rho0_;
   SoundSpeed option_;

@@ -10,6 +10,7 @@
 namespace pecm {
 
 void registerBuiltinMaterials(Catalog& catalog) {
+  addMaterialKeys(catalog.keys());
   catalog.addMatterClass(
       "fluid", "substantial matter without strength: EOS, modularizing factors, cavitation",
       [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {

@@ -1,5 +1,6 @@
 add_library(pecm_physics SHARED
   PhysicsBuiltins.cpp
+  PhysicsKeys.cpp
   beam/BeamDeposition.cpp
   burn/ProgramBurn.cpp
   conduction/HeatConduction.cpp

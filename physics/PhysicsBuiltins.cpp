@@ -32,6 +32,7 @@ std::unique_ptr<PhysicsModule<D>> numberDensity(const RunSetup<D>& setup) {
 }  // namespace
 
 void registerBuiltinPhysics(Catalog& catalog) {
+  addPhysicsKeys(catalog.keys());
   // The SPH family: the same module list around each method's hydro module.
   auto sphFamily = [](const char* hydro) {
     return [hydro](const MethodRequirements& req) {

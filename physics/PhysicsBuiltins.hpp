@@ -5,6 +5,9 @@ namespace pecm {
 
 // Registers the built-in methods, physics modules and boundaries.
 void registerBuiltinPhysics(Catalog& catalog);
+// The scene keys of the built-in methods' option tables, modules and boundaries
+// (PhysicsKeys.cpp).
+void addPhysicsKeys(KeyReference& keys);
 
 }  // namespace pecm
 

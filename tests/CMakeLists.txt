@@ -42,8 +42,17 @@ endfunction()
 pecm_test(test_kernels test_kernels.cpp)
 pecm_test(test_neighbors test_neighbors.cpp)
 pecm_test(test_eos test_eos.cpp)
+# pecm check-eos and the EOS consistency checks (framework/core/EosConsistency.hpp).
+pecm_test(test_check_eos test_check_eos.cpp)
+add_dependencies(test_check_eos pecm pecm_stiffened_gas)
 pecm_test(test_scenes test_scenes.cpp)
 pecm_test(test_cli test_cli.cpp)
+pecm_test(test_provenance test_provenance.cpp)
+add_dependencies(test_provenance pecm pecm_body_force)
+pecm_test(test_plausibility test_plausibility.cpp)
+pecm_test(test_key_reference test_key_reference.cpp)
+add_dependencies(test_key_reference pecm)
+add_dependencies(test_plausibility pecm)
 pecm_test(test_toml_safety test_toml_safety.cpp)
 pecm_test(test_integrator test_integrator.cpp)
 pecm_test(test_leapfrog test_leapfrog.cpp)
@@ -105,11 +114,13 @@ if(PECM_PVPYTHON)
                    ${PECM_PVPYTHON} ${CMAKE_SOURCE_DIR})
   set_tests_properties(ParaView.OpensTheRunsXdmfWithEveryField PROPERTIES LABELS paraview)
 endif()
-# The two example plugins built outside the source tree (plugins/out-of-tree) and loaded by a
-# scene (docs/plugins.md): a CMake configure and build of its own, with the sweep.
+# The two example plugins built outside the source tree (plugins/out-of-tree) against pecm
+# installed into a temporary prefix (find_package(pecm)) and loaded by a scene that the
+# installed program runs (docs/plugins.md): a CMake install, configure and build of its own,
+# with the sweep.
 add_test(NAME Plugins.BuildOutOfTheTreeAndLoad
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugins_out_of_tree.sh ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR} $<TARGET_FILE:pecm>)
+                 ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(Plugins.BuildOutOfTheTreeAndLoad PROPERTIES LABELS sweep)
 
 # The framework's layers (docs/architecture.md): the documented graph is the one the targets

@@ -115,7 +115,7 @@ TEST(RayBeam, BadInputNamesTheKey) {
   EXPECT_NE(message({"matter.beam.intensity={ t = [0.0, 1.0], value = [1.0] }"})
                 .find("as many values as times"),
             std::string::npos);
-  EXPECT_NE(message({"matter.beam.intensity=-1.0"}).find("matter[2].intensity"), std::string::npos);
+  EXPECT_NE(message({"matter.beam.intensity=-1.0"}).find("matter.2.intensity"), std::string::npos);
 }
 
 // The coupled scene (scenes/multiphysics/beam-ablation.toml, its method pecm): the pulse,

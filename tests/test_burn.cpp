@@ -167,14 +167,14 @@ TEST(ProgramBurn, BadInputNamesTheKey) {
     return pecm::test::inputError(kScene, std::move(set));
   };
   const std::string unknown = message({"matter.tnt.detonation.products=\"gas\""});
-  EXPECT_NE(unknown.find("matter[0].detonation.products"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("matter.0.detonation.products"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("valid names: tnt-products"), std::string::npos) << unknown;
   EXPECT_NE(message({"matter.tnt.detonation.products=\"tnt\""}).find("the explosive itself"),
             std::string::npos);
   EXPECT_NE(message({"matter.tnt.detonation.speed=0.0"}).find("detonation.speed"),
             std::string::npos);
   const std::string state = message({"matter.tnt-products.e=1.0"});
-  EXPECT_NE(state.find("matter[1].e"), std::string::npos) << state;
+  EXPECT_NE(state.find("matter.1.e"), std::string::npos) << state;
   EXPECT_NE(state.find("without region"), std::string::npos) << state;
 }
 

@@ -1,11 +1,13 @@
 // EOS conformance: thermodynamic consistency of the sound speed by finite differences,
 // c^2 = dp/drho|_e + p/rho^2 dp/de|_rho, inversion e(rho, p), and the paper's reference states.
+// The whole consistency check over sampled states (pecm check-eos): tests/test_check_eos.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "framework/catalog/EosModule.hpp"
+#include "framework/core/EosConsistency.hpp"
 #include "materials/JwlEos.hpp"
 
 #include "materials/IdealGasEos.hpp"
@@ -16,11 +18,9 @@ using namespace pecm;
 
 namespace {
 
+// c^2 = dp/drho|_e + p/rho^2 dp/de|_rho by centred differences (framework/core/EosConsistency).
 double consistentC2(const Eos& eos, double rho, double e) {
-  const double dr = 1e-6 * rho, de = 1e-6 * std::max(1.0, e);
-  const double dpdrho = (eos.pressure(rho + dr, e) - eos.pressure(rho - dr, e)) / (2 * dr);
-  const double dpde = (eos.pressure(rho, e + de) - eos.pressure(rho, e - de)) / (2 * de);
-  return dpdrho + eos.pressure(rho, e) / (rho * rho) * dpde;
+  return differencedSoundSpeed2(eos, rho, e, 1e-6 * rho, 1e-6 * std::max(1.0, e));
 }
 
 void checkConsistent(const Eos& eos, double rho, double e) {

@@ -324,7 +324,7 @@ TEST(Hdf5Output, WritesContractLayoutIn2D) {
     const std::string path = (*it)[1];
     EXPECT_GT(H5Oexists_by_name(file.get(), path.c_str(), H5P_DEFAULT), 0) << path;
   }
-  EXPECT_EQ(refs, 3u * 11u);  // id (connectivity), x, v, 8 scalars per grid
+  EXPECT_EQ(refs, 3u * 12u);  // id (connectivity), x, v, 9 scalars per grid (region too)
 }
 
 TEST(Hdf5Output, OneDimensionalRunWritesZerosForXdmf) {

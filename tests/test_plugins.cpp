@@ -133,7 +133,7 @@ TEST(Plugins, BodyForceModuleLoadsAndDoesItsWork) {
     Simulation<1> wrong(bad, catalog);
     ADD_FAILURE() << "two components in 1D were accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("module[0].acceleration: expected 1 component"),
+    EXPECT_NE(std::string(e.what()).find("module.0.acceleration: expected 1 component"),
               std::string::npos)
         << e.what();
   }

@@ -21,6 +21,7 @@
 #include "framework/io/Hdf5Reader.hpp"
 #include "framework/run/RunGuards.hpp"
 #include "tests/PecmCommand.hpp"
+#include "tests/SameFields.hpp"
 #include "tests/SourceScene.hpp"
 
 namespace {
@@ -29,6 +30,7 @@ namespace fs = std::filesystem;
 using namespace pecm;
 
 using Result = test::CommandResult;
+using test::expectSameFields;
 
 Result pecmCommand(const std::string& args, const std::string& prefix = "") {
   return test::runPecm(args + " --quiet", prefix);
@@ -48,21 +50,6 @@ bool allFinite(const std::vector<double>& values) {
   for (double v : values)
     if (!std::isfinite(v)) return false;
   return true;
-}
-
-// Every field of two snapshots equal bit for bit.
-void expectSameFields(const io::SnapshotData& a, const io::SnapshotData& b,
-                      const std::string& what) {
-  EXPECT_EQ(a.time, b.time) << what;
-  EXPECT_EQ(a.step, b.step) << what;
-  EXPECT_EQ(a.x, b.x) << what << ": x";
-  EXPECT_EQ(a.v, b.v) << what << ": v";
-  EXPECT_EQ(a.rho, b.rho) << what << ": rho";
-  EXPECT_EQ(a.e, b.e) << what << ": e";
-  EXPECT_EQ(a.p, b.p) << what << ": p";
-  EXPECT_EQ(a.h, b.h) << what << ": h";
-  EXPECT_EQ(a.id, b.id) << what << ": id";
-  EXPECT_EQ(a.matter, b.matter) << what << ": matter";
 }
 
 // cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate by

@@ -19,6 +19,7 @@
 #include "framework/module/Boundary.hpp"
 #include "framework/module/PhysicsModule.hpp"
 #include "framework/module/RunSetup.hpp"
+#include "framework/scene/KeyReference.hpp"
 
 namespace pecm {
 
@@ -91,6 +92,10 @@ class Catalog {
   MethodNeeds methodNeeds(const std::string& method) const;
   const Registry<ModuleFactory>& modules() const { return modules_; }
   const Registry<BoundaryFactory>& boundaries() const { return boundaries_; }
+  // The scene keys of everything registered (docs/scene-reference.md): each factory's owner
+  // adds the keys it reads, a plugin too.
+  KeyReference& keys() { return keys_; }
+  const KeyReference& keys() const { return keys_; }
 
   // Loads a plugin by file name or path. Relative names are searched in `sceneDir`, then in
   // each directory of PECM_PLUGIN_PATH, then in the build's plugin directory; "name" also
@@ -118,6 +123,7 @@ class Catalog {
   std::map<std::string, MethodNeeds> methodNeeds_;
   Registry<ModuleFactory> modules_{"module"};
   Registry<BoundaryFactory> boundaries_{"boundary"};
+  KeyReference keys_;
   FieldRegistry fields_;
 };
 

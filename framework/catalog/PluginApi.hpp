@@ -23,7 +23,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 8;
+inline constexpr int kPluginAbiVersion = 9;
 
 struct PluginApi {
   int abiVersion;

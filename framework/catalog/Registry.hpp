@@ -37,7 +37,7 @@ class Registry {
 
   bool contains(const std::string& name) const { return entries_.count(name) > 0; }
 
-  // The entry called `name`; `where` prefixes the error (e.g. "scene.toml:3:1: matter[0].class").
+  // The entry called `name`; `where` prefixes the error (e.g. "scene.toml:3:1: matter.0.class").
   const Entry& at(const std::string& name, const std::string& where) const {
     auto it = entries_.find(name);
     if (it != entries_.end()) return it->second;

@@ -50,6 +50,11 @@ class Eos {
   // other EOS.
   virtual double gammaLawIndex() const { return 0.0; }
 
+  // The density the EOS is parameterized about (a solid's or a liquid's rho0, the unreacted
+  // explosive's rho0 of JWL), or NaN if it has none: an initial density more than a factor of 2
+  // from it is flagged before a run (framework/run/Plausibility.hpp).
+  virtual double referenceDensity() const { return std::numeric_limits<double>::quiet_NaN(); }
+
   // Lowest specific energy at density rho at which the state is admissible for the numerics
   // (a real sound speed, by the formula soundSpeed() uses); -infinity if there is none. The
   // positivity step limit (Simulation::stableStep) keeps every step's energy decrease within a

@@ -67,6 +67,7 @@ SnapshotView SnapshotData::view() const {
   s.m = m.data();
   s.matter = matter.data();
   s.id = id.data();
+  s.region = region.empty() ? nullptr : region.data();
   s.status = status;
   s.reason = reason;
   return s;
@@ -134,6 +135,9 @@ SnapshotData Hdf5Reader::read(std::size_t index) const {
   s.m = doubles("m");
   s.matter = readAll<std::int32_t>(g.get(), "matter", H5T_NATIVE_INT32, path_);
   s.id = readAll<std::int64_t>(g.get(), "id", H5T_NATIVE_INT64, path_);
+  if (H5Lexists(g.get(), "region", H5P_DEFAULT) > 0) {
+    s.region = readAll<std::int32_t>(g.get(), "region", H5T_NATIVE_INT32, path_);
+  }
   return s;
 }
 

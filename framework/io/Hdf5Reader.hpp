@@ -20,6 +20,7 @@ struct SnapshotData {
   std::vector<double> x, v, rho, e, p, c, h, m;
   std::vector<std::int32_t> matter;
   std::vector<std::int64_t> id;
+  std::vector<std::int32_t> region;  // empty for a file written before pecm recorded it
   SnapshotView view() const;
 };
 

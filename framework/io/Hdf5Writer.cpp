@@ -187,11 +187,9 @@ Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
       H5Fclose);
   const hid_t root = file_.get();
   const std::int32_t dimension = dimension_;
-  writeStringAttribute(root, "pecm_version", info.version, path_);
-  writeStringAttribute(root, "method", info.method, path_);
   writeAttribute(root, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT32, &dimension, path_);
   writeStringAttribute(root, "units", "SI", path_);
-  writeStringAttribute(root, "scene", info.sceneText, path_);
+  writeProvenance(info);
   writeStringAttribute(root, "status", "running", path_);
   writeStringAttribute(root, "status_reason", "", path_);
 
@@ -315,6 +313,10 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     writeDoubles("m", s.m, scalarDims);
     writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_);
     writeDataset(g, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, s.id, scalarDims, path_);
+    // Every snapshot has `region` (the XDMF lists it): all in the domain if the view has none.
+    const std::vector<std::int32_t> domain(s.region ? 0 : s.n, 0);
+    writeDataset(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT32, s.region ? s.region : domain.data(),
+                 scalarDims, path_);
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
   const std::string name = snapshotName(snapshotCount_);
@@ -384,6 +386,21 @@ void Hdf5Writer::setStatus(const std::string& status, const std::string& reason)
   writeStringAttribute(file_.get(), "status", status, path_);
   writeStringAttribute(file_.get(), "status_reason", reason, path_);
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
+}
+
+void Hdf5Writer::writeProvenance(const RunInfo& info) {
+  requireOpen("writeProvenance");
+  ErrorPrintSilencer silencer;
+  const hid_t root = file_.get();
+  writeStringAttribute(root, "pecm_version", info.version, path_);
+  writeStringAttribute(root, "method", info.method, path_);
+  writeStringAttribute(root, "scene", info.sceneText, path_);
+  writeStringAttribute(root, "scene_file", info.sceneFile, path_);
+  writeStringAttribute(root, "scene_sha256", info.sceneSha256, path_);
+  writeStringAttribute(root, "scene_effective", info.sceneEffective, path_);
+  writeStringAttribute(root, "overrides", info.overrides, path_);
+  writeStringAttribute(root, "plugins", info.plugins, path_);
+  writeStringAttribute(root, "build_flags", info.buildFlags, path_);
 }
 
 void Hdf5Writer::flush() {

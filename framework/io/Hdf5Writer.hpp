@@ -61,6 +61,8 @@ class Hdf5Writer {
   // Sets the root attributes `status` ("running" from creation, then "complete", "aborted" or
   // "interrupted") and `status_reason`.
   void setStatus(const std::string& status, const std::string& reason = {});
+  // (Re)writes the root's provenance attributes (version, scene, overrides, plugins, build).
+  void writeProvenance(const RunInfo& info);
   void flush();
   void close();  // idempotent; the destructor calls it
 

@@ -17,12 +17,19 @@ struct MatterInfo {
   std::string eosText;
 };
 
-// Run-wide metadata written once, as attributes of the root group.
+// Run-wide metadata, as attributes of the root group (the provenance ones are written again
+// by a restart: they describe the last run that wrote to the file).
 struct RunInfo {
-  std::string version;    // pecm_version attribute
-  std::string method;     // e.g. "sph"
-  int dimension = 1;      // 1, 2 or 3
-  std::string sceneText;  // full scene TOML text
+  std::string version;         // pecm_version attribute
+  std::string method;          // e.g. "sph"
+  int dimension = 1;           // 1, 2 or 3
+  std::string sceneText;       // `scene`: the scene file's text as read
+  std::string sceneFile;       // `scene_file`: its path as given
+  std::string sceneSha256;     // `scene_sha256`: of sceneText
+  std::string sceneEffective;  // `scene_effective`: TOML text with the overrides applied
+  std::string overrides;       // `overrides`: the --set KEY=VALUE, one per line
+  std::string plugins;         // `plugins`: "FILE sha256:HEX", one per line
+  std::string buildFlags;      // `build_flags`
   std::vector<MatterInfo> matters;
 };
 
@@ -46,6 +53,7 @@ struct SnapshotView {
   // "aborted" (a guard stopped it, `reason` says why) or "interrupted" (a signal).
   std::string status = "complete";
   std::string reason;
+  const std::int32_t* region = nullptr;  // 0 domain, 1 buffer (null: every particle 0)
 };
 
 // Global conserved quantities at one output time; only the first D momentum components are stored.

@@ -90,8 +90,12 @@ void columnSlab(XmlText& xml, int depth, std::size_t n, std::size_t rows, std::s
 
 }  // namespace
 
-XdmfWriter::XdmfWriter(fs::path xdmfFile, std::string h5FileName, int dimension)
-    : file_(std::move(xdmfFile)), h5FileName_(std::move(h5FileName)), dimension_(dimension) {
+XdmfWriter::XdmfWriter(fs::path xdmfFile, std::string h5FileName, int dimension,
+                       std::vector<std::string> matterNames)
+    : file_(std::move(xdmfFile)),
+      h5FileName_(std::move(h5FileName)),
+      dimension_(dimension),
+      matterNames_(std::move(matterNames)) {
   if (dimension_ < 1 || dimension_ > 3) {
     throw std::runtime_error("XdmfWriter for '" + file_.string() + "': dimension " +
                              std::to_string(dimension_) + " is not 1, 2 or 3");
@@ -111,6 +115,14 @@ std::string XdmfWriter::render() const {
   xml.line(0, "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>");
   xml.line(0, "<Xdmf Version=\"3.0\">");
   xml.line(1, "<Domain>");
+  if (!matterNames_.empty()) {
+    std::string names;
+    for (std::size_t k = 0; k < matterNames_.size(); ++k) {
+      names += (k ? ", " : "") + std::to_string(k) + " = " + escapeXml(matterNames_[k]);
+    }
+    xml.line(2, "<Information Name=\"matter\" Value=\"" + names + "\"/>");
+    xml.line(2, "<Information Name=\"region\" Value=\"0 = domain, 1 = buffer\"/>");
+  }
   xml.line(2, "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">");
   for (const Entry& entry : entries_) renderGrid(out, entry);
   xml.line(2, "</Grid>");
@@ -166,8 +178,8 @@ void XdmfWriter::renderGrid(std::string& out, const Entry& entry) const {
     attribute("v", "Vector", [&] { xml.line(d + 1, hdfItem(vectorDims, kFloat64, prefix + "v")); });
   }
   const std::pair<const char*, NumberFormat> scalars[] = {
-      {"rho", kFloat64}, {"e", kFloat64}, {"p", kFloat64},    {"c", kFloat64},
-      {"h", kFloat64},   {"m", kFloat64}, {"matter", kInt32}, {"id", kInt64}};
+      {"rho", kFloat64}, {"e", kFloat64},    {"p", kFloat64}, {"c", kFloat64},   {"h", kFloat64},
+      {"m", kFloat64},   {"matter", kInt32}, {"id", kInt64},  {"region", kInt32}};
   for (const auto& scalar : scalars) {
     const char* name = scalar.first;
     const NumberFormat format = scalar.second;

@@ -11,8 +11,10 @@ namespace pecm::io {
 // The whole file is rewritten atomically (FILE.tmp then rename) after every addSnapshot.
 class XdmfWriter {
  public:
+  // matterNames[k]: the name of the matter with id k (an Information element of the Domain, for
+  // reading the `matter` attribute's values).
   XdmfWriter(std::filesystem::path xdmfFile, std::string h5FileName /* relative name */,
-             int dimension);
+             int dimension, std::vector<std::string> matterNames = {});
 
   // For dimension 1 the HDF5 file must hold /xdmf/zeros with exactly as many rows as the largest
   // n passed so far: call Hdf5Writer::writeZeros(n) with the same n before each addSnapshot.
@@ -32,6 +34,7 @@ class XdmfWriter {
   std::filesystem::path file_;
   std::string h5FileName_;
   int dimension_;
+  std::vector<std::string> matterNames_;
   std::vector<Entry> entries_;
   std::size_t maxN_ = 0;
 };

@@ -51,6 +51,9 @@ struct RunSetup {
   // The initial positions, D per particle, indexed by particle id (a burn's lighting times).
   const double* initialX = nullptr;
   std::size_t particles = 0;
+  // The method the modules are built for, whose option table ([pecm], [crksph], ...) they
+  // read: the scene's, or another method's when its table is checked (SimulationModules.cpp).
+  std::string method = {};
 };
 
 }  // namespace pecm

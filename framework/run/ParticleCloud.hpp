@@ -42,6 +42,10 @@ struct ParticleCloud {
   std::vector<double> c;             // sound speed, m/s (derived)
   // Real particles only.
   std::vector<std::int64_t> id;  // stable particle id
+  // Where the particle was made: 0 in the scene's domain (its matter's region), 1 in a buffer
+  // beyond it (BufferBoundary). Snapshots carry it (`region`) so that plots and metrics can
+  // tell the buffers' particles from the domain's.
+  std::vector<std::int32_t> region;
 
   GhostSet<D> ghosts;
 

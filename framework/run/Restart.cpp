@@ -9,6 +9,8 @@
 #include "framework/base/Errors.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
 
+#include <toml++/toml.h>
+
 namespace pecm {
 
 namespace {
@@ -147,6 +149,29 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
       r.gaps.push_back(
           interfaceGap(earlier.view(), dimension, gapMatters->first, gapMatters->second));
     }
+  }
+  return r;
+}
+
+RecordedScene readRecordedScene(const std::filesystem::path& file) {
+  const std::string where = "--restart " + file.string() + ": ";
+  RecordedScene r;
+  try {
+    const io::Hdf5Reader reader(file);
+    r.text = reader.attribute("scene_effective");
+    r.file = reader.attribute("scene_file");
+    r.fileText = reader.attribute("scene");
+  } catch (const std::exception& e) {
+    throw InputError(where + e.what() + "; give an output file of pecm run");
+  }
+  if (r.text.empty()) return r;
+  try {
+    const toml::table scene = toml::parse(r.text);
+    r.bufferTime = scene["boundary"]["buffer_time"].value<double>().value_or(
+        scene["run"]["t_end"].value<double>().value_or(0.0));
+  } catch (const toml::parse_error& e) {
+    throw InputError(where + "its scene_effective attribute is not TOML (" +
+                     std::string(e.description()) + "); the file is damaged");
   }
   return r;
 }

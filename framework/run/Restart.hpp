@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -31,5 +32,21 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
                               const std::int64_t* id, const std::int32_t* matter, double tEnd,
                               std::optional<std::pair<int, int>> gapMatters,
                               bool transfers = false);
+
+}  // namespace pecm
+
+namespace pecm {
+
+// What a restart file records of the run that wrote it: the effective scene (TOML text, the
+// overrides applied), the scene file it came from, and the time its buffers were sized for
+// (boundary.buffer_time, else run.t_end). Empty text for a file written before pecm recorded
+// it. Errors (no such file, not a pecm output file) are bad input naming the file.
+struct RecordedScene {
+  std::string text;
+  std::string file;
+  std::string fileText;  // the scene file's text as the first run read it
+  double bufferTime = 0.0;
+};
+RecordedScene readRecordedScene(const std::filesystem::path& file);
 
 }  // namespace pecm

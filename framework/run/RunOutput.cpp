@@ -6,13 +6,39 @@
 #include <system_error>
 
 #include "framework/base/Errors.hpp"
+#include "framework/io/Hdf5Reader.hpp"
 
 namespace pecm {
+
+namespace {
+
+// Two scenes with the same stem (scenes/2d/noh.toml, scenes/3d/noh.toml) write the same
+// DIR/noh.h5: the second is refused unless forced, rather than silently replacing the first's
+// results. A rerun of the same scene file replaces its own output.
+void refuseOverwritingAnotherScene(const std::filesystem::path& h5File, const io::RunInfo& info,
+                                   bool force) {
+  if (force || !std::filesystem::exists(h5File)) return;
+  std::string earlier;
+  try {
+    earlier = io::Hdf5Reader(h5File).attribute("scene_file");
+  } catch (const std::exception&) {
+    return;  // not a pecm output file: replaced, as before
+  }
+  if (earlier.empty() || std::filesystem::weakly_canonical(earlier) ==
+                             std::filesystem::weakly_canonical(info.sceneFile)) {
+    return;
+  }
+  throw InputError("--out: " + h5File.string() + " holds the results of " + earlier +
+                   ", another scene with the same name as " + info.sceneFile +
+                   "; give another --out, or --force to replace them");
+}
+
+}  // namespace
 
 RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
                      const std::filesystem::path& xdmfFile, const io::RunInfo& info,
                      std::size_t particles, const RestartPoint* restart,
-                     const std::filesystem::path& restartFile) {
+                     const std::filesystem::path& restartFile, bool force) {
   std::error_code failed;
   std::filesystem::create_directories(dir, failed);
   if (failed || access(dir.c_str(), W_OK) != 0) {
@@ -20,7 +46,13 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::pa
                      (failed ? failed.message() : std::string("no write permission")) +
                      "); give a folder that can be created and written");
   }
-  xdmf_ = std::make_unique<io::XdmfWriter>(xdmfFile, h5File.filename().string(), info.dimension);
+  std::vector<std::string> names;
+  for (const io::MatterInfo& m : info.matters) {
+    if (m.id >= 0 && static_cast<std::size_t>(m.id) >= names.size()) names.resize(m.id + 1);
+    if (m.id >= 0) names[static_cast<std::size_t>(m.id)] = m.name;
+  }
+  xdmf_ =
+      std::make_unique<io::XdmfWriter>(xdmfFile, h5File.filename().string(), info.dimension, names);
   if (restart) {
     std::error_code same;
     if (!std::filesystem::equivalent(restartFile, h5File, same)) {
@@ -28,8 +60,10 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::pa
                                  std::filesystem::copy_options::overwrite_existing);
     }
     h5_ = std::make_unique<io::Hdf5Writer>(h5File, io::Hdf5Writer::Resume{restart->index + 1});
+    h5_->writeProvenance(info);
     for (const io::SnapshotInfo& s : restart->kept) xdmf_->addSnapshot(s.name, s.time, particles);
   } else {
+    refuseOverwritingAnotherScene(h5File, info, force);
     h5_ = std::make_unique<io::Hdf5Writer>(h5File, info);
     if (info.dimension == 1) h5_->writeZeros(particles);
   }

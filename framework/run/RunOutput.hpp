@@ -20,10 +20,12 @@ class RunOutput {
  public:
   RunOutput() = default;
   // Opens DIR/<stem>.h5 and .xdmf for a run of `particles` particles in `dimension`
-  // dimensions; with a restart, the files go on after its snapshot.
+  // dimensions; with a restart, the files go on after its snapshot. An existing DIR/<stem>.h5
+  // of another scene file is bad input unless `force`.
   RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
             const std::filesystem::path& xdmfFile, const io::RunInfo& info, std::size_t particles,
-            const RestartPoint* restart, const std::filesystem::path& restartFile);
+            const RestartPoint* restart, const std::filesystem::path& restartFile,
+            bool force = false);
 
   bool writing() const { return h5_ != nullptr; }
   // A snapshot (with its status and reason) and its history row.

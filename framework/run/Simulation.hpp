@@ -44,6 +44,10 @@ struct RunOptions {
   const volatile std::sig_atomic_t* interrupt = nullptr;  // a signal's number: stop cleanly
   std::filesystem::path restartFile;  // continue the run of this output file (--restart)
   std::function<void(const std::string&)> explain;  // given the module graph before the run
+  // The plausibility findings (Plausibility.hpp): errors with `strict`, else given to `warn`.
+  bool strict = false;
+  bool force = false;  // replace DIR/<stem>.h5 of another scene with the same stem
+  std::function<void(const std::string&)> warn;
 };
 
 struct RunSummary {
@@ -70,6 +74,9 @@ struct RunSummary {
   long linearIterations = 0;               // GMRES iterations (IMEX runs)
   ErrorReport report;  // drifts; errors against the exact solution where the scene has one
   std::string exactFailure;
+  std::vector<std::string> warnings;  // the plausibility findings (Plausibility.hpp)
+  double estimatedSeconds = 0.0;      // the run-time estimate before the run
+  std::string estimate;               // its description
 };
 
 // The /errors group of the output file for a report.

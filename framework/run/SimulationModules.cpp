@@ -75,14 +75,17 @@ void Simulation<D>::buildModules() {
   setup.dx = scene_.dx;
   setup.initialX = initialX_.data();
   setup.particles = cloud_.size();
+  setup.method = scene_.method;
   // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons
   // (pecm compare, --method): their keys and values are checked here by building those
   // methods' modules, which are then dropped.
   for (const auto* entry : catalog_.methods().entries()) {
     if (entry->name == scene_.method || !scene_.root.has(entry->name)) continue;
+    RunSetup<D> its = setup;
+    its.method = entry->name;
     for (const std::string& name : entry->create(req)) {
       const auto& other = catalog_.modules().at(name, "method '" + entry->name + "'");
-      other.create.template get<D>()(setup);
+      other.create.template get<D>()(its);
     }
   }
   std::vector<std::unique_ptr<PhysicsModule<D>>> modules;
@@ -169,7 +172,10 @@ std::string Simulation<D>::explain() const {
          "neighbours' steps within 4x)\n";
   } else if (scheduler_->hasImplicit()) {
     s += "ARKStep IMEX, ARK3(2)4L[2]SA: the explicit modules in the explicit part, the implicit "
-         "ones solved by Newton with matrix-free GMRES\n";
+         "ones solved by Newton with matrix-free GMRES\n"
+         "  cost: every GMRES iteration evaluates the implicit modules once; where the explicit "
+         "step is not far below the hydrodynamic one, integration = \"explicit\" is faster "
+         "(docs/multiphysics.md, \"Implicit or explicit\")\n";
   } else {
     s += "ERKStep, table " + scene_.integrator.table + " (no implicit module)\n";
   }

@@ -123,6 +123,23 @@ void Simulation<D>::buildParticles() {
                                 "holds no lattice point at dx = " + std::to_string(spacing[k]) +
                                     " m: make it larger or dx smaller");
     }
+    // A region thinner than one kernel support (2 h) along an axis has no particle with its
+    // own matter on both sides: its density and gradients are not measured, and the errors
+    // are NaN or the size of the region (a dx in metres for millimetres).
+    const double support = support_ * scene_.hOverDx;
+    for (int a = 0; a < D; ++a) {
+      if (scene_.boundary[a][0] == "periodic") continue;  // a slab: its images continue it
+      const double across = (box.hi[a] - box.lo[a]) / spacing[k];
+      if (across >= support) continue;
+      std::ostringstream why;
+      why.precision(4);
+      why << "is " << across << " lattice spacings across "
+          << "xyz"[a] << " at dx = " << spacing[k] << " m, thinner than one kernel support ("
+          << support << " spacings): give dx <= " << (box.hi[a] - box.lo[a]) / support
+          << " m (10 spacings across, dx <= " << (box.hi[a] - box.lo[a]) / 10.0
+          << " m, for errors below the region's size)";
+      substantialNodes_[k].fail("region", why.str());
+    }
   }
   cloud_.layout.n = n;
   cloud_.state.assign(cloud_.layout.size(), 0.0);
@@ -132,6 +149,7 @@ void Simulation<D>::buildParticles() {
   cloud_.p.resize(n);
   cloud_.c.resize(n);
   cloud_.id.resize(n);
+  cloud_.region.resize(n);
   std::size_t i = 0;
   for (std::size_t k = 0; k < fill.size(); ++k) {
     SubstantialMatter* m = const_cast<SubstantialMatter*>(matterView_[k]);
@@ -148,6 +166,12 @@ void Simulation<D>::buildParticles() {
       cloud_.h[i] = scene_.hOverDx * spacing[k];
       cloud_.matter[i] = m->id();
       cloud_.id[i] = static_cast<std::int64_t>(i);
+      bool inBuffer = false;
+      for (int a = 0; a < D; ++a) {
+        const double tol = 1e-9 * std::max(1.0, std::abs(x[a]));
+        inBuffer |= x[a] < m->region().lo[a] - tol || x[a] > m->region().hi[a] + tol;
+      }
+      cloud_.region[i] = inBuffer ? 1 : 0;
     }
   }
   checkShapeOverlaps();
@@ -266,6 +290,7 @@ void Simulation<D>::permuteParticles(const std::vector<Index>& from) {
   permute(cloud_.p.data(), 1);
   permute(cloud_.c.data(), 1);
   permute(cloud_.id.data(), 1);
+  permute(cloud_.region.data(), 1);
   permute(initialX_.data(), D);
   permute(summedRho_.data(), 1);
   std::vector<Index> to(n);

@@ -13,11 +13,12 @@
 #include "framework/io/Hdf5Writer.hpp"
 #include "framework/io/XdmfWriter.hpp"
 #include "framework/run/Conservation.hpp"
+#include "framework/run/Plausibility.hpp"
+#include "framework/run/Provenance.hpp"
 #include "framework/run/Restart.hpp"
 #include "framework/run/RunGuards.hpp"
 #include "framework/run/RunOutput.hpp"
 #include "framework/run/Simulation.hpp"
-#include "framework/run/Version.hpp"
 
 #include "framework/diagnostics/RadialMetrics.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
@@ -42,6 +43,7 @@ io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
   s.m = cloud_.m.data();
   s.matter = cloud_.matter.data();
   s.id = cloud_.id.data();
+  s.region = cloud_.region.data();
   return s;
 }
 
@@ -84,15 +86,22 @@ RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoin
   summary.h5File = options.outDir / (stem + ".h5");
   summary.xdmfFile = options.outDir / (stem + ".xdmf");
   io::RunInfo info;
-  info.version = programVersion();
+  const Provenance provenance = provenanceOf(scene_, catalog_);
+  info.version = provenance.version;
   info.method = scene_.method;
   info.dimension = D;
-  info.sceneText = scene_.document->text();
+  info.sceneText = scene_.document->originText();
+  info.sceneFile = provenance.sceneFile;
+  info.sceneSha256 = provenance.sceneSha256;
+  info.sceneEffective = provenance.effectiveScene;
+  for (const auto& o : provenance.overrides) info.overrides += o + "\n";
+  info.plugins = provenance.pluginsText();
+  info.buildFlags = provenance.buildFlags;
   for (const auto& m : matters_) {
     info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
   }
   return RunOutput(options.outDir, summary.h5File, summary.xdmfFile, info, cloud_.size(), restart,
-                   options.restartFile);
+                   options.restartFile, options.force);
 }
 
 template <int D>
@@ -414,7 +423,24 @@ io::ErrorRecord errorRecord(const ErrorReport& r) {
 
 RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions& options,
                     bool run) {
-  auto go = [&](auto simulation) { return run ? simulation->run(options) : RunSummary{}; };
+  auto go = [&](auto simulation) {
+    const Plausibility plausible = checkPlausibility(*simulation, scene);
+    if (options.strict && !plausible.findings.empty()) {
+      std::string all;
+      for (const auto& f : plausible.findings) all += (all.empty() ? "" : "\n  ") + f;
+      throw InputError(all +
+                       "\n  (--strict makes these findings errors; docs/decisions.md, "
+                       "\"Plausibility checks\")");
+    }
+    if (options.warn) {
+      for (const auto& f : plausible.findings) options.warn(f);
+    }
+    RunSummary summary = run ? simulation->run(options) : RunSummary{};
+    summary.warnings = plausible.findings;
+    summary.estimatedSeconds = plausible.estimate.seconds;
+    summary.estimate = plausible.estimate.describe();
+    return summary;
+  };
   switch (scene.dimension) {
     case 1:
       return go(std::make_unique<Simulation<1>>(scene, catalog));

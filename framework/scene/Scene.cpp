@@ -98,6 +98,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   }
 
   for (auto& axis : s.boundary) axis = {"buffer", "buffer"};
+  s.bufferTime = s.tEnd;
   if (auto b = root.optionalTable("boundary")) {
     for (int a = 0; a < 3; ++a) {
       const auto kinds = b->stringOrStrings(kAxes[a]);
@@ -108,6 +109,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
       s.boundary[a] = {kinds.front(), kinds.back()};
     }
     s.bufferSafety = b->positive("buffer_safety", s.bufferSafety);
+    s.bufferTime = b->positive("buffer_time", s.tEnd);
   }
 
   if (auto g = root.optionalTable("guards")) {
@@ -133,7 +135,7 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
 }
 
 std::string Scene::stem() const {
-  return document->file().stem().string();
+  return document->stem();
 }
 
 }  // namespace pecm

@@ -26,6 +26,8 @@
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
 //   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
 //                    buffer_safety = 1.25
+//                    buffer_time = 1e-4      # the time the buffers are sized for (t_end);
+//                                            # a restart to a later t_end keeps the old one
 //   [guards]         particle_order = true   # stop when 1D particles pass each other by
 //                    order_tolerance = 0.5   # more than this many smoothing lengths
 //                    dt_collapse = 1e-6      # stop when the stable step falls below this
@@ -89,6 +91,7 @@ struct Scene {
   double outputEvery = 0.0;
   std::array<std::array<std::string, 2>, 3> boundary;  // [axis][side]
   double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels
+  double bufferTime = 0.0;     // [boundary] buffer_time: the time buffers are sized for (t_end)
   std::vector<std::string> plugins;
   std::vector<SceneNode> matters;
   std::vector<SceneNode> modules;  // [[module]] tables: modules the scene adds by `type`

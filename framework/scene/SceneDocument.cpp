@@ -11,9 +11,17 @@ namespace pecm {
 
 namespace {
 
-std::vector<std::string> splitPath(const std::string& path) {
+// "matter.0.eos.gamma" into its parts; "matter[0].eos" is taken as "matter.0.eos" too.
+std::vector<std::string> splitPath(std::string path) {
+  std::string dotted;
+  for (char c : path) {
+    if (c == '[')
+      dotted += '.';
+    else if (c != ']')
+      dotted += c;
+  }
   std::vector<std::string> parts;
-  std::stringstream s(path);
+  std::stringstream s(dotted);
   std::string part;
   while (std::getline(s, part, '.')) parts.push_back(part);
   return parts;
@@ -54,6 +62,9 @@ std::shared_ptr<SceneDocument> SceneDocument::fromString(
     const std::vector<std::string>& overrides) {
   auto doc = std::shared_ptr<SceneDocument>(new SceneDocument());
   doc->file_ = name;
+  doc->stem_ = name.stem().string();
+  doc->originFile_ = name.string();
+  doc->originText_ = text;
   doc->text_ = text;
   if (const auto problem = findUnsafeTomlText(text)) {
     throw InputError(name.string() + ":" + std::to_string(problem->line) + ":" +
@@ -113,6 +124,13 @@ void SceneDocument::applyOverride(const std::string& assignment) {
   // The parsed value carries positions in the one-line text "value = ...", not in the file:
   // its nodes are located by the --set instead (locate).
   markOverride(*target->get(parts.back()), assignment);
+  overrideList_.push_back(assignment);
+}
+
+std::string SceneDocument::effectiveText() const {
+  std::ostringstream out;
+  out << table_;
+  return out.str() + "\n";
 }
 
 void SceneDocument::markOverride(const toml::node& node, const std::string& assignment) {
@@ -138,6 +156,14 @@ std::string SceneDocument::locate(const toml::node& node) const {
 
 SceneNode SceneDocument::root() const {
   return SceneNode(shared_from_this(), &table_, "");
+}
+
+std::vector<std::pair<std::string, std::string>> SceneDocument::askedKeys() const {
+  std::vector<std::pair<std::string, std::string>> asked;
+  for (const auto& [table, known] : known_) {
+    for (const auto& key : known.keys) asked.emplace_back(known.path, key);
+  }
+  return asked;
 }
 
 void SceneDocument::checkUnknownKeys() const {

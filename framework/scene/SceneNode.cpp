@@ -258,7 +258,7 @@ std::vector<SceneNode> SceneNode::tableArray(std::string_view key) const {
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::table* t = (*arr)[i].as_table();
     if (!t) fail(key, "expected an array of tables, found " + typeName((*arr)[i]));
-    out.emplace_back(doc_, t, keyPath(key) + "[" + std::to_string(i) + "]");
+    out.emplace_back(doc_, t, keyPath(key) + "." + std::to_string(i));
   }
   return out;
 }

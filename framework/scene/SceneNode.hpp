@@ -22,7 +22,7 @@ class SceneNode {
  public:
   SceneNode(std::shared_ptr<const SceneDocument> doc, const toml::table* table, std::string path);
 
-  // Dotted path of this table inside the scene ("run", "matter[1].eos"); empty for the root.
+  // Dotted path of this table inside the scene ("run", "matter.1.eos"); empty for the root.
   const std::string& path() const { return path_; }
   std::string keyPath(std::string_view key) const;
 
@@ -84,9 +84,28 @@ class SceneDocument : public std::enable_shared_from_this<SceneDocument> {
   SceneNode root() const;
   // Throws InputError naming the first key that no part of the program asked for.
   void checkUnknownKeys() const;
+  // Every (table path, key) the program asked for so far, present in the scene or not.
+  std::vector<std::pair<std::string, std::string>> askedKeys() const;
 
   const std::filesystem::path& file() const { return file_; }
+  // The scene file a result comes from and its text as read (what output files record): this
+  // document's own unless set (a restart from a recorded scene keeps its first run's).
+  const std::string& originFile() const { return originFile_; }
+  const std::string& originText() const { return originText_; }
+  void setOrigin(std::string file, std::string text) {
+    originFile_ = std::move(file);
+    originText_ = std::move(text);
+  }
+  // The name output files take (DIR/<stem>.h5): the file's stem unless set.
+  const std::string& stem() const { return stem_; }
+  void setStem(std::string stem) { stem_ = std::move(stem); }
+  // The file's text as read, before any override.
   const std::string& text() const { return text_; }
+  // The scene the run sees, overrides applied, as TOML text (every number to 17 digits, so it
+  // parses back to the same doubles): what output files record as the effective scene.
+  std::string effectiveText() const;
+  // The `--set KEY=VALUE` assignments applied, in order.
+  const std::vector<std::string>& overrides() const { return overrideList_; }
   // The `--set KEY=VALUE` that put `node` (or the table or array holding it) into the scene,
   // or null for a node of the file.
   const std::string* overrideOf(const toml::node* node) const;
@@ -100,6 +119,8 @@ class SceneDocument : public std::enable_shared_from_this<SceneDocument> {
 
   toml::table table_;
   std::filesystem::path file_;
+  std::string stem_;
+  std::string originFile_, originText_;
   std::string text_;
   struct Known {
     std::string path;
@@ -107,6 +128,7 @@ class SceneDocument : public std::enable_shared_from_this<SceneDocument> {
   };
   mutable std::map<const toml::table*, Known> known_;
   std::map<const toml::node*, std::string> overrides_;
+  std::vector<std::string> overrideList_;
 };
 
 // Edit distance, for "did you mean" suggestions.

@@ -14,7 +14,7 @@ BufferBoundary<D>::BufferBoundary(const BoundarySetup<D>& setup)
     : axis_(setup.axis),
       side_(setup.side),
       domain_(setup.domain),
-      tEnd_(setup.scene.tEnd),
+      tEnd_(setup.scene.bufferTime),
       safety_(setup.scene.bufferSafety),
       file_(setup.scene.document->file().string()) {}
 

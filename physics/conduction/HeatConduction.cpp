@@ -1,6 +1,8 @@
 #include "physics/conduction/HeatConduction.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
@@ -74,6 +76,7 @@ void HeatConduction<D>::sweep(StageContext<D>& s) {
       rate += 4.0 * s.m[j] / (rhoi * s.density(pair.j)) * (ki * kj / (ki + kj)) *
               (temperature_[i] - temperature_[j]) * pairFactor(pair) * correction;
     });
+    smallestExplicitStep_ = std::min(smallestExplicitStep_, limit_.dt);
     s.de[i] += rate;
     const double cv = heatCapacity_[static_cast<std::size_t>(s.matter[i])];
     local.offer(kStableFactor * rhoi * cv * s.h[i] * s.h[i] / ki, static_cast<Index>(i),
@@ -84,6 +87,17 @@ void HeatConduction<D>::sweep(StageContext<D>& s) {
 template <int D>
 void HeatConduction<D>::evaluate(StageContext<D>& s) {
   std::visit([&](auto k) { sweep<decltype(k)>(s); }, s.kernel);
+}
+
+template <int D>
+std::string HeatConduction<D>::report() const {
+  if (!implicit_ || !std::isfinite(smallestExplicitStep_)) return {};
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "implicit; its explicit stable step would be %.3e s at Courant "
+                "number 1 (the smallest met)",
+                smallestExplicitStep_);
+  return line;
 }
 
 template class HeatConduction<1>;

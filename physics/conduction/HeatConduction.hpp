@@ -48,6 +48,9 @@ class HeatConduction final : public PhysicsModule<D> {
   void evaluate(StageContext<D>& s) override;
   StepLimit stableTimeStep() const override { return implicit_ ? StepLimit{} : limit_; }
   TimePart timePart() const override { return implicit_ ? TimePart::Implicit : TimePart::Explicit; }
+  // Implicit: the smallest explicit stable step it met, to weigh against the run's steps
+  // (docs/multiphysics.md, "Implicit or explicit").
+  std::string report() const override;
 
  private:
   template <class K>
@@ -59,6 +62,7 @@ class HeatConduction final : public PhysicsModule<D> {
   std::vector<double> conductivity_, heatCapacity_;  // per matter id
   std::vector<double> temperature_;                  // per particle, real then ghost
   StepLimit limit_;
+  double smallestExplicitStep_ = kInfinity;
 };
 
 extern template class HeatConduction<1>;

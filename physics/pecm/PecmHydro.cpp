@@ -15,8 +15,7 @@ namespace pecm {
 
 template <int D>
 PecmHydro<D>::PecmHydro(const RunSetup<D>& setup)
-    : reading_(PecmReading::read(setup.scene.method,
-                                 setup.scene.root.optionalTable(setup.scene.method))),
+    : reading_(PecmReading::read(setup.method, setup.scene.root.optionalTable(setup.method))),
       factors_(setup.matters) {
   summation_ = setup.requirements.densitySummation;
   etaCrit_ = 1.0 / setup.scene.hOverDx;

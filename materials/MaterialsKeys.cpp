@@ -1,0 +1,103 @@
+// The scene keys of the built-in matter classes (fluid, explosive, ray beam) and EOS
+// (ideal-gas, jwl, linear-mie-gruneisen): docs/scene-reference.md. The defaults and allowed
+// values are those of the readers in materials/*.cpp (and of the example plugins' EOS, whose
+// keys a scene may hold once the plugin is loaded). A table keyed by matter name (a beam's
+// absorption) is written with MATTER for the name.
+#include "materials/MaterialsBuiltins.hpp"
+
+namespace pecm {
+
+namespace {
+
+void addMatterClassKeys(KeyReference& keys) {
+  const std::string m = "matter.N";
+  const std::string substantial = "class \"fluid\" | \"explosive\"";
+  keys.add({
+      {m, "eos", "table", "", "required", "a table with `type`",
+       "the equation of state p(rho, e) and sound speed c(rho, e): matter.N.eos", substantial},
+      {m, "negative_pressure", "string", "", "\"allow\"", "\"allow\" | \"cavitate\"",
+       "tension as the EOS gives it, or the pressure floored at p_cavitation", "class \"fluid\""},
+      {m, "p_cavitation", "number", "Pa", "0", "only with negative_pressure = \"cavitate\"",
+       "the cavitation floor: p = max(p_EOS, p_cavitation); c is the EOS's (0 where it has none)",
+       "class \"fluid\""},
+      {m, "detonation", "table", "", "required", "", "the program burn into the products matter",
+       "class \"explosive\""},
+      {m, "direction", "array of numbers", "", "+x", "D components, finite, not zero",
+       "the beam's direction of propagation (normalised)", "class \"ray-beam\""},
+      {m, "intensity", "number or table", "W/m^2", "0", ">= 0; a table { t, value }",
+       "the intensity entering the matter: constant, or a piecewise-linear time profile",
+       "class \"ray-beam\""},
+      {m, "absorption", "table", "", "{} (kappa = 0 everywhere)", "substantial matters by name",
+       "mass absorption coefficient per matter in dI/ds = -kappa_m rho I (Beer-Lambert)",
+       "class \"ray-beam\""},
+  });
+  const std::string d = "matter.N.detonation", explosive = "class \"explosive\"";
+  keys.add({
+      {d, "point", "array of numbers", "m", "required", "D coordinates (1D: a number too)",
+       "the detonation point; a particle is lit at t_l = time + |X - point| / speed", explosive},
+      {d, "speed", "number or string", "m/s", "required", "> 0 | \"chapman-jouguet\"",
+       "detonation speed D; \"chapman-jouguet\": D_CJ of the products from the explosive's state",
+       explosive},
+      {d, "energy", "number", "J/kg", "0", ">= 0",
+       "chemical energy q released into the products over the burn width", explosive},
+      {d, "width", "number", "", "2", "> 0",
+       "burn width, in smoothing lengths h0 = h_over_dx dx (burn time width / D)", explosive},
+      {d, "time", "number", "s", "0", ">= 0", "the time the front leaves the point", explosive},
+      {d, "products", "string", "", "required", "a substantial matter of the scene, not itself",
+       "the matter the burnt particles move to (usually one without region)", explosive},
+  });
+  const std::string i = "matter.N.intensity", beam = "class \"ray-beam\"";
+  keys.add({
+      {i, "t", "array of numbers", "s", "required", "strictly increasing, not empty",
+       "the profile's times; the intensity is held beyond its ends", beam},
+      {i, "value", "array of numbers", "W/m^2", "required", "finite, >= 0, one per time",
+       "the intensity at each time, linear in between", beam},
+      {"matter.N.absorption", "MATTER", "number", "m^2/kg", "0",
+       ">= 0; MATTER a substantial matter",
+       "kappa_m of the matter named MATTER (absorption = { metal = 0.02 }); omitted: transparent",
+       beam},
+  });
+}
+
+void addEosKeys(KeyReference& keys) {
+  const std::string e = "matter.N.eos";
+  const std::string ideal = "eos type \"ideal-gas\"", jwl = "eos type \"jwl\"";
+  const std::string mg = "eos type \"linear-mie-gruneisen\"";
+  const std::string stiffened = "eos type \"stiffened-gas\" (plugin pecm_stiffened_gas)";
+  keys.add({
+      {e, "type", "string", "", "required",
+       "\"ideal-gas\" | \"jwl\" | \"linear-mie-gruneisen\" (pecm list: eos; plugins add more)",
+       "the EOS; its parameters follow", ""},
+      {e, "gamma", "number", "", "required", "> 1", "adiabatic index: p = (gamma - 1) rho e",
+       ideal},
+      {e, "A", "number", "Pa", "required", "> 0",
+       "first JWL coefficient: p = A (1 - omega/(R1 V)) e^(-R1 V) + B (...) + omega rho e", jwl},
+      {e, "B", "number", "Pa", "0", ">= 0",
+       "second JWL coefficient, of the (1 - omega/(R2 V)) e^(-R2 V) term", jwl},
+      {e, "R1", "number", "", "required", "> 0, > R2", "first JWL exponent (V = rho0 / rho)", jwl},
+      {e, "R2", "number", "", "required", "> 0", "second JWL exponent", jwl},
+      {e, "omega", "number", "", "required", "> 0", "Grueneisen coefficient omega (omega rho e)",
+       jwl},
+      {e, "rho0", "number", "kg/m^3", "the matter's rho", "> 0",
+       "reference density of V = rho0 / rho (the unreacted explosive's)", jwl},
+      {e, "c0", "number", "m/s", "0", ">= 0", "bulk sound speed: p = c0^2 (rho - rho0) + ...", mg},
+      {e, "gamma", "number", "", "required", ">= 1 (> 1 with sound_speed \"gamma-law\")",
+       "thermal term: p = ... + (gamma - 1) rho e (Table 2; 1: no thermal pressure)", mg},
+      {e, "rho0", "number", "kg/m^3", "the matter's rho", "> 0",
+       "reference density of the compression term c0^2 (rho - rho0)", mg},
+      {e, "sound_speed", "string", "", "\"consistent\"", "\"consistent\" | \"gamma-law\"",
+       "c^2 = c0^2 + (gamma - 1)(e + p/rho), or gamma (gamma - 1) e (Table 2's two formulas)", mg},
+      {e, "gamma", "number", "", "required", "> 1",
+       "adiabatic index: p = (gamma - 1) rho e - gamma p_inf", stiffened},
+      {e, "p_inf", "number", "Pa", "0", ">= 0", "stiffening pressure (water: 6.0e8)", stiffened},
+  });
+}
+
+}  // namespace
+
+void addMaterialKeys(KeyReference& keys) {
+  addMatterClassKeys(keys);
+  addEosKeys(keys);
+}
+
+}  // namespace pecm
