@@ -134,5 +134,7 @@ PYBIND11_MODULE(_pecm, m) {
       .def_property_readonly("dimension", &PySimulation::dimension)
       .def_property_readonly("method", &PySimulation::method)
       .def_property_readonly("exact_solution", &PySimulation::exactSolution,
-                             "riemann, noh, sedov or none (after a complete run).");
+                             "riemann, noh, sedov or none (after a complete run).")
+      .def_property_readonly("warnings", &PySimulation::warnings,
+                             "The plausibility warnings of pecm check, each naming its key.");
 }

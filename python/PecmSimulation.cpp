@@ -10,6 +10,7 @@
 
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
+#include "framework/run/Plausibility.hpp"
 #include "physics/PhysicsBuiltins.hpp"
 
 namespace pecm::python {
@@ -19,7 +20,12 @@ namespace {
 template <int D>
 class RunnerOf final : public Runner {
  public:
-  RunnerOf(const Scene& scene, const Catalog& catalog) : simulation_(scene, catalog) {}
+  RunnerOf(const Scene& scene, const Catalog& catalog)
+      : simulation_(scene, catalog), scene_(scene) {}
+
+  std::vector<std::string> warnings() const override {
+    return checkPlausibility(simulation_, scene_).findings;
+  }
 
   RunSummary run(const RunOptions& options) override { return simulation_.run(options); }
 
@@ -60,6 +66,7 @@ class RunnerOf final : public Runner {
 
  private:
   Simulation<D> simulation_;
+  const Scene& scene_;
 };
 
 }  // namespace
@@ -93,6 +100,7 @@ PySimulation::PySimulation(const std::filesystem::path& scene,
       runner_ = std::make_unique<RunnerOf<3>>(*scene_, *catalog_);
       break;
   }
+  warnings_ = runner_->warnings();
 }
 
 PySimulation::~PySimulation() = default;

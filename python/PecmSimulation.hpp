@@ -45,6 +45,8 @@ class Runner {
     Run,    // during or after the run: rho as a snapshot holds it (the summation, if any)
   };
   virtual FieldCopy fields(Moment moment) const = 0;
+  // The plausibility findings of `pecm check` (framework/run/Plausibility.hpp).
+  virtual std::vector<std::string> warnings() const = 0;
 };
 
 class PySimulation {
@@ -68,6 +70,8 @@ class PySimulation {
   int dimension() const { return scene_->dimension; }
   const std::string& method() const { return scene_->method; }
   const std::string& exactSolution() const { return exactSolution_; }
+  // The plausibility warnings `pecm run` prints before it starts (each naming its key).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // The particles' current fields: as built before run() (before a density summation or
   // summation_start adjusts them, so not always snapshot 0), at t_end after it (the last
   // snapshot's values), or where an aborted or interrupted run stopped.
@@ -91,6 +95,7 @@ class PySimulation {
   // again after every snapshot.
   std::optional<FieldCopy> final_;
   std::string exactSolution_ = "none";
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace pecm::python

@@ -214,6 +214,17 @@ class BadInputAndStops(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertEqual(stderr.strip(), "error: " + message)
 
+    def test_plausibility_warnings_are_those_of_pecm_check(self):
+        self.assertEqual(pecm.Simulation(SOD, set=SETS).warnings, [])
+        few = ["discretization.dx=0.06"]
+        warnings = pecm.Simulation(SOD, set=few).warnings
+        self.assertEqual(len(warnings), 2)
+        self.assertIn("matter.0.region: 8.333 particles across x", warnings[0])
+        code, stdout, _ = cli("check", SOD, "--set", few[0])
+        self.assertEqual(code, 0)
+        self.assertEqual([l[len("warning: "):] for l in stdout.splitlines()
+                          if l.startswith("warning: ")], warnings)
+
     def test_bad_method_and_missing_file_raise_value_error(self):
         with self.assertRaisesRegex(ValueError, "unknown method 'sphh'; did you mean 'sph'"):
             pecm.Simulation(SOD, method="sphh")
