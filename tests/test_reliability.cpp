@@ -365,6 +365,14 @@ TEST(Restart, DamagedRestartFilesAreInputErrors) {
   });
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(prefix + "dataset 'id' holds 0 twice"), std::string::npos) << r.output;
+  // A file cut short (a copy that stopped half way): not a pecm output file any more.
+  const fs::path cut = out / "cut.h5";
+  fs::copy_file(out / "sod.h5", cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(cut) / 2);
+  r = pecmCommand("run --restart " + cut.string() + " --out " + (out / "cut").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--restart " + cut.string() + ": "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "cut"));
 }
 
 // The same scene run twice writes the same numbers in every snapshot and the history.
