@@ -12,6 +12,8 @@
 
 #include "framework/base/Sha256.hpp"
 #include "framework/io/Hdf5Reader.hpp"
+
+#include <hdf5.h>
 #include "tests/PecmCommand.hpp"
 #include "tests/SameFields.hpp"
 
@@ -187,4 +189,62 @@ TEST(Output, RegionFlagsTheBuffersParticles) {
   EXPECT_NE(xdmf.find("<Information Name=\"matter\" Value=\"0 = metal, 1 = products\"/>"),
             std::string::npos);
   EXPECT_NE(xdmf.find("ex4.h5:/snapshots/000000/region"), std::string::npos);
+}
+
+// [output] checkpoint_every and fields: every fifth snapshot (and the last) holds every dataset,
+// the others x, id, matter, m, rho and p; the XDMF lists what each holds; a restart continues from
+// the last checkpoint (the snapshots after it are written again, bit for bit).
+TEST(Output, CheckpointsAndAFieldSelection) {
+  const fs::path out = freshDir("checkpoints"), full = freshDir("checkpoints-full");
+  const std::string set =
+      " --quiet --method sph --set discretization.dx=5e-3 --set boundary.x=\\\"wall\\\" --set "
+      "output.every=0.02";
+  const std::string select = " --set output.checkpoint_every=0.1 --set output.fields=[\\\"p\\\"]";
+  ASSERT_EQ(runPecm("run " + kSod + set + select + " --out " + out.string()).code, 0);
+  ASSERT_EQ(runPecm("run " + kSod + set + " --out " + full.string()).code, 0);
+  const fs::path file = out / "sod.h5";
+  {
+    const pecm::io::Hdf5Reader r(file), all(full / "sod.h5");
+    ASSERT_EQ(r.snapshots().size(), 11u);
+    for (std::size_t k = 0; k < 11; ++k) {
+      EXPECT_EQ(r.snapshots()[k].checkpoint, k % 5 == 0) << k;
+      const auto s = r.read(k), a = all.read(k);
+      EXPECT_EQ(s.rho, a.rho) << k;
+      EXPECT_EQ(s.x, a.x) << k;
+      if (k % 5 == 0) {
+        expectSameFields(s, a, "checkpoint " + std::to_string(k));
+      } else {
+        EXPECT_TRUE(s.e.empty() && s.v.empty() && s.h.empty()) << k;
+        EXPECT_EQ(s.p, a.p) << k;
+      }
+    }
+  }
+  const std::string xdmf = fileText(out / "sod.xdmf");
+  EXPECT_NE(xdmf.find("sod.h5:/snapshots/000001/p<"), std::string::npos);
+  EXPECT_EQ(xdmf.find("sod.h5:/snapshots/000001/e<"), std::string::npos);
+  EXPECT_NE(xdmf.find("sod.h5:/snapshots/000005/e<"), std::string::npos);
+  // The last checkpoint removed: the restart goes back to snapshot 5, not to snapshot 9.
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Ldelete(f, "snapshots/000010", H5P_DEFAULT);
+  H5Fclose(f);
+  const auto r = runPecm("run --restart " + file.string() + " --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const pecm::io::Hdf5Reader again(file), all(full / "sod.h5");
+  ASSERT_EQ(again.snapshots().size(), 11u);
+  expectSameFields(again.read(10), all.read(10), "the last checkpoint, written again");
+  EXPECT_EQ(again.read(7).rho, all.read(7).rho);
+}
+
+TEST(Output, ACheckpointCadenceMustBeAMultiple) {
+  auto r = runPecm("check " + kSod + " --set output.every=0.02 --set output.checkpoint_every=0.05" +
+                   " --set output.fields=[\\\"p\\\"]");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("output.checkpoint_every: must be a whole multiple of output.every"),
+            std::string::npos)
+      << r.output;
+  r = runPecm("check " + kSod + " --set output.fields=[\\\"pp\\\"]");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown field \"pp\"; did you mean \"p\"?"), std::string::npos)
+      << r.output;
 }

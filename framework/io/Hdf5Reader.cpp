@@ -102,6 +102,8 @@ Hdf5Reader::Hdf5Reader(const fs::path& file) : path_(file) {
         static_cast<long>(readScalar<std::int64_t>(g.get(), "step", H5T_NATIVE_INT64, file));
     info.status = readString(g.get(), "status", file);
     if (info.status.empty()) info.status = "complete";  // files written before the attribute
+    info.checkpoint = H5Aexists(g.get(), "checkpoint") <= 0 ||
+                      readScalar<std::int32_t>(g.get(), "checkpoint", H5T_NATIVE_INT32, file) != 0;
     snapshots_.push_back(info);
   }
 }
@@ -122,8 +124,13 @@ SnapshotData Hdf5Reader::read(std::size_t index) const {
   s.step = info.step;
   s.status = info.status;
   s.reason = readString(g.get(), "reason", path_);
+  // A snapshot that is no checkpoint holds x, id and its [output] fields: the others are empty.
+  auto present = [&](const char* name) {
+    return info.checkpoint || H5Lexists(g.get(), name, H5P_DEFAULT) > 0;
+  };
   auto doubles = [&](const char* name) {
-    return readAll<double>(g.get(), name, H5T_NATIVE_DOUBLE, path_);
+    return present(name) ? readAll<double>(g.get(), name, H5T_NATIVE_DOUBLE, path_)
+                         : std::vector<double>{};
   };
   s.x = doubles("x");
   s.v = doubles("v");
@@ -133,7 +140,9 @@ SnapshotData Hdf5Reader::read(std::size_t index) const {
   s.c = doubles("c");
   s.h = doubles("h");
   s.m = doubles("m");
-  s.matter = readAll<std::int32_t>(g.get(), "matter", H5T_NATIVE_INT32, path_);
+  if (present("matter")) {
+    s.matter = readAll<std::int32_t>(g.get(), "matter", H5T_NATIVE_INT32, path_);
+  }
   s.id = readAll<std::int64_t>(g.get(), "id", H5T_NATIVE_INT64, path_);
   if (H5Lexists(g.get(), "region", H5P_DEFAULT) > 0) {
     s.region = readAll<std::int32_t>(g.get(), "region", H5T_NATIVE_INT32, path_);

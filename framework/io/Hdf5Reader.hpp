@@ -28,7 +28,8 @@ struct SnapshotInfo {
   std::string name;  // "000003"
   double time = 0.0;
   long step = 0;
-  std::string status;  // "complete", "aborted", "interrupted"
+  std::string status;      // "complete", "aborted", "interrupted"
+  bool checkpoint = true;  // every dataset (a restart point); else x, id and [output] fields
 };
 
 class Hdf5Reader {

@@ -136,6 +136,13 @@ void validateMatterName(const std::string& name, const fs::path& file) {
 
 void validateSnapshot(const SnapshotView& s, const fs::path& file) {
   if (s.n == 0) return;
+  if (!s.checkpoint) {
+    if (!s.x || !s.id) {
+      throw std::runtime_error("writeSnapshot for '" + file.string() +
+                               "': x or id is null while n > 0");
+    }
+    return;
+  }
   const void* fields[] = {s.x, s.v, s.rho, s.e, s.p, s.c, s.h, s.m, s.matter, s.id};
   if (std::any_of(std::begin(fields), std::end(fields), [](const void* f) { return !f; })) {
     throw std::runtime_error("writeSnapshot for '" + file.string() +
@@ -300,8 +307,12 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     const hsize_t n = s.n;
     const std::vector<hsize_t> vectorDims{n, static_cast<hsize_t>(dimension_)};
     const std::vector<hsize_t> scalarDims{n};
+    const std::int32_t checkpoint = s.checkpoint ? 1 : 0;
+    writeAttribute(g, "checkpoint", H5T_STD_I32LE, H5T_NATIVE_INT32, &checkpoint, path_);
+    // A snapshot that is no checkpoint leaves out the fields it was given no pointer for.
     auto writeDoubles = [&](const char* name, const double* data, const std::vector<hsize_t>& d) {
-      writeDataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, d, path_);
+      if (data || s.checkpoint)
+        writeDataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, d, path_);
     };
     writeDoubles("x", s.x, vectorDims);
     writeDoubles("v", s.v, vectorDims);
@@ -311,12 +322,16 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     writeDoubles("c", s.c, scalarDims);
     writeDoubles("h", s.h, scalarDims);
     writeDoubles("m", s.m, scalarDims);
-    writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_);
+    if (s.matter || s.checkpoint) {
+      writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_);
+    }
     writeDataset(g, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, s.id, scalarDims, path_);
-    // Every snapshot has `region` (the XDMF lists it): all in the domain if the view has none.
+    // A checkpoint has `region` (the XDMF lists it): all in the domain if the view has none.
     const std::vector<std::int32_t> domain(s.region ? 0 : s.n, 0);
-    writeDataset(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT32, s.region ? s.region : domain.data(),
-                 scalarDims, path_);
+    if (s.region || s.checkpoint) {
+      writeDataset(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT32,
+                   s.region ? s.region : domain.data(), scalarDims, path_);
+    }
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
   const std::string name = snapshotName(snapshotCount_);

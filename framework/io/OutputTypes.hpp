@@ -54,6 +54,9 @@ struct SnapshotView {
   std::string status = "complete";
   std::string reason;
   const std::int32_t* region = nullptr;  // 0 domain, 1 buffer (null: every particle 0)
+  // A checkpoint holds every dataset (a restart point); another snapshot x, id, matter, m, rho and the
+  // fields whose pointers are not null ([output] fields).
+  bool checkpoint = true;
 };
 
 // Global conserved quantities at one output time; only the first D momentum components are stored.

@@ -102,8 +102,9 @@ XdmfWriter::XdmfWriter(fs::path xdmfFile, std::string h5FileName, int dimension,
   }
 }
 
-void XdmfWriter::addSnapshot(const std::string& groupName, double time, std::size_t n) {
-  entries_.push_back(Entry{groupName, time, n});
+void XdmfWriter::addSnapshot(const std::string& groupName, double time, std::size_t n,
+                             std::vector<std::string> fields) {
+  entries_.push_back(Entry{groupName, time, n, std::move(fields)});
   maxN_ = std::max(maxN_, n);
   writeAtomically(render());
 }
@@ -165,7 +166,12 @@ void XdmfWriter::renderGrid(std::string& out, const Entry& entry) const {
   }
   xml.line(d, "</Geometry>");
 
+  auto holds = [&](const std::string& name) {
+    return entry.fields.empty() ||
+           std::find(entry.fields.begin(), entry.fields.end(), name) != entry.fields.end();
+  };
   auto attribute = [&](const std::string& name, const char* type, auto&& body) {
+    if (!holds(name == "v_x" ? "v" : name)) return;  // 1D's v_x is the dataset v
     xml.line(d, "<Attribute Name=\"" + name + "\" AttributeType=\"" + type + "\" Center=\"Node\">");
     body();
     xml.line(d, "</Attribute>");

@@ -18,13 +18,16 @@ class XdmfWriter {
 
   // For dimension 1 the HDF5 file must hold /xdmf/zeros with exactly as many rows as the largest
   // n passed so far: call Hdf5Writer::writeZeros(n) with the same n before each addSnapshot.
-  void addSnapshot(const std::string& groupName /* "000003" */, double time, std::size_t n);
+  // `fields`: the attributes the snapshot holds (empty: all, a checkpoint).
+  void addSnapshot(const std::string& groupName /* "000003" */, double time, std::size_t n,
+                   std::vector<std::string> fields = {});
 
  private:
   struct Entry {
     std::string group;
     double time = 0;
     std::size_t n = 0;
+    std::vector<std::string> fields;  // empty: all
   };
 
   std::string render() const;

@@ -67,6 +67,27 @@ io::SnapshotData readChecked(const io::Hdf5Reader& reader, std::size_t index, in
   return s;
 }
 
+// A snapshot between checkpoints ([output] fields): x, id, matter, m and rho are all the
+// interface gap needs of it.
+io::SnapshotData readPositions(const io::Hdf5Reader& reader, std::size_t index, int dimension,
+                               const std::string& where) {
+  io::SnapshotData s;
+  try {
+    s = reader.read(index);
+  } catch (const std::exception& e) {
+    throw InputError(where + "snapshot " + reader.snapshots()[index].name + ": " + e.what() +
+                     "; the file is damaged");
+  }
+  const std::size_t n = s.id.size();
+  if (s.x.size() != n * static_cast<std::size_t>(dimension) || s.matter.size() != n ||
+      s.m.size() != n || s.rho.size() != n) {
+    throw InputError(where + "snapshot " + reader.snapshots()[index].name +
+                     ": datasets 'x', 'matter', 'm' and 'rho' do not match 'id'; the file is "
+                     "damaged");
+  }
+  return s;
+}
+
 }  // namespace
 
 RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, std::size_t n,
@@ -86,14 +107,14 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
   const auto& list = reader->snapshots();
   std::size_t index = list.size();
   for (std::size_t k = list.size(); k-- > 0;) {
-    if (list[k].status != "aborted") {
+    if (list[k].status != "aborted" && list[k].checkpoint) {
       index = k;
       break;
     }
   }
   if (index == list.size()) {
     throw InputError(where + "the file holds no snapshot to continue from (" +
-                     std::to_string(list.size()) + " snapshots, none complete)");
+                     std::to_string(list.size()) + " snapshots, none a complete checkpoint)");
   }
   RestartPoint r;
   r.index = index;
@@ -144,7 +165,10 @@ RestartPoint readRestartPoint(const std::filesystem::path& file, int dimension, 
   }
   if (gapMatters) {
     for (std::size_t k = 0; k <= index; ++k) {
-      const io::SnapshotData earlier = k == index ? s : readChecked(*reader, k, dimension, where);
+      const io::SnapshotData earlier = k == index ? s
+                                       : list[k].checkpoint
+                                           ? readChecked(*reader, k, dimension, where)
+                                           : readPositions(*reader, k, dimension, where);
       r.gapTimes.push_back(earlier.time);
       r.gaps.push_back(
           interfaceGap(earlier.view(), dimension, gapMatters->first, gapMatters->second));

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <system_error>
 
@@ -38,7 +39,9 @@ void refuseOverwritingAnotherScene(const std::filesystem::path& h5File, const io
 RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
                      const std::filesystem::path& xdmfFile, const io::RunInfo& info,
                      std::size_t particles, const RestartPoint* restart,
-                     const std::filesystem::path& restartFile, bool force) {
+                     const std::filesystem::path& restartFile, bool force,
+                     OutputSelection selection)
+    : selection_(std::move(selection)) {
   std::error_code failed;
   std::filesystem::create_directories(dir, failed);
   if (failed || access(dir.c_str(), W_OK) != 0) {
@@ -61,7 +64,10 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::pa
     }
     h5_ = std::make_unique<io::Hdf5Writer>(h5File, io::Hdf5Writer::Resume{restart->index + 1});
     h5_->writeProvenance(info);
-    for (const io::SnapshotInfo& s : restart->kept) xdmf_->addSnapshot(s.name, s.time, particles);
+    for (const io::SnapshotInfo& s : restart->kept) {
+      xdmf_->addSnapshot(s.name, s.time, particles,
+                         s.checkpoint ? std::vector<std::string>{} : selection_.fields);
+    }
   } else {
     refuseOverwritingAnotherScene(h5File, info, force);
     h5_ = std::make_unique<io::Hdf5Writer>(h5File, info);
@@ -74,11 +80,32 @@ void RunOutput::write(io::SnapshotView view, const io::HistoryRow& row, const st
   if (!h5_) return;
   view.status = status;
   view.reason = reason;
+  const std::size_t index = h5_->snapshotCount();
+  view.checkpoint = selection_.fields.empty() ||
+                    index % static_cast<std::size_t>(selection_.checkpointRatio) == 0 ||
+                    status != "complete" || view.time >= selection_.tEnd * (1.0 - 1e-12);
+  if (!view.checkpoint) {
+    auto keep = [&](const char* name) {
+      return std::find(selection_.fields.begin(), selection_.fields.end(), name) !=
+             selection_.fields.end();
+    };
+    if (!keep("v")) view.v = nullptr;
+    if (!keep("e")) view.e = nullptr;
+    if (!keep("p")) view.p = nullptr;
+    if (!keep("c")) view.c = nullptr;
+    if (!keep("h")) view.h = nullptr;
+    if (!keep("region")) view.region = nullptr;
+  }
   h5_->writeSnapshot(view);
   h5_->appendHistory(row);
   char name[16];
   std::snprintf(name, sizeof name, "%06zu", h5_->snapshotCount() - 1);
-  xdmf_->addSnapshot(name, view.time, view.n);
+  std::vector<std::string> fields;
+  if (!view.checkpoint) {
+    fields = selection_.fields;
+    fields.insert(fields.end(), {"x", "id", "matter", "m", "rho"});
+  }
+  xdmf_->addSnapshot(name, view.time, view.n, fields);
 }
 
 void RunOutput::finish(const std::string& status, const std::string& reason) {

@@ -16,6 +16,16 @@
 
 namespace pecm {
 
+// Which snapshots are checkpoints (every dataset, restart points) and what the others hold
+// ([output] checkpoint_every, fields; docs/output-format.md).
+struct OutputSelection {
+  long checkpointRatio = 1;  // every k-th snapshot (0, k, 2k, ...) is a checkpoint
+  // The others' datasets besides x, id, matter, m and rho (which the interface gap of a
+  // restart's earlier snapshots needs); empty: every snapshot a checkpoint.
+  std::vector<std::string> fields;
+  double tEnd = 0.0;  // the last snapshot, at t_end, is a checkpoint
+};
+
 class RunOutput {
  public:
   RunOutput() = default;
@@ -25,7 +35,7 @@ class RunOutput {
   RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
             const std::filesystem::path& xdmfFile, const io::RunInfo& info, std::size_t particles,
             const RestartPoint* restart, const std::filesystem::path& restartFile,
-            bool force = false);
+            bool force = false, OutputSelection selection = {});
 
   bool writing() const { return h5_ != nullptr; }
   // A snapshot (with its status and reason) and its history row.
@@ -40,6 +50,7 @@ class RunOutput {
  private:
   std::unique_ptr<io::Hdf5Writer> h5_;
   std::unique_ptr<io::XdmfWriter> xdmf_;
+  OutputSelection selection_;
 };
 
 }  // namespace pecm

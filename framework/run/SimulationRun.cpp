@@ -100,8 +100,12 @@ RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoin
   for (const auto& m : matters_) {
     info.matters.push_back({m->name(), m->id(), m->className(), m->describe()});
   }
+  OutputSelection selection;
+  selection.checkpointRatio = scene_.checkpointRatio;
+  selection.fields = scene_.outputFields;
+  selection.tEnd = scene_.tEnd;
   return RunOutput(options.outDir, summary.h5File, summary.xdmfFile, info, cloud_.size(), restart,
-                   options.restartFile, options.force);
+                   options.restartFile, options.force, selection);
 }
 
 template <int D>

@@ -1,5 +1,8 @@
 #include "framework/scene/Scene.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "framework/base/Errors.hpp"
 #include "framework/base/Types.hpp"
 #include "framework/kernels/Kernels.hpp"
@@ -95,6 +98,30 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
   s.outputEvery = s.tEnd / 10.0;
   if (auto out = root.optionalTable("output")) {
     s.outputEvery = out->positive("every", s.outputEvery);
+    const double checkpoints = out->positive("checkpoint_every", s.outputEvery);
+    const double ratio = checkpoints / s.outputEvery;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1.0) {
+      out->fail("checkpoint_every", "must be a whole multiple of output.every (" +
+                                        std::to_string(s.outputEvery) + " s)");
+    }
+    s.checkpointRatio = static_cast<long>(std::round(ratio));
+    static const std::vector<std::string> kFields = {"v", "e", "p", "c", "h", "region"};
+    for (const std::string& f : out->strings("fields")) {
+      if (std::find(kFields.begin(), kFields.end(), f) == kFields.end()) {
+        const std::string near = closestMatch(f, kFields);
+        std::string list;
+        for (const auto& name : kFields) list += (list.empty() ? "" : ", ") + name;
+        out->fail("fields",
+                  "unknown field \"" + f + "\"" +
+                      (near.empty() ? "" : "; did you mean \"" + near + "\"?") +
+                      " Valid fields (x, id, matter, m and rho are always written): " + list);
+      }
+      s.outputFields.push_back(f);
+    }
+    if (s.checkpointRatio > 1 && !out->has("fields")) {
+      out->fail("checkpoint_every",
+                "needs output.fields: the snapshots between checkpoints hold x, id and those");
+    }
   }
 
   for (auto& axis : s.boundary) axis = {"buffer", "buffer"};

@@ -24,6 +24,10 @@
 //                    particle on its own power-of-two step, BinnedLeapfrogIntegrator.hpp)
 //                    (step = "adaptive": ARKODE error control, rtol, atol; cfl caps the step)
 //   [output]         every = 5.0e-6        # time between snapshots (default t_end / 10)
+//                    checkpoint_every = 5e-5 # full snapshots (restart points), a multiple
+//                                            # of every (default: every snapshot)
+//                    fields = ["p", "e"]     # what the other snapshots hold besides x, id,
+//                                            # matter, m and rho
 //   [boundary]       x = "buffer"          # or ["wall", "buffer"]; y, z in 2D/3D
 //                    buffer_safety = 1.25
 //                    buffer_time = 1e-4      # the time the buffers are sized for (t_end);
@@ -89,6 +93,8 @@ struct Scene {
   IntegratorSettings integrator;
   GuardSettings guards;
   double outputEvery = 0.0;
+  long checkpointRatio = 1;               // [output] checkpoint_every / every
+  std::vector<std::string> outputFields;  // [output] fields of the other snapshots (empty: all)
   std::array<std::array<std::string, 2>, 3> boundary;  // [axis][side]
   double bufferSafety = 1.25;  // buffer width factor on the distance a signal travels
   double bufferTime = 0.0;     // [boundary] buffer_time: the time buffers are sized for (t_end)

@@ -96,6 +96,11 @@ void addIntegratorKeys(KeyReference& keys) {
 void addOutputBoundaryGuardMetricKeys(KeyReference& keys) {
   keys.add({
       {"output", "every", "number", "s", "t_end / 10", "> 0", "time between snapshots", ""},
+      {"output", "checkpoint_every", "number", "s", "every", "a whole multiple of every",
+       "time between checkpoints: snapshots with every dataset, the restart points", ""},
+      {"output", "fields", "array of strings", "", "all",
+       "\"v\" \"e\" \"p\" \"c\" \"h\" \"region\"",
+       "what the snapshots between checkpoints hold besides x, id, matter, m and rho", ""},
       {"boundary", "x", "string or [low, high]", "", "\"buffer\"",
        "\"buffer\" | \"wall\" | \"free\" | \"periodic\" (pecm list: boundaries)",
        "the x faces: one kind for both or [low, high]", ""},
