@@ -54,8 +54,8 @@ struct SnapshotView {
   std::string status = "complete";
   std::string reason;
   const std::int32_t* region = nullptr;  // 0 domain, 1 buffer (null: every particle 0)
-  // A checkpoint holds every dataset (a restart point); another snapshot x, id, matter, m, rho and the
-  // fields whose pointers are not null ([output] fields).
+  // A checkpoint holds every dataset (a restart point); another snapshot x, id, matter, m, rho and
+  // the fields whose pointers are not null ([output] fields).
   bool checkpoint = true;
 };
 
