@@ -15,18 +15,22 @@ namespace {
 
 // Two scenes with the same stem (scenes/2d/noh.toml, scenes/3d/noh.toml) write the same
 // DIR/noh.h5: the second is refused unless forced, rather than silently replacing the first's
-// results. A rerun of the same scene file replaces its own output.
+// results. A rerun of the same scene (the same file, or the same text) replaces its output.
 void refuseOverwritingAnotherScene(const std::filesystem::path& h5File, const io::RunInfo& info,
                                    bool force) {
   if (force || !std::filesystem::exists(h5File)) return;
-  std::string earlier;
+  std::string earlier, earlierSha256;
   try {
-    earlier = io::Hdf5Reader(h5File).attribute("scene_file");
+    const io::Hdf5Reader reader(h5File);
+    earlier = reader.attribute("scene_file");
+    earlierSha256 = reader.attribute("scene_sha256");
   } catch (const std::exception&) {
     return;  // not a pecm output file: replaced, as before
   }
-  if (earlier.empty() || std::filesystem::weakly_canonical(earlier) ==
-                             std::filesystem::weakly_canonical(info.sceneFile)) {
+  // The same scene: the same file, or a file with the same text (run from another folder).
+  if (earlier.empty() || earlierSha256 == info.sceneSha256 ||
+      std::filesystem::weakly_canonical(earlier) ==
+          std::filesystem::weakly_canonical(info.sceneFile)) {
     return;
   }
   throw InputError("--out: " + h5File.string() + " holds the results of " + earlier +
