@@ -75,8 +75,7 @@ struct RunSummary {
   ErrorReport report;  // drifts; errors against the exact solution where the scene has one
   std::string exactFailure;
   std::vector<std::string> warnings;  // the plausibility findings (Plausibility.hpp)
-  double estimatedSeconds = 0.0;      // the run-time estimate before the run
-  std::string estimate;               // its description
+  std::string estimate;               // the run-time estimate before the run
 };
 
 // The /errors group of the output file for a report.

@@ -441,7 +441,6 @@ RunSummary runScene(const Scene& scene, const Catalog& catalog, const RunOptions
     }
     RunSummary summary = run ? simulation->run(options) : RunSummary{};
     summary.warnings = plausible.findings;
-    summary.estimatedSeconds = plausible.estimate.seconds;
     summary.estimate = plausible.estimate.describe();
     return summary;
   };
