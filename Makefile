@@ -4,7 +4,8 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-program-options-dev \
   libsundials-dev libhdf5-dev libgtest-dev libtomlplusplus-dev ninja-build cmake g++ \
-  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format pybind11-dev python3-pybind11
+  python3-numpy python3-h5py python3-matplotlib libbenchmark-dev clang-format pybind11-dev python3-pybind11 \
+  libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev
 
 .PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 pecm-terms bench-3d-sedov bench-3d-box bench-micro \
   test-asan fuzz deps-clang stress multid multiphysics scene-reference
@@ -43,7 +44,8 @@ test: build
 # fails its test), with clang at -O1 (GCC takes 3x as long on the method files with the
 # sanitizers, 2m54s against 57s for one). CI runs it after `make test` without the tests
 # labelled sweep (the 1 mm sweep of the paper scenes, 31 min alone under the sanitizers),
-# paraview and long (ASAN_CTEST_FLAGS="-LE 'sweep|paraview|long'"; tests/CMakeLists.txt).
+# paraview and long, and without mpi, the runs on several ranks under mpirun, which it leaves
+# to the plain build (ASAN_CTEST_FLAGS="-LE 'sweep|paraview|long|mpi'"; tests/CMakeLists.txt).
 ASAN_BUILD ?= $(BUILD)-asan
 ASAN_CXXFLAGS ?= -O1 -DNDEBUG -gline-tables-only
 ASAN_CTEST_FLAGS ?=

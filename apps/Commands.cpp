@@ -231,6 +231,20 @@ int commandRun(const CommandOptions& options) {
         s.implicitEvaluations, s.linearIterations, s.steps,
         s.endTime / static_cast<double>(s.steps));
   }
+  std::string ranks;
+  if (s.ranks > 1) {
+    std::printf(
+        "  ranks: %d (Zoltan RCB), %ld migrations; at the last neighbour rebuild %ld remote "
+        "ghosts on all ranks (%.1f%% of the particles), up to %ld neighbour ranks each; "
+        "%.1f halo exchanges per right-hand side, %.3g MB sent per right-hand side\n",
+        s.ranks, s.migrations, s.haloParticles,
+        100.0 * static_cast<double>(s.haloParticles) / static_cast<double>(s.particles),
+        s.haloNeighbours,
+        static_cast<double>(s.haloExchanges) / static_cast<double>(std::max(1L, s.rhsEvaluations)),
+        s.haloBytes / 1e6 / static_cast<double>(std::max(1L, s.rhsEvaluations)));
+    ranks = " ranks=" + std::to_string(s.ranks) + " migrations=" + std::to_string(s.migrations) +
+            " halo=" + std::to_string(s.haloParticles);
+  }
   if (!s.h5File.empty()) {
     std::printf("  wrote %s and %s\n", s.h5File.c_str(), s.xdmfFile.c_str());
   }
@@ -238,7 +252,7 @@ int commandRun(const CommandOptions& options) {
       "result: method=%s steps=%ld wall_s=%.4f%s dE_rel=%.3e dP_rel=%.3e mass_drift=%.3e "
       "particles=%zu rhs_evals=%ld updates=%ld neighbor_builds=%ld neighbor_lists=%ld "
       "integrator_bytes_per_particle=%.0f "
-      "inversion_steps=%ld inversion_depth=%.3e threads=%d%s\n",
+      "inversion_steps=%ld inversion_depth=%.3e threads=%d%s%s\n",
       s.method.c_str(), s.steps, s.wallSeconds, errors.c_str(), r.dERel, r.dPRel, massDrift,
       s.particles, s.rhsEvaluations, s.particleUpdates, s.neighborBuilds, s.neighborLists,
       8.0 * static_cast<double>(s.integratorReals) / static_cast<double>(s.particles),
@@ -246,7 +260,8 @@ int commandRun(const CommandOptions& options) {
       s.implicitEvaluations > 0 ? (" implicit_evals=" + std::to_string(s.implicitEvaluations) +
                                    " linear_iters=" + std::to_string(s.linearIterations))
                                       .c_str()
-                                : "");
+                                : "",
+      ranks.c_str());
   return 0;
 }
 

@@ -16,17 +16,23 @@
 // An option that does not apply to the command is refused (exit 2).
 // Exit codes: 0 success, 2 bad input, 3 unstable or non-physical run, 130/143 stopped by
 // SIGINT/SIGTERM (after a final snapshot), 1 anything else.
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#ifdef PECM_WITH_MPI
+#include <mpi.h>
+#endif
 
 #include "apps/Commands.hpp"
 #include "framework/base/Errors.hpp"
@@ -132,9 +138,49 @@ bool knownCommand(const std::string& command) {
   return false;
 }
 
+// MPI for a program started by mpirun (docs/distributed.md): initialized before anything else
+// and finalized when main returns. Only rank 0 writes to the terminal: every rank reaches the
+// same result and the same errors (the run's collective decisions), and rank 0 says them once
+// (PECM_RANK_OUTPUT=1 keeps every rank's output).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv) {
+#ifdef PECM_WITH_MPI
+    const bool launched =
+        std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+    if (!launched) return;
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    active_ = true;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    const char* keep = std::getenv("PECM_RANK_OUTPUT");
+    if (rank != 0 && !(keep && std::string(keep) == "1")) {
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+      close(null);
+    }
+#else
+    (void)argc, (void)argv;
+#endif
+  }
+  ~MpiSession() {
+#ifdef PECM_WITH_MPI
+    if (active_) MPI_Finalize();
+#endif
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+ private:
+  bool active_ = false;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const MpiSession mpi(argc, argv);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << usage();
     return argc < 2 ? 2 : 0;

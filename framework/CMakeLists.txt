@@ -49,7 +49,20 @@ if(PECM_WITH_OPENMP)
   set(pecm_openmp OpenMP::OpenMP_CXX)
 endif()
 
-pecm_layer(base PUBLIC_LIBS Eigen3::Eigen ${pecm_openmp})
+set(pecm_mpi "")
+set(pecm_mpi_vector "")
+set(pecm_zoltan "")
+if(PECM_WITH_MPI)
+  set(pecm_mpi MPI::MPI_CXX)
+  set(pecm_mpi_vector SUNDIALS::nvecparallel_shared)
+  set(pecm_zoltan ${Zoltan_LIBRARIES})
+endif()
+
+pecm_layer(base PUBLIC_LIBS Eigen3::Eigen ${pecm_openmp} ${pecm_mpi})
+if(PECM_WITH_MPI)
+  # In the interface, so that plugins built against an installed pecm see the same headers.
+  target_compile_definitions(pecm_base INTERFACE PECM_WITH_MPI=1)
+endif()
 pecm_layer(kernels DEPENDS base SOURCES kernels/Kernels.cpp)
 pecm_layer(io DEPENDS base PUBLIC_LIBS HDF5::HDF5
   SOURCES io/Hdf5Reader.cpp io/Hdf5Writer.cpp io/XdmfWriter.cpp)
@@ -67,18 +80,23 @@ pecm_layer(neighbors DEPENDS base SOURCES neighbors/NeighborList.cpp)
 pecm_layer(diagnostics DEPENDS exact io neighbors
   SOURCES diagnostics/ErrorMetrics.cpp diagnostics/InterfaceGap.cpp diagnostics/RadialMetrics.cpp)
 pecm_layer(time DEPENDS base scene
-  PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+  PUBLIC_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared ${pecm_mpi_vector}
   SOURCES time/ArkodeIntegrator.cpp time/ButcherTables.cpp time/LeapfrogIntegrator.cpp time/BinnedLeapfrogIntegrator.cpp
           time/ParallelVectorOps.cpp)
 pecm_layer(module DEPENDS core kernels neighbors SOURCES module/Fields.cpp)
 pecm_layer(catalog DEPENDS module PUBLIC_LIBS Boost::filesystem ${CMAKE_DL_LIBS}
   SOURCES catalog/Catalog.cpp catalog/EosModule.cpp catalog/FrameworkBuiltins.cpp)
 target_compile_definitions(pecm_catalog PUBLIC BOOST_DLL_USE_STD_FS)
-pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run}
-  SOURCES run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
+pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run} PRIVATE_LIBS ${pecm_zoltan}
+  SOURCES run/Decomposition.cpp run/HaloExchange.cpp run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
           run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp
+          run/SimulationDistributed.cpp
           run/Plausibility.cpp run/Provenance.cpp run/Version.cpp)
+
+if(PECM_WITH_MPI)
+  target_include_directories(pecm_run SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
+endif()
 
 # The program's version (the commit) and build flags, rewritten at every build when they
 # change: only run/Version.cpp includes them.

@@ -40,6 +40,21 @@ function(pecm_test name)
 endfunction()
 
 pecm_test(test_kernels test_kernels.cpp)
+# Distributed runs (docs/distributed.md), label mpi: the program on 1-3 ranks, and the halo
+# checked on 2 and 3 ranks by a test program that mpirun starts.
+if(PECM_WITH_MPI)
+  pecm_test(test_distributed test_distributed.cpp LABELS mpi)
+  add_dependencies(test_distributed pecm)
+  add_executable(test_halo test_halo.cpp)
+  target_link_libraries(test_halo PRIVATE pecm_physics GTest::gtest pecm_warnings)
+  foreach(ranks 1 2 3)
+    add_test(NAME Halo.OnRanks${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} -n ${ranks} --oversubscribe --bind-to none
+                     $<TARGET_FILE:test_halo>)
+    set_tests_properties(Halo.OnRanks${ranks} PROPERTIES LABELS mpi
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()
 pecm_test(test_neighbors test_neighbors.cpp)
 pecm_test(test_eos test_eos.cpp)
 # pecm check-eos and the EOS consistency checks (framework/core/EosConsistency.hpp).

@@ -375,8 +375,14 @@ void NeighborList<D>::gather(std::span<const Index> owners) {
         while (g != gEnd && *g < sc->second) *out++ = *g++;
         *out++ = sc->second;
       }
-      std::copy(g, gEnd, out);
+      out = std::copy(g, gEnd, out);
       g = gEnd;
+      if (keys_) {
+        const auto& key = *keys_;
+        std::sort(neighbors_.data() + start_[i], out, [&](Index a, Index b) {
+          return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+        });
+      }
     }
   }
 }
@@ -385,15 +391,16 @@ template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
                                    double range) const {
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
-  return outgrown(x, nOwners, [&](std::size_t) { return range; });
+  return outgrown(x, nOwners, 0.0, [&](std::size_t) { return range; });
 }
 
 template <int D>
 bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwners,
-                                   std::span<const double> radius, double growth) const {
+                                   std::span<const double> radius, double growth,
+                                   double largestElsewhere) const {
   if (stale_ || builds_ == 0 || nOwners != ownerCount()) return true;
   const double grown = 1.0 + growth;
-  return outgrown(x, nOwners, [&](std::size_t i) { return grown * radius[i]; });
+  return outgrown(x, nOwners, largestElsewhere, [&](std::size_t i) { return grown * radius[i]; });
 }
 
 // A pair that interacts now, r < max(R_i, R_j) = R_k (k the one of i, j with the larger current
@@ -405,8 +412,8 @@ bool NeighborList<D>::needsRebuild(std::span<const double> x, std::size_t nOwner
 template <int D>
 template <class Radius>
 bool NeighborList<D>::outgrown(std::span<const double> x, std::size_t nOwners,
-                               Radius&& radius) const {
-  const double dMax = largestDisplacement(x, nOwners);
+                               double largestElsewhere, Radius&& radius) const {
+  const double dMax = std::max(largestElsewhere, largestDisplacement(x, nOwners));
   return firstWhere(nOwners, [&](std::size_t k) {
            return radius(k) + displacement(x, k) + dMax > extended_[k];
          }) < nOwners;

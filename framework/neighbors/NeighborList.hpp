@@ -23,6 +23,24 @@
 
 namespace pecm {
 
+// A point's place in a serial run's order of points: the real particle `id` (the serial
+// index when ids are in index order), reached through `chain`, the boundaries whose images
+// lead to the point (4 bits each, 1 + the boundary's index, the last image's first, 0 for a
+// real particle), and `variant`, which of the images of one source a boundary made (4 bits per
+// image, the first image's first). Sorting by (chain, id, variant) is the serial order of
+// real particles then ghosts, which are made boundary by boundary from the reals, then the
+// earlier ghosts, in order (docs/distributed.md).
+struct NeighborOrderKey {
+  std::uint32_t chain = 0;
+  std::int64_t id = 0;
+  std::uint32_t variant = 0;
+  friend bool operator<(const NeighborOrderKey& a, const NeighborOrderKey& b) {
+    if (a.chain != b.chain) return a.chain < b.chain;
+    if (a.id != b.id) return a.id < b.id;
+    return a.variant < b.variant;
+  }
+};
+
 template <int D>
 class NeighborList {
  public:
@@ -39,8 +57,10 @@ class NeighborList {
   // may differ from those built for, as smoothing lengths change).
   // `growth`: a fraction by which the radii may still grow before the next check (a solve of h
   // within a step, GradhDensity), reserved from the skin.
+  // `largestElsewhere`: the largest displacement of points listed here whose owners another
+  // rank holds (a distributed run's remote ghosts move with them).
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, std::span<const double> radius,
-                    double growth = 0.0) const;
+                    double growth = 0.0, double largestElsewhere = 0.0) const;
   bool needsRebuild(std::span<const double> x, std::size_t nOwners, double range) const;
 
   // E_i of owner i at the last build: with d_i owner i's displacement since then
@@ -78,11 +98,16 @@ class NeighborList {
   // Makes the next needsRebuild true (a restart point: the lists are rebuilt from the state
   // there, as a run restarted there builds them).
   void invalidate() { stale_ = true; }
+  // Lists ordered by the points' keys instead of their indices (nullptr: by index); the keys
+  // must cover every point of the next build. A distributed run sets them, so that each
+  // owner's sums run in the serial run's order whatever the rank holds.
+  void setOrderKeys(const std::vector<NeighborOrderKey>* keys) { keys_ = keys; }
 
  private:
   // True if for some owner k, radius(k) + d_k + d_max > E_k (the lists may be incomplete).
   template <class Radius>
-  bool outgrown(std::span<const double> x, std::size_t nOwners, Radius&& radius) const;
+  bool outgrown(std::span<const double> x, std::size_t nOwners, double largestElsewhere,
+                Radius&& radius) const;
   // Sets the grid (lo_, dims_, cell_, baseReach_) and sorts the points into its cells.
   void layCells(std::span<const double> x, std::size_t nAll);
   std::size_t cellCoord(std::span<const double> x, std::size_t i, int d) const {
@@ -113,6 +138,7 @@ class NeighborList {
   std::vector<double> extended_;        // E_k of every point, at the build
   long builds_ = 0;
   bool stale_ = false;
+  const std::vector<NeighborOrderKey>* keys_ = nullptr;
   // Work arrays of the cell list, kept to avoid reallocations.
   std::vector<double> uniform_;
   std::vector<double> quantile_;

@@ -6,6 +6,8 @@
 
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
+#include "framework/run/Collective.hpp"
+#include "framework/run/Decomposition.hpp"
 #include "framework/time/ArkodeIntegrator.hpp"
 #include "framework/time/ButcherTables.hpp"
 
@@ -52,7 +54,9 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     interfaceGaps_ =
         InterfaceGapTracker(cloud_.x(), cloud_.matter.data(), cloud_.size(), D, scene_.dx);
   }
+  distribute();
   buildModules();
+  refuseUndistributable();
   const std::string& type = scene.integrator.type;
   if (type.starts_with("leapfrog") && scheduler_->hasImplicit()) {
     throw InputError(scene.integrator.typeWhere + ": \"" + type +
@@ -227,10 +231,24 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
   const std::size_t n = cloud_.size();
   auto& ghosts = cloud_.ghosts;
   ghosts.clear();
+  const double reach = (1.0 + skinFactor_) * range_;
+  if (distributed_) {
+    // The other ranks' particles within reach, shifted ghosts made of them on periodic axes.
+    std::array<double, 3> period{0.0, 0.0, 0.0};
+    for (int a = 0; a < D; ++a) {
+      if (scene_.boundary[a][0] == "periodic") period[a] = domain_.length(a);
+    }
+    std::vector<double> extended(n);
+    for (std::size_t i = 0; i < n; ++i) extended[i] = (1.0 + skinFactor_) * support_ * cloud_.h[i];
+    halo_.select(x, n, D, extended.data(), period.data(), cloud_.id.data());
+    ghosts.setRemote(&halo_);
+  }
   ghosts.update(x, v, rho, e, n);
+  std::vector<std::size_t> firstImage{ghosts.size()};
   for (const auto& b : boundaries_) {
-    b->makeGhosts(x, n, (1.0 + skinFactor_) * range_, ghosts);
+    b->makeGhosts(x, n, reach, ghosts);
     ghosts.update(x, v, rho, e, n);
+    firstImage.push_back(ghosts.size());
   }
   const std::size_t all = n + ghosts.size();
   cloud_.m.resize(all);
@@ -246,6 +264,10 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
   }
   radius_.resize(all);
   for (std::size_t k = 0; k < all; ++k) radius_[k] = support_ * cloud_.h[k];
+  if (distributed_) {
+    makeOrderKeys(firstImage);
+    neighbors_.setOrderKeys(&orderKeys_);
+  }
   neighbors_.build({ghosts.xAll(), D * all}, n, radius_, skinFactor_);
 }
 
@@ -261,7 +283,8 @@ void Simulation<D>::updateSmoothingLengths(const double* rho) {
       cloud_.h[i] = std::min(hCap_, scene_.hOverDx * width);
     }
   });
-  range_ = support_ * parallelMax(n, 0.0, [&](std::size_t i) { return cloud_.h[i]; });
+  range_ = support_ * Communicator::world().max(
+                          parallelMax(n, 0.0, [&](std::size_t i) { return cloud_.h[i]; }));
 }
 
 template <int D>
@@ -282,7 +305,15 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   // builds, a twelfth 66, none bounded; docs/decisions.md). A plain summation keeps h through
   // the step and needs no reserve.
   const double growth = summationSolvesH_ ? 0.25 * skinFactor_ / D : 0.0;
-  if (neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n}, growth)) {
+  // A distributed run rebuilds on every rank when one needs it, from the largest displacement
+  // of all (its remote ghosts move with their owners).
+  const Communicator& comm = Communicator::world();
+  const bool built = neighbors_.buildCount() > 0 && neighbors_.ownerCount() == n;
+  const double elsewhere =
+      distributed_ ? comm.max(built ? neighbors_.largestDisplacement({L.x(y), D * n}, n) : 0.0)
+                   : 0.0;
+  if (comm.any(
+          neighbors_.needsRebuild({L.x(y), D * n}, n, {radius_.data(), n}, growth, elsewhere))) {
     rebuildNeighbors(L.x(y), L.v(y), L.rho(y), L.e(y));
   } else {
     cloud_.ghosts.update(L.x(y), L.v(y), L.rho(y), L.e(y), n);
@@ -381,6 +412,15 @@ double Simulation<D>::stableStep(double t, const double* y) {
   if (!haveRates_) rhs(t, y, scratchRates_.data());
   stepLimit_ = scheduler_->stableTimeStep();
   stepLimit_.offer(energyLimitedStep(y));
+  if (distributed_) {
+    // The smallest of all ranks (a step that is not finite or positive anywhere is so here).
+    const Communicator& comm = Communicator::world();
+    const bool bad = !(stepLimit_.dt > 0.0 && std::isfinite(stepLimit_.dt));
+    const double global =
+        comm.any(bad) ? (bad ? stepLimit_.dt : std::nan("")) : comm.min(stepLimit_.dt);
+    if (!(stepLimit_.dt == global || bad)) stepLimit_ = StepLimit{global, -1, "another rank's"};
+    stepLimit_.dt = global;
+  }
   return stepLimit_.dt;
 }
 
@@ -418,10 +458,19 @@ std::string Simulation<D>::describeStepLimit() const {
   const Index i = stepLimit_.particle;
   if (i < 0 || i >= static_cast<Index>(cloud_.size())) return s.str();
   const auto* m = matterView_[static_cast<std::size_t>(cloud_.matter[i])];
-  s << " of particle " << i << " of matter '" << m->name() << "' (x = " << cloud_.x()[D * i]
-    << " m, rho = " << density()[i] << " kg/m^3, e = " << cloud_.e()[i]
-    << " J/kg, de/dt = " << stage_.de[i] << " W/kg, drho/dt = " << stage_.drho[i] << " kg/m^3/s)";
+  // A distributed run names the particle by its id (its index in the one-rank run).
+  s << " of particle " << (distributed_ ? cloud_.id[i] : i) << " of matter '" << m->name()
+    << "' (x = " << cloud_.x()[D * i] << " m, rho = " << density()[i]
+    << " kg/m^3, e = " << cloud_.e()[i] << " J/kg, de/dt = " << stage_.de[i]
+    << " W/kg, drho/dt = " << stage_.drho[i] << " kg/m^3/s)";
   return s.str();
+}
+
+template <int D>
+std::string Simulation<D>::stepLimitText() const {
+  const Communicator& comm = Communicator::world();
+  const int owner = comm.first(stepLimit_.particle >= 0);
+  return comm.broadcast(describeStepLimit(), owner < comm.size() ? owner : 0);
 }
 
 template <int D>

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "framework/base/Communicator.hpp"
 #include "framework/catalog/Catalog.hpp"
 #include "framework/core/SubstantialMatter.hpp"
 #include "framework/diagnostics/ErrorMetrics.hpp"
@@ -19,6 +20,7 @@
 #include "framework/io/Hdf5Reader.hpp"
 #include "framework/io/OutputTypes.hpp"
 #include "framework/neighbors/NeighborList.hpp"
+#include "framework/run/HaloExchange.hpp"
 #include "framework/run/ParticleCloud.hpp"
 #include "framework/run/Restart.hpp"
 #include "framework/run/Scheduler.hpp"
@@ -28,6 +30,7 @@ namespace pecm {
 
 class TimeIntegrator;
 class RunOutput;
+class Decomposition;
 template <int D>
 class RunGuards;
 
@@ -76,6 +79,15 @@ struct RunSummary {
   std::string exactFailure;
   std::vector<std::string> warnings;  // the plausibility findings (Plausibility.hpp)
   std::string estimate;               // the run-time estimate before the run
+  // A distributed run (docs/distributed.md): its ranks, the migrations of particles between
+  // them, and at the last neighbour rebuild the remote ghosts of all ranks together and the
+  // most neighbour ranks one rank exchanged with.
+  int ranks = 1;
+  long migrations = 0;
+  long haloParticles = 0;
+  long haloNeighbours = 0;
+  long haloExchanges = 0;  // per rank (every rank exchanges as often)
+  double haloBytes = 0.0;  // sent by all ranks together
 };
 
 // The /errors group of the output file for a report.
@@ -111,7 +123,10 @@ class Simulation {
   StepLimit energyLimitedStep(const double* y) const;
   // What set the latest stable step (particle, matter, state, rates), for messages.
   std::string describeStepLimit() const;
+  // The same from the rank whose particle set it (collective; describeStepLimit on one rank).
+  std::string stepLimitText() const;
 
+  // The cloud of this rank: its own particles (all of them on one rank), then the ghosts.
   const ParticleCloud<D>& cloud() const { return cloud_; }
   ParticleCloud<D>& cloud() { return cloud_; }
   const std::vector<const SubstantialMatter*>& matters() const { return matterView_; }
@@ -132,6 +147,11 @@ class Simulation {
   void updateDerived();
   // The density of the current state: the state's rho, or the summation (density summation).
   const double* density() const;
+  // A distributed run (docs/distributed.md): this rank holds part of the particles, and
+  // halo() the remote ghosts it needs; particles() counts those of every rank.
+  bool distributed() const { return distributed_; }
+  const HaloExchange& halo() const { return halo_; }
+  std::size_t particles() const { return globalParticles_; }
 
  private:
   void buildMatters();
@@ -141,6 +161,24 @@ class Simulation {
   // Bad input unless discretization.allow_gaps: matter regions that leave gaps.
   void checkForGaps() const;
   void buildParticles();
+  // A distributed run: Zoltan's partition of the whole cloud, of which this rank keeps its part
+  // (SimulationDistributed.cpp); bad input for what does not run on several ranks yet.
+  void distribute();
+  void refuseUndistributable() const;
+  // Keeps the real particles keep (in order), in every per-particle array.
+  void keepParticles(const std::vector<Index>& keep);
+  // Sends each particle to rank dest[i]; every rank's particles then in id order.
+  void migrate(const std::vector<int>& dest);
+  // The order keys of every point after a rebuild's ghosts (NeighborOrderKey): reals and remote
+  // ghosts by id, images by the boundaries (firstImage[b]: boundary b's first ghost).
+  void makeOrderKeys(const std::vector<std::size_t>& firstImage);
+  // The whole cloud's state in id order on rank 0 (collective): gathered_, with the density
+  // of density() in its rho. On one rank nothing (the cloud is the whole).
+  void gatherCloud();
+  // The cloud the outputs and reports read (rank 0 of a distributed run: gathered_).
+  const ParticleCloud<D>& wholeCloud() const { return distributed_ ? gathered_ : cloud_; }
+  const double* wholeDensity() const { return distributed_ ? gathered_.rho() : density(); }
+  bool writesOutput() const { return !distributed_ || Communicator::world().rank() == 0; }
   // Bad input: a particle of one matter inside the shape of another (shapes other than boxes).
   void checkShapeOverlaps() const;
   // Adds each matter's hot spot energy to e of its particles within the spot, per unit mass.
@@ -198,9 +236,12 @@ class Simulation {
     const RunOptions& options;
     RunSummary& summary;
     RunOutput* out;
-    TimeIntegrator* integrator;
+    std::unique_ptr<TimeIntegrator>* stepper;  // replaced when particles migrate
     RunGuards<D>* guards;
     std::chrono::steady_clock::time_point start;
+    // The counts of the integrators that migrations replaced.
+    long carriedRhs = 0, carriedImplicit = 0, carriedLinear = 0, carriedRejected = 0;
+    TimeIntegrator& integrator() const { return **stepper; }
     double wall() const {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
@@ -218,7 +259,12 @@ class Simulation {
   double advance(TimeIntegrator& integrator, double tOut);
   // Steps from t to t_end (t follows the run, also when it throws).
   void stepLoop(RunContext& run, double& t);
-  [[noreturn]] void interrupt(RunContext& run, double t, bool betweenOutputs);
+  // At a snapshot (a restart point, where the integrator starts again on any rank count): when
+  // the largest displacement since the last migration has passed half the Verlet skin on some
+  // rank, each particle moves to the rank whose part holds it (Zoltan's point assignment on
+  // the partition's cuts), and a new integrator takes the new cloud. Collective.
+  void migrateIfMoved(RunContext& run, double t);
+  [[noreturn]] void interrupt(RunContext& run, double t, bool betweenOutputs, int signal);
 
   const Scene& scene_;
   const Catalog& catalog_;
@@ -264,6 +310,16 @@ class Simulation {
     const double* h = nullptr;
   } rhsSummation_;
   StepLimit stepLimit_;
+  // A distributed run (SimulationDistributed.cpp).
+  bool distributed_ = false;
+  std::size_t globalParticles_ = 0;
+  HaloExchange halo_;
+  std::vector<NeighborOrderKey> orderKeys_;
+  ParticleCloud<D> gathered_;          // rank 0: the whole cloud in id order (gatherCloud)
+  std::vector<double> wholeInitialX_;  // the initial positions of every particle, in id order
+  std::unique_ptr<Decomposition> decomposition_;
+  std::vector<double> migratedFrom_;  // positions at the last migration
+  long migrations_ = 0;
 };
 
 // Builds and runs (or, with run = false, only builds) the scene in its dimension.

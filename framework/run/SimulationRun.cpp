@@ -12,6 +12,7 @@
 #include "framework/diagnostics/ErrorMetrics.hpp"
 #include "framework/io/Hdf5Writer.hpp"
 #include "framework/io/XdmfWriter.hpp"
+#include "framework/run/Collective.hpp"
 #include "framework/run/Conservation.hpp"
 #include "framework/run/Plausibility.hpp"
 #include "framework/run/Provenance.hpp"
@@ -29,21 +30,23 @@ namespace pecm {
 
 template <int D>
 io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
+  // The whole cloud: this one, or on rank 0 of a distributed run the gathered one.
+  const ParticleCloud<D>& cloud = wholeCloud();
   io::SnapshotView s;
   s.time = t;
   s.step = step;
-  s.n = cloud_.size();
-  s.x = cloud_.x();
-  s.v = cloud_.v();
-  s.rho = density();
-  s.e = cloud_.e();
-  s.p = cloud_.p.data();
-  s.c = cloud_.c.data();
-  s.h = cloud_.h.data();
-  s.m = cloud_.m.data();
-  s.matter = cloud_.matter.data();
-  s.id = cloud_.id.data();
-  s.region = cloud_.region.data();
+  s.n = cloud.size();
+  s.x = cloud.x();
+  s.v = cloud.v();
+  s.rho = wholeDensity();
+  s.e = cloud.e();
+  s.p = cloud.p.data();
+  s.c = cloud.c.data();
+  s.h = cloud.h.data();
+  s.m = cloud.m.data();
+  s.matter = cloud.matter.data();
+  s.id = cloud.id.data();
+  s.region = cloud.region.data();
   return s;
 }
 
@@ -66,6 +69,11 @@ void Simulation<D>::restoreState(const io::SnapshotData& s) {
 template <int D>
 std::optional<RestartPoint> Simulation<D>::loadRestart(const RunOptions& options) {
   if (options.restartFile.empty()) return std::nullopt;
+  if (distributed_) {
+    throw InputError("--restart " + options.restartFile.string() +
+                     ": a restart runs on one rank only for now (docs/distributed.md, \"What "
+                     "runs on ranks\")");
+  }
   std::optional<std::pair<int, int>> gapMatters;
   if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
   const bool transfers = scheduler_->transfersMatter();
@@ -81,7 +89,7 @@ std::optional<RestartPoint> Simulation<D>::loadRestart(const RunOptions& options
 template <int D>
 RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoint* restart,
                                     RunSummary& summary) const {
-  if (!options.writeOutput) return {};
+  if (!options.writeOutput || !writesOutput()) return {};
   const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
   summary.h5File = options.outDir / (stem + ".h5");
   summary.xdmfFile = options.outDir / (stem + ".xdmf");
@@ -111,8 +119,10 @@ RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoin
 template <int D>
 io::HistoryRow Simulation<D>::writeOutput(RunOutput& out, ErrorReport& report, double t, long step,
                                           const std::string& status, const std::string& reason) {
-  updateDerived();
-  const io::HistoryRow row = conservationTotals(cloud_, t);
+  collectively([&] { updateDerived(); });
+  gatherCloud();
+  if (!writesOutput()) return {};
+  const io::HistoryRow row = conservationTotals(wholeCloud(), t);
   if (riemann_) {
     report.gapTimes.push_back(t);
     report.gaps.push_back(
@@ -130,14 +140,17 @@ io::HistoryRow Simulation<D>::writeOutput(RunOutput& out, ErrorReport& report, d
 template <int D>
 void Simulation<D>::stopOutput(RunOutput& out, ErrorReport& report, double t, long step,
                                const std::string& status, const std::string& reason) {
-  if (!out.writing()) return;
+  const Communicator& comm = Communicator::world();
+  if (!comm.any(out.writing())) return;
   bool finite = true;
   for (double value : cloud_.state) finite &= std::isfinite(value);
+  finite = !comm.any(!finite);
   try {
     if (finite) writeOutput(out, report, t, step, status, reason);
   } catch (const std::exception&) {
     finite = false;
   }
+  if (!out.writing()) return;
   out.finish(status, finite
                          ? reason
                          : reason + " (the state it stopped at is not finite and was not written)");
@@ -149,7 +162,7 @@ double Simulation<D>::advance(TimeIntegrator& integrator, double tOut) {
   try {
     return integrator.step(tOut);
   } catch (const StepCollapseError& e) {
-    throw UnstableError(std::string(e.what()) + "; " + describeStepLimit());
+    throw UnstableError(std::string(e.what()) + "; " + stepLimitText());
   } catch (const NonPhysicalStateError& e) {
     std::ostringstream s;
     s << e.what() << "; at step " << integrator.steps() + 1 << " no step down to 2^-"
@@ -161,26 +174,38 @@ double Simulation<D>::advance(TimeIntegrator& integrator, double tOut) {
 
 template <int D>
 void Simulation<D>::stepLoop(RunContext& run, double& t) {
-  TimeIntegrator& integrator = *run.integrator;
   const double tEnd = scene_.tEnd;
   const double every = scene_.outputEvery;
   const double tolerance = 1e-12 * tEnd;
   long nextOutput = 1;
   while (static_cast<double>(nextOutput) * every <= t + tolerance) ++nextOutput;
   while (t < tEnd - tolerance) {
+    TimeIntegrator& integrator = run.integrator();
     const double tOut = std::min(tEnd, static_cast<double>(nextOutput) * every);
     t = advance(integrator, tOut);
     // The accepted state's smoothing lengths (the guards read them); its stage is prepared
     // once, by the next step's first right-hand side (or an output).
     if (variableH_ && !densitySummation_) updateSmoothingLengths(cloud_.rho());
-    run.guards->afterStep(cloud_, t, integrator.steps(), stepLimit_.dt, scene_.integrator.cfl,
-                          describeStepLimit());
+    // The particle order (1D) is the whole cloud's: a distributed run checks it on rank 0.
+    const bool wholeOrder = distributed_ && D == 1 && scene_.guards.particleOrder;
+    if (wholeOrder) gatherCloud();
+    collectively([&] {
+      const std::string limit = stepLimitText();
+      if (!wholeOrder || writesOutput()) {
+        run.guards->afterStep(wholeOrder ? gathered_ : cloud_, t, integrator.steps(), stepLimit_.dt,
+                              scene_.integrator.cfl, limit);
+      }
+    });
     bool wrapped = false;
     for (const auto& b : boundaries_) wrapped |= b->wrap(cloud_.x(), cloud_.size());
     // A reflected particle's rates are the mirror of those held: the integrator starts again.
     bool reflected = false;
     for (const auto& b : boundaries_)
       reflected |= b->reflect(cloud_.x(), cloud_.v(), cloud_.size());
+    // On every rank when on one (as one run restarts its integrator for any particle).
+    const Communicator& comm = Communicator::world();
+    wrapped = comm.any(wrapped);
+    reflected = comm.any(reflected);
     if (reflected) {
       integrator.reset();
     } else if (wrapped) {
@@ -191,7 +216,7 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
       run.guards->renumber(moved);
       integrator.reset();
     }
-    updateSummedDensity(t);
+    collectively([&] { updateSummedDensity(t); });
     if (run.options.progress) {
       run.options.progress({t, tEnd, integrator.lastStep(), run.wall(), integrator.steps()});
     }
@@ -206,25 +231,28 @@ void Simulation<D>::stepLoop(RunContext& run, double& t) {
       integrator.reset();
       // A summation that solves h starts again from the snapshot's h, as a restart does.
       if (summationSolvesH_) resumeSolvedH(t);
+      // Particles change ranks here, where one rank's run starts again too (bitwise the same
+      // run on any rank count, docs/distributed.md).
+      migrateIfMoved(run, t);
     }
-    if (run.options.interrupt && *run.options.interrupt) {
-      interrupt(run, t, t < tOut - tolerance);
-    }
+    // A signal to any rank stops every rank after the same step.
+    const double signal =
+        comm.max(run.options.interrupt ? static_cast<double>(*run.options.interrupt) : 0.0);
+    if (signal > 0.0) interrupt(run, t, t < tOut - tolerance, static_cast<int>(signal));
   }
 }
 
 template <int D>
-void Simulation<D>::interrupt(RunContext& run, double t, bool betweenOutputs) {
-  const int signal = *run.options.interrupt;
+void Simulation<D>::interrupt(RunContext& run, double t, bool betweenOutputs, int signal) {
   std::ostringstream s;
-  s << "stopped by signal " << signal << " at t = " << t << " s after " << run.integrator->steps()
+  s << "stopped by signal " << signal << " at t = " << t << " s after " << run.integrator().steps()
     << " steps";
-  if (run.out->writing()) {
+  if (Communicator::world().any(run.out->writing())) {
     s << "; " << run.summary.h5File.string()
       << " holds every snapshot so far, the last one at this time";
   }
   if (betweenOutputs) {
-    stopOutput(*run.out, run.summary.report, t, run.integrator->steps(), "interrupted", s.str());
+    stopOutput(*run.out, run.summary.report, t, run.integrator().steps(), "interrupted", s.str());
   } else {
     run.out->finish("interrupted", s.str());
   }
@@ -236,7 +264,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
   summary.method = scene_.method;
-  summary.particles = cloud_.size();
+  summary.particles = globalParticles_;
   summary.modules = scheduler_->moduleNames();
   summary.exactFailure = exactFailure_;
   if (options.explain) options.explain(explain());
@@ -257,44 +285,59 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     summary.report.gapTimes = restart->gapTimes;
     summary.report.gaps = restart->gaps;
   } else {
-    updateSummedDensity(t);
-    settleSmoothingLengths(t);
-    if (pressureStart_) startFromPressure();
-    if (massStart_) startFromMass(t);
+    collectively([&] {
+      updateSummedDensity(t);
+      settleSmoothingLengths(t);
+      if (pressureStart_) startFromPressure();
+      if (massStart_) startFromMass(t);
+    });
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
-    scale0 = momentumScale(cloud_);
+    scale0 = writesOutput() ? momentumScale(wholeCloud()) : 0.0;
   }
-  const std::unique_ptr<TimeIntegrator> stepper = makeIntegrator(t);
-  TimeIntegrator& integrator = *stepper;
-  summary.integrator = integrator.describe();
+  std::unique_ptr<TimeIntegrator> stepper = makeIntegrator(t);
+  summary.integrator = stepper->describe();
   RunGuards<D> guards(scene_.guards, matterView_,
                       scene_.boundary[0][0] == "periodic" ? domain_.length(0) : 0.0);
-  guards.start(initialX_.data(), cloud_.size());
-  if (restart) integrator.setSteps(restart->state.step);
+  if (distributed_ && D == 1 && scene_.guards.particleOrder) {
+    guards.start(wholeInitialX_.data(), writesOutput() ? globalParticles_ : 0);
+  } else {
+    guards.start(initialX_.data(), cloud_.size());
+  }
+  if (restart) stepper->setSteps(restart->state.step);
 
-  RunContext run{options, summary, &out, &integrator, &guards, start};
+  RunContext run{options, summary, &out, &stepper, &guards, start};
   try {
     stepLoop(run, t);
   } catch (const UnstableError& e) {
-    stopOutput(out, summary.report, t, integrator.steps(), "aborted", e.what());
+    stopOutput(out, summary.report, t, run.integrator().steps(), "aborted", e.what());
     throw;
   }
-  summary.final = conservationTotals(cloud_, t);
-  summary.momentumScale = std::max(scale0, momentumScale(cloud_));
+  const TimeIntegrator& integrator = run.integrator();
+  const Communicator& comm = Communicator::world();
+  gatherCloud();
+  summary.final = conservationTotals(wholeCloud(), t);
+  summary.momentumScale = std::max(scale0, momentumScale(wholeCloud()));
   summary.steps = integrator.steps();
-  summary.rhsEvaluations = integrator.rhsEvaluations();
-  summary.particleUpdates = integrator.particleUpdates(cloud_.size());
-  summary.implicitEvaluations = integrator.implicitEvaluations();
-  summary.linearIterations = integrator.linearIterations();
-  summary.integratorReals = integrator.workspaceReals();
-  summary.rejectedSteps = integrator.rejectedSteps();
+  summary.rhsEvaluations = integrator.rhsEvaluations() + run.carriedRhs;
+  summary.particleUpdates = summary.rhsEvaluations * static_cast<long>(globalParticles_);
+  if (!distributed_) summary.particleUpdates = integrator.particleUpdates(globalParticles_);
+  summary.implicitEvaluations = integrator.implicitEvaluations() + run.carriedImplicit;
+  summary.linearIterations = integrator.linearIterations() + run.carriedLinear;
+  summary.integratorReals = static_cast<long>(comm.sum(std::int64_t{integrator.workspaceReals()}));
+  summary.rejectedSteps = integrator.rejectedSteps() + run.carriedRejected;
   summary.neighborBuilds = neighbors_.buildCount();
-  summary.neighborLists = neighbors_.gatheredLists();
+  summary.neighborLists = static_cast<long>(comm.sum(std::int64_t{neighbors_.gatheredLists()}));
   summary.endTime = t;
   summary.orderInversionSteps = guards.inversionSteps();
   summary.deepestInversion = guards.deepestInversion();
   summary.moduleReports = scheduler_->reports();
-  finishReport(summary);
+  summary.ranks = comm.size();
+  summary.migrations = migrations_;
+  summary.haloParticles = static_cast<long>(comm.sum(static_cast<std::int64_t>(halo_.count())));
+  summary.haloNeighbours = static_cast<long>(comm.max(static_cast<double>(halo_.neighbourRanks())));
+  summary.haloExchanges = halo_.exchanges();
+  summary.haloBytes = comm.sum(halo_.bytesSent());
+  if (writesOutput()) finishReport(summary);
   out.writeErrors(errorRecord(summary.report));
   out.finish("complete");
   summary.wallSeconds = run.wall();
@@ -303,14 +346,17 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
 
 template <int D>
 std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
+  // Each callback is a collective section: a failure on one rank is one on all.
   TimeIntegrator::Rhs explicitRhs = [this](double tt, const double* y, double* ydot) {
-    rhs(tt, y, ydot);
+    collectively([&] { rhs(tt, y, ydot); });
   };
   TimeIntegrator::StableStep stable = [this](double tt, const double* y) {
-    return stableStep(tt, y);
+    double dt = 0.0;
+    collectively([&] { dt = stableStep(tt, y); });
+    return dt;
   };
   TimeIntegrator::Validate validate = [this](double tt, const double* y) {
-    checkPhysicalState(stateView(tt, y), matterView_);
+    collectively([&] { checkPhysicalState(stateView(tt, y), matterView_); });
   };
   if (scene_.integrator.type == "leapfrog-bins") {
     BinnedLeapfrogIntegrator::SubsetRhs subset =
@@ -331,8 +377,9 @@ std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
       cloud_.state.data(), cloud_.state.size(), t, scene_.integrator, std::move(explicitRhs),
       std::move(stable), std::move(validate),
       scheduler_->hasImplicit()
-          ? TimeIntegrator::Rhs(
-                [this](double tt, const double* y, double* ydot) { rhsImplicit(tt, y, ydot); })
+          ? TimeIntegrator::Rhs([this](double tt, const double* y, double* ydot) {
+              collectively([&] { rhsImplicit(tt, y, ydot); });
+            })
           : TimeIntegrator::Rhs());
 }
 
@@ -377,7 +424,7 @@ void Simulation<D>::finishReport(RunSummary& summary) const {
   r.validUntil = riemann_->validUntil();
   const io::SnapshotView s = snapshot(summary.endTime, summary.steps);
   r.errors = riemannErrors(*riemann_, s, D);
-  r.overheat = centerOverheat(*riemann_, s, D, initialX_.data(), scene_.dx);
+  r.overheat = centerOverheat(*riemann_, s, D, wholeInitialX_.data(), scene_.dx);
   r.gapMax = -kInfinity;
   for (double g : r.gaps) r.gapMax = std::max(r.gapMax, g);
 }

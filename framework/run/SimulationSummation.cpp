@@ -15,8 +15,10 @@ void Simulation<D>::updateSummedDensity(double t) {
   if (!densitySummation_) return;
   const std::size_t n = cloud_.size();
   const RhsSummation& last = rhsSummation_;
-  if (last.valid && haveRates_ && last.hStart == cloud_.h &&
-      std::equal(last.x.begin(), last.x.end(), cloud_.x())) {
+  const bool same = last.valid && haveRates_ && last.hStart == cloud_.h &&
+                    std::equal(last.x.begin(), last.x.end(), cloud_.x());
+  // Every rank sums again when one must (the sum exchanges with the others).
+  if (!Communicator::world().any(!same)) {
     summedRho_.assign(last.rho, last.rho + n);
     summationSolvesH_ = last.h != cloud_.h.data();
     if (summationSolvesH_) std::copy(last.h, last.h + n, cloud_.h.begin());
@@ -37,20 +39,21 @@ void Simulation<D>::settleSmoothingLengths(double t) {
   std::vector<double> last;
   for (int pass = 0; pass < 20; ++pass) {
     last = cloud_.h;
-    range_ = support_ * *std::max_element(last.begin(), last.end());
+    range_ = support_ * Communicator::world().max(*std::max_element(last.begin(), last.end()));
     neighbors_.invalidate();
     updateSummedDensity(t);
     double change = 0.0;
     for (std::size_t i = 0; i < last.size(); ++i) {
       change = std::max(change, std::abs(cloud_.h[i] - last[i]) / last[i]);
     }
-    if (change < 1e-12) return;
+    if (Communicator::world().max(change) < 1e-12) return;
   }
 }
 
 template <int D>
 void Simulation<D>::resumeSolvedH(double t) {
-  range_ = support_ * *std::max_element(cloud_.h.begin(), cloud_.h.end());
+  range_ =
+      support_ * Communicator::world().max(*std::max_element(cloud_.h.begin(), cloud_.h.end()));
   updateSummedDensity(t);
 }
 
@@ -85,6 +88,7 @@ void Simulation<D>::startFromMass(double t) {
     for (std::size_t i = 0; i < n; ++i) {
       deviation = std::max(deviation, std::abs(summedRho_[i] / rho0[i] - 1.0));
     }
+    deviation = Communicator::world().max(deviation);
     if (deviation <= 1e-12) return;
     for (std::size_t i = 0; i < n; ++i) cloud_.m[i] *= rho0[i] / summedRho_[i];
     neighbors_.invalidate();  // the ghosts take the new masses

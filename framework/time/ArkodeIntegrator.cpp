@@ -12,6 +12,11 @@
 #include "framework/time/ButcherTables.hpp"
 #include "framework/time/ParallelVectorOps.hpp"
 
+#include "framework/base/Communicator.hpp"
+#ifdef PECM_WITH_MPI
+#include <nvector/nvector_parallel.h>
+#endif
+
 namespace pecm {
 
 bool erkStepTakesForFsal(ARKodeButcherTable table) {
@@ -42,10 +47,24 @@ ArkodeIntegrator::ArkodeIntegrator(double* state, std::size_t size, double t0,
                      "' has no embedded error estimate; step = \"adaptive\" needs one (e.g. "
                      "ARKODE_BOGACKI_SHAMPINE_4_2_3), or use step = \"cfl\"");
   }
-  check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
-  y_ = N_VMake_Serial(static_cast<sunindextype>(size), state, context_);
-  if (!y_) throw std::runtime_error("N_VMake_Serial failed");
-  installParallelVectorOps(y_);  // before any clone: clones copy the operations
+#ifdef PECM_WITH_MPI
+  // A distributed run: each rank's part of one vector, whose norms and dot products (adaptive
+  // steps, GMRES) reduce over all ranks.
+  if (Communicator::world().distributed()) {
+    comm_ = MPI_COMM_WORLD;
+    check(SUNContext_Create(&comm_, &context_), "SUNContext_Create");
+    const auto global = Communicator::world().sum(static_cast<std::int64_t>(size));
+    y_ = N_VMake_Parallel(comm_, static_cast<sunindextype>(size), static_cast<sunindextype>(global),
+                          state, context_);
+    if (!y_) throw std::runtime_error("N_VMake_Parallel failed");
+  }
+#endif
+  if (!y_) {
+    check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+    y_ = N_VMake_Serial(static_cast<sunindextype>(size), state, context_);
+    if (!y_) throw std::runtime_error("N_VMake_Serial failed");
+    installParallelVectorOps(y_);  // before any clone: clones copy the operations
+  }
   start_ = N_VClone(y_);
   if (!start_) throw std::runtime_error("N_VClone failed");
   arkStep_ = imex() || erkStepTakesForFsal(table_);

@@ -30,6 +30,7 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_nvector.h>
 
+#include "framework/base/Communicator.hpp"
 #include "framework/scene/Scene.hpp"
 #include "framework/time/TimeIntegrator.hpp"
 
@@ -77,6 +78,9 @@ class ArkodeIntegrator : public TimeIntegrator {
   bool attemptFixedStep(double dt, double tStop);
 
   IntegratorSettings settings_;
+#ifdef PECM_WITH_MPI
+  MPI_Comm comm_ = MPI_COMM_NULL;  // SUNContext_Create keeps a pointer to it
+#endif
   Rhs rhs_;
   Rhs implicitRhs_;
   SUNLinearSolver linearSolver_ = nullptr;

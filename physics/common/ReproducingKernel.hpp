@@ -107,7 +107,8 @@ class ReproducingKernel {
   void extendToGhosts(const StageContext<D>& s) {
     const auto& images = s.ghosts->images();
     coefficients_.resize(s.n + images.size());
-    for (std::size_t k = 0; k < images.size(); ++k) {
+    s.ghosts->fillRemote(coefficients_.data(), s.n);
+    for (std::size_t k = s.ghosts->localBegin(); k < images.size(); ++k) {
       RkCoefficients<D, Order> c = coefficients_[static_cast<std::size_t>(images[k].source)];
       if (images[k].scale < 0.0) {
         const int m = images[k].axis;

@@ -30,7 +30,8 @@ void rkVelocityGradient(const StageContext<D>& s, const Rk& rk,
     gradV[i] = g;
   });
   const auto& images = s.ghosts->images();
-  for (std::size_t k = 0; k < images.size(); ++k) {
+  s.ghosts->fillRemote(gradV.data(), s.n);
+  for (std::size_t k = s.ghosts->localBegin(); k < images.size(); ++k) {
     Tensor g = gradV[static_cast<std::size_t>(images[k].source)];
     if (images[k].scale < 0.0) {
       const int a = images[k].axis;

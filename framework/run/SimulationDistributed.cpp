@@ -1,0 +1,336 @@
+// The distributed parts of a Simulation (docs/distributed.md): the partition of the cloud
+// among the ranks, the order keys that give every rank's neighbour sums the serial order, and
+// the gathering of the whole cloud on rank 0 for the outputs.
+#include <algorithm>
+#include <cmath>
+
+#include "framework/base/Errors.hpp"
+#include "framework/run/Collective.hpp"
+#include "framework/run/Decomposition.hpp"
+#include "framework/run/RunGuards.hpp"
+#include "framework/run/Simulation.hpp"
+#include "framework/time/TimeIntegrator.hpp"
+
+namespace pecm {
+
+template <int D>
+void Simulation<D>::distribute() {
+  const Communicator& comm = Communicator::world();
+  globalParticles_ = cloud_.size();
+  wholeInitialX_ = initialX_;
+  if (!comm.distributed()) return;
+  distributed_ = true;
+  decomposition_ = std::make_unique<Decomposition>(cloud_.x(), cloud_.size(), D);
+  std::vector<Index> keep;
+  for (std::size_t i = 0; i < cloud_.size(); ++i) {
+    if (decomposition_->owners()[i] == comm.rank()) keep.push_back(static_cast<Index>(i));
+  }
+  keepParticles(keep);
+  migratedFrom_.assign(cloud_.x(), cloud_.x() + D * cloud_.size());
+}
+
+template <int D>
+void Simulation<D>::migrateIfMoved(RunContext& run, double t) {
+  if (!distributed_) return;
+  const Communicator& comm = Communicator::world();
+  const std::size_t n = cloud_.size();
+  const double* x = cloud_.x();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += std::pow(x[D * i + d] - migratedFrom_[D * i + d], 2);
+    moved = std::max(moved, std::sqrt(r2));
+  }
+  if (comm.max(moved) <= 0.5 * skinFactor_ * range_) return;
+  std::vector<int> dest(n);
+  bool leaves = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    dest[i] = decomposition_->owner(x + D * i);
+    leaves |= dest[i] != comm.rank();
+  }
+  if (!comm.any(leaves)) {
+    migratedFrom_.assign(x, x + D * n);
+    return;
+  }
+  TimeIntegrator& old = run.integrator();
+  migrate(dest);
+  ++migrations_;
+  run.carriedRhs += old.rhsEvaluations();
+  run.carriedImplicit += old.implicitEvaluations();
+  run.carriedLinear += old.linearIterations();
+  run.carriedRejected += old.rejectedSteps();
+  const long steps = old.steps();
+  *run.stepper = makeIntegrator(t);
+  run.integrator().setSteps(steps);
+  if (!(D == 1 && scene_.guards.particleOrder)) run.guards->start(initialX_.data(), cloud_.size());
+}
+
+template <int D>
+void Simulation<D>::migrate(const std::vector<int>& dest) {
+#ifdef PECM_WITH_MPI
+  const Communicator& comm = Communicator::world();
+  const std::size_t n = cloud_.size();
+  // One row of doubles per particle: id, x, v, rho, e, m, h, matter, region, x0, summed rho.
+  constexpr std::size_t kRow = 9 + 3 * D;
+  auto pack = [&](std::size_t i, double* r) {
+    r[0] = static_cast<double>(cloud_.id[i]);
+    for (int d = 0; d < D; ++d) {
+      r[1 + d] = cloud_.x()[D * i + d];
+      r[1 + D + d] = cloud_.v()[D * i + d];
+      r[7 + 2 * D + d] = initialX_[D * i + d];
+    }
+    r[1 + 2 * D] = cloud_.rho()[i];
+    r[2 + 2 * D] = cloud_.e()[i];
+    r[3 + 2 * D] = cloud_.m[i];
+    r[4 + 2 * D] = cloud_.h[i];
+    r[5 + 2 * D] = cloud_.matter[i];
+    r[6 + 2 * D] = cloud_.region[i];
+    r[7 + 3 * D] = summedRho_[i];
+    r[8 + 3 * D] = cloud_.p[i];
+  };
+  const auto ranks = static_cast<std::size_t>(comm.size());
+  std::vector<int> sendCounts(ranks, 0), recvCounts(ranks, 0), sendOffsets(ranks, 0),
+      recvOffsets(ranks, 0);
+  for (std::size_t i = 0; i < n; ++i) sendCounts[static_cast<std::size_t>(dest[i])] += kRow;
+  for (std::size_t q = 1; q < ranks; ++q) sendOffsets[q] = sendOffsets[q - 1] + sendCounts[q - 1];
+  std::vector<double> sendRows(kRow * n);
+  std::vector<int> fill = sendOffsets;
+  for (std::size_t i = 0; i < n; ++i) {
+    pack(i, sendRows.data() + fill[static_cast<std::size_t>(dest[i])]);
+    fill[static_cast<std::size_t>(dest[i])] += kRow;
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t q = 1; q < ranks; ++q) recvOffsets[q] = recvOffsets[q - 1] + recvCounts[q - 1];
+  std::vector<double> rows(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
+  MPI_Alltoallv(sendRows.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, rows.data(),
+                recvCounts.data(), recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  // In id order (the serial order of the particles: grouped by matter).
+  const std::size_t k = rows.size() / kRow;
+  std::vector<std::size_t> order(k);
+  for (std::size_t q = 0; q < k; ++q) order[q] = q;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return rows[kRow * a] < rows[kRow * b]; });
+  const StateLayout<D> old = cloud_.layout;
+  StateLayout<D> now = old;
+  now.n = k;
+  std::vector<double> state(now.size());
+  if (old.extra) *now.external(state.data()) = *old.external(cloud_.state.data());
+  cloud_.m.resize(k);
+  cloud_.h.resize(k);
+  cloud_.matter.resize(k);
+  cloud_.region.resize(k);
+  cloud_.id.resize(k);
+  cloud_.p.resize(k);
+  cloud_.c.resize(k);
+  initialX_.resize(D * k);
+  summedRho_.resize(k);
+  for (std::size_t q = 0; q < k; ++q) {
+    const double* r = rows.data() + kRow * order[q];
+    cloud_.id[q] = static_cast<std::int64_t>(r[0]);
+    for (int d = 0; d < D; ++d) {
+      now.x(state.data())[D * q + d] = r[1 + d];
+      now.v(state.data())[D * q + d] = r[1 + D + d];
+      initialX_[D * q + d] = r[7 + 2 * D + d];
+    }
+    now.rho(state.data())[q] = r[1 + 2 * D];
+    now.e(state.data())[q] = r[2 + 2 * D];
+    cloud_.m[q] = r[3 + 2 * D];
+    cloud_.h[q] = r[4 + 2 * D];
+    cloud_.matter[q] = static_cast<std::int32_t>(r[5 + 2 * D]);
+    cloud_.region[q] = static_cast<std::int32_t>(r[6 + 2 * D]);
+    summedRho_[q] = r[7 + 3 * D];
+    cloud_.p[q] = r[8 + 3 * D];
+  }
+  cloud_.layout = now;
+  cloud_.state = std::move(state);
+  radius_.resize(k);
+  for (std::size_t q = 0; q < k; ++q) radius_[q] = support_ * cloud_.h[q];
+  scratchRates_.assign(cloud_.layout.size(), 0.0);
+  if (!updateRanges()) throw std::logic_error("a migration left the cloud out of matter order");
+  migratedFrom_.assign(cloud_.x(), cloud_.x() + D * k);
+  rhsSummation_.valid = false;
+  neighbors_.invalidate();
+  haveRates_ = false;
+#else
+  (void)dest;
+#endif
+}
+
+template <int D>
+void Simulation<D>::refuseUndistributable() const {
+  if (!distributed_) return;
+  const int ranks = Communicator::world().size();
+  auto refuse = [&](const std::string& where, const std::string& what) {
+    throw InputError(where + ": " + what + " runs on one rank only for now, and this run has " +
+                     std::to_string(ranks) + " (docs/distributed.md, \"What runs on ranks\")");
+  };
+  if (scheduler_->transfersMatter()) {
+    refuse(scene_.root.location(), "mass transfer between matters (program burn)");
+  }
+  if (scene_.integrator.type == "leapfrog-bins") {
+    refuse(scene_.integrator.typeWhere, "integrator type \"leapfrog-bins\"");
+  }
+}
+
+template <int D>
+void Simulation<D>::keepParticles(const std::vector<Index>& keep) {
+  const std::size_t k = keep.size();
+  auto restrict = [&](auto& data, std::size_t width) {
+    using T = typename std::remove_reference_t<decltype(data)>::value_type;
+    std::vector<T> kept(width * k);
+    for (std::size_t q = 0; q < k; ++q) {
+      const auto i = static_cast<std::size_t>(keep[q]);
+      std::copy(data.begin() + static_cast<std::ptrdiff_t>(width * i),
+                data.begin() + static_cast<std::ptrdiff_t>(width * (i + 1)),
+                kept.begin() + static_cast<std::ptrdiff_t>(width * q));
+    }
+    data = std::move(kept);
+  };
+  // The state's blocks, each restricted on its own.
+  const StateLayout<D> old = cloud_.layout;
+  std::vector<double> state(old.size() - old.n * (2 * D + 2) + k * (2 * D + 2));
+  StateLayout<D> now = old;
+  now.n = k;
+  for (std::size_t q = 0; q < k; ++q) {
+    const auto i = static_cast<std::size_t>(keep[q]);
+    for (int d = 0; d < D; ++d) {
+      now.x(state.data())[D * q + d] = old.x(cloud_.state.data())[D * i + d];
+      now.v(state.data())[D * q + d] = old.v(cloud_.state.data())[D * i + d];
+    }
+    now.rho(state.data())[q] = old.rho(cloud_.state.data())[i];
+    now.e(state.data())[q] = old.e(cloud_.state.data())[i];
+  }
+  if (old.extra) *now.external(state.data()) = *old.external(cloud_.state.data());
+  cloud_.layout = now;
+  cloud_.state = std::move(state);
+  restrict(cloud_.m, 1);
+  restrict(cloud_.h, 1);
+  restrict(cloud_.matter, 1);
+  restrict(cloud_.p, 1);
+  restrict(cloud_.c, 1);
+  restrict(cloud_.id, 1);
+  restrict(cloud_.region, 1);
+  restrict(initialX_, D);
+  restrict(summedRho_, 1);
+  radius_.resize(k);
+  for (std::size_t q = 0; q < k; ++q) radius_[q] = support_ * cloud_.h[q];
+  scratchRates_.assign(cloud_.layout.size(), 0.0);
+  if (!updateRanges()) throw std::logic_error("the partition left the cloud out of matter order");
+  neighbors_.invalidate();
+  haveRates_ = false;
+}
+
+template <int D>
+void Simulation<D>::makeOrderKeys(const std::vector<std::size_t>& firstImage) {
+  const std::size_t n = cloud_.size();
+  const auto& images = cloud_.ghosts.images();
+  const std::size_t all = n + images.size();
+  orderKeys_.resize(all);
+  for (std::size_t i = 0; i < n; ++i) orderKeys_[i] = {0, cloud_.id[i], 0};
+  const auto& remote = halo_.remoteIds();
+  for (std::size_t r = 0; r < remote.size(); ++r) orderKeys_[n + r] = {0, remote[r], 0};
+  // Boundary b made the images [firstImage[b], firstImage[b + 1]); the images of one source
+  // that one boundary made are consecutive, and numbered in order (the variant).
+  for (std::size_t b = 0; b + 1 < firstImage.size(); ++b) {
+    for (std::size_t k = firstImage[b]; k < firstImage[b + 1]; ++k) {
+      const auto source = static_cast<std::size_t>(images[k].source);
+      const NeighborOrderKey& s = orderKeys_[source];
+      int depth = 0;
+      for (std::uint32_t c = s.chain; c != 0; c <<= 4) ++depth;
+      std::uint32_t variant = 0;
+      for (std::size_t p = k; p > firstImage[b] && images[p - 1].source == images[k].source; --p) {
+        ++variant;
+      }
+      if (depth >= 6 || variant >= 16 || b >= 15) {
+        throw std::logic_error("order key: too many images of one point");
+      }
+      NeighborOrderKey key;
+      key.chain = (static_cast<std::uint32_t>(1 + b) << 20) | (s.chain >> 4);
+      key.id = s.id;
+      key.variant = s.variant | (variant << (20 - 4 * depth));
+      orderKeys_[n + k] = key;
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::gatherCloud() {
+  if (!distributed_) return;
+#ifdef PECM_WITH_MPI
+  const Communicator& comm = Communicator::world();
+  const std::size_t n = cloud_.size();
+  // One row of doubles per particle: id, x, v, rho (density()), e, p, c, h, m, matter, region.
+  constexpr std::size_t kRow = 8 + 2 * D;
+  std::vector<double> rows(kRow * n);
+  const double* rho = density();
+  for (std::size_t i = 0; i < n; ++i) {
+    double* r = rows.data() + kRow * i;
+    r[0] = static_cast<double>(cloud_.id[i]);
+    for (int d = 0; d < D; ++d) {
+      r[1 + d] = cloud_.x()[D * i + d];
+      r[1 + D + d] = cloud_.v()[D * i + d];
+    }
+    r[1 + 2 * D] = rho[i];
+    r[2 + 2 * D] = cloud_.e()[i];
+    r[3 + 2 * D] = cloud_.p[i];
+    r[4 + 2 * D] = cloud_.c[i];
+    r[5 + 2 * D] = cloud_.h[i];
+    r[6 + 2 * D] = cloud_.m[i];
+    r[7 + 2 * D] = 2.0 * cloud_.matter[i] + cloud_.region[i];
+  }
+  const int ranks = comm.size();
+  int count = static_cast<int>(rows.size());
+  std::vector<int> counts(static_cast<std::size_t>(ranks)),
+      offsets(static_cast<std::size_t>(ranks));
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<double> all;
+  if (comm.rank() == 0) {
+    int total = 0;
+    for (int q = 0; q < ranks; ++q) {
+      offsets[static_cast<std::size_t>(q)] = total;
+      total += counts[static_cast<std::size_t>(q)];
+    }
+    all.resize(static_cast<std::size_t>(total));
+  }
+  MPI_Gatherv(rows.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, MPI_COMM_WORLD);
+  const double external = cloud_.layout.extra ? *cloud_.layout.external(cloud_.state.data()) : 0.0;
+  double externalSum = 0.0;
+  MPI_Reduce(&external, &externalSum, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (comm.rank() != 0) return;
+  const std::size_t N = globalParticles_;
+  ParticleCloud<D>& g = gathered_;
+  g.layout.n = N;
+  g.layout.extra = cloud_.layout.extra;
+  g.state.assign(g.layout.size(), 0.0);
+  for (auto* f : {&g.m, &g.h, &g.p, &g.c}) f->assign(N, 0.0);
+  g.matter.assign(N, 0);
+  g.region.assign(N, 0);
+  g.id.assign(N, 0);
+  for (std::size_t k = 0; k < all.size() / kRow; ++k) {
+    const double* r = all.data() + kRow * k;
+    const auto i = static_cast<std::size_t>(r[0]);  // ids are the serial indices
+    g.id[i] = static_cast<std::int64_t>(r[0]);
+    for (int d = 0; d < D; ++d) {
+      g.x()[D * i + d] = r[1 + d];
+      g.v()[D * i + d] = r[1 + D + d];
+    }
+    g.rho()[i] = r[1 + 2 * D];
+    g.e()[i] = r[2 + 2 * D];
+    g.p[i] = r[3 + 2 * D];
+    g.c[i] = r[4 + 2 * D];
+    g.h[i] = r[5 + 2 * D];
+    g.m[i] = r[6 + 2 * D];
+    const int code = static_cast<int>(r[7 + 2 * D]);  // 2 matter + region
+    g.matter[i] = code / 2;
+    g.region[i] = code % 2;
+  }
+  if (g.layout.extra) *g.layout.external(g.state.data()) = externalSum;
+#endif
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace pecm

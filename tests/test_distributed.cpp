@@ -1,0 +1,166 @@
+// Distributed runs (docs/distributed.md): `mpirun -n R pecm run SCENE` writes the file the
+// one-rank run writes, bit for bit, on 1, 2 and 3 ranks ("cfl" steps: neighbour sums in the
+// serial order, minima exact), with the same conservation sums; a rank that stops stops all,
+// with one message and a valid file; what runs on one rank only is refused. Label `mpi`.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <tuple>
+
+#include "framework/io/Hdf5Reader.hpp"
+#include "tests/PecmCommand.hpp"
+#include "tests/SameFields.hpp"
+
+namespace fs = std::filesystem;
+using pecm::test::CommandResult;
+using pecm::test::expectSameFields;
+using pecm::test::runPecm;
+using pecm::test::runShell;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(PECM_TEST_BINARY_DIR) / "distributed" / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+// pecm on R ranks (one thread each; as root, oversubscribed past the cores).
+CommandResult runRanks(int ranks, const std::string& args) {
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  return runShell("mpirun -n " + std::to_string(ranks) +
+                  " --oversubscribe --bind-to none -x OMP_NUM_THREADS=1 " +
+                  std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm " + args);
+}
+
+void expectSameFile(const fs::path& a, const fs::path& b) {
+  const pecm::io::Hdf5Reader ra(a), rb(b);
+  ASSERT_EQ(ra.snapshots().size(), rb.snapshots().size()) << b;
+  for (std::size_t k = 0; k < ra.snapshots().size(); ++k) {
+    expectSameFields(ra.read(k), rb.read(k), b.string() + " snapshot " + std::to_string(k));
+    EXPECT_EQ(ra.read(k).c, rb.read(k).c) << b << " snapshot " << k << ": c";
+    EXPECT_EQ(ra.read(k).m, rb.read(k).m) << b << " snapshot " << k << ": m";
+  }
+  // The conservation sums: rank 0 adds the gathered particles in the serial order.
+  const auto ha = ra.history(), hb = rb.history();
+  ASSERT_EQ(ha.size(), hb.size());
+  for (std::size_t k = 0; k < ha.size(); ++k) {
+    EXPECT_EQ(ha[k].mass, hb[k].mass) << b << " history row " << k;
+    EXPECT_EQ(ha[k].momentum, hb[k].momentum) << b << " history row " << k;
+    EXPECT_EQ(ha[k].total, hb[k].total) << b << " history row " << k;
+  }
+}
+
+// (method, scene, overrides that keep it short)
+using Case = std::tuple<std::string, std::string, std::string>;
+
+class SameFile : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SameFile, OnOneTwoAndThreeRanks) {
+  const auto& [method, scene, set] = GetParam();
+  const std::string stem = fs::path(scene).stem().string();
+  const std::string name =
+      method + "-" + fs::path(scene).parent_path().filename().string() + "-" + stem;
+  const std::string args = "run " + std::string(PECM_SOURCE_DIR) + "/scenes/" + scene +
+                           " --method " + method + " --quiet " + set + " --out ";
+  const fs::path serial = freshDir(name + "-serial");
+  const CommandResult one = runPecm(args + serial.string());
+  ASSERT_EQ(one.code, 0) << one.output;
+  for (int ranks : {1, 2, 3}) {
+    const fs::path dir = freshDir(name + "-" + std::to_string(ranks));
+    const CommandResult r = runRanks(ranks, args + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    // The result line is rank 0's alone.
+    EXPECT_EQ(r.output.find("result:"), r.output.rfind("result:")) << r.output;
+    expectSameFile(serial / (stem + ".h5"), dir / (stem + ".h5"));
+  }
+}
+
+const std::string kSedov = "--set discretization.dx=0.02 --set run.t_end=0.1";
+const std::string kPlate = "--set discretization.dx=1.0e-2 --set run.t_end=2.0e-5";
+
+INSTANTIATE_TEST_SUITE_P(
+    Distributed, SameFile,
+    ::testing::Values(Case{"sph", "paper/ex4.toml", ""}, Case{"pecm", "paper/ex4.toml", ""},
+                      Case{"crksph", "paper/ex4.toml", ""}, Case{"sph", "2d/sedov.toml", kSedov},
+                      Case{"pecm", "2d/sedov.toml", kSedov},
+                      Case{"crksph", "2d/sedov.toml", kSedov},
+                      Case{"sph", "2d/detonation-plate.toml", kPlate},
+                      Case{"pecm", "2d/detonation-plate.toml", kPlate},
+                      Case{"crksph", "2d/detonation-plate.toml", kPlate},
+                      // ex3's vacuum opening: particles leave at high speed.
+                      Case{"sph", "paper/ex3.toml", ""}),
+    [](const auto& param) {
+      std::string n = std::get<0>(param.param) + "_" + std::get<1>(param.param);
+      for (char& c : n) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return n;
+    });
+
+// cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate
+// (tests/test_reliability.cpp); the interface lies between the two ranks' parts.
+TEST(Distributed, AnUnstableRunStopsEveryRankWithOneMessage) {
+  const fs::path dir = freshDir("unstable");
+  const CommandResult r = runRanks(2, "run " + std::string(PECM_SOURCE_DIR) +
+                                          "/scenes/paper/ex4-ideal.toml --method cspm --quiet "
+                                          "--set discretization.dx=1e-3 --out " +
+                                          dir.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  // Rank 0 says it once, naming the rank whose check failed.
+  EXPECT_NE(r.output.find("unstable: rank 0: particles passed each other at t = "),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("unstable: "), r.output.rfind("unstable: ")) << r.output;
+  const pecm::io::Hdf5Reader file(dir / "ex4-ideal.h5");
+  EXPECT_EQ(file.attribute("status"), "aborted");
+  ASSERT_GE(file.snapshots().size(), 2u);
+  EXPECT_EQ(file.snapshots().back().status, "aborted");
+  // The same stop as on one rank, at the same time.
+  const fs::path serial = freshDir("unstable-serial");
+  ASSERT_EQ(runPecm("run " + std::string(PECM_SOURCE_DIR) +
+                    "/scenes/paper/ex4-ideal.toml --method cspm --quiet "
+                    "--set discretization.dx=1e-3 --out " +
+                    serial.string())
+                .code,
+            3);
+  const pecm::io::Hdf5Reader one(serial / "ex4-ideal.h5");
+  ASSERT_EQ(one.snapshots().size(), file.snapshots().size());
+  expectSameFields(one.read(one.snapshots().size() - 1), file.read(file.snapshots().size() - 1),
+                   "the aborted snapshot");
+}
+
+// SIGTERM to one rank: every rank stops after the same step (the signal is reduced over the
+// ranks each step), the file's last snapshot is that step's, and the ranks exit with 143.
+TEST(Distributed, ASignalToOneRankStopsEveryRank) {
+  const fs::path dir = freshDir("signal");
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  const std::string run = std::string(PECM_TEST_BINARY_DIR) + "/bin/pecm run " +
+                          std::string(PECM_SOURCE_DIR) + "/scenes/2d/noh.toml --quiet --out " +
+                          dir.string();
+  const CommandResult r = runShell("(mpirun -n 2 --bind-to none -x OMP_NUM_THREADS=1 " + run +
+                                   " & pid=$!; sleep 2; pgrep -f -- '" + run +
+                                   "' | tail -1 | xargs kill -TERM; wait $pid)");
+  EXPECT_EQ(r.code, 143) << r.output;
+  EXPECT_NE(r.output.find("interrupted: stopped by signal 15"), std::string::npos) << r.output;
+  const pecm::io::Hdf5Reader file(dir / "noh.h5");
+  EXPECT_EQ(file.attribute("status"), "interrupted");
+  const auto last = file.read(file.snapshots().size() - 1);
+  EXPECT_EQ(last.x.size(), 2 * last.id.size());
+}
+
+TEST(Distributed, RefusesWhatRunsOnOneRankOnly) {
+  const CommandResult r = runRanks(2, "run " + std::string(PECM_SOURCE_DIR) +
+                                          "/scenes/multiphysics/explosive-plate.toml --quiet "
+                                          "--out " +
+                                          freshDir("burn").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("runs on one rank only for now"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,101 @@
+// The halo of a distributed run (framework/run/HaloExchange.hpp), checked on the ranks that
+// run this program (mpirun -n R test_halo): every particle within interaction range of a
+// rank's particle, directly or through a periodic face, is on that rank, its own or a remote
+// ghost, compared with a brute-force search over every rank's particles; at the start and
+// after the particles have moved.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "framework/base/Communicator.hpp"
+#include "tests/SourceScene.hpp"
+
+namespace {
+
+using pecm::Communicator;
+using pecm::Simulation;
+using pecm::test::SourceScene;
+
+// Particles of this rank in range of another rank's but missing here; the halo's size.
+template <int D>
+std::pair<long, std::size_t> missingNeighbours(Simulation<D>& sim, double period) {
+  auto& cloud = sim.cloud();
+  const std::size_t n = cloud.size();
+  // Prepare a stage: the lists and the halo of the current state.
+  std::vector<double> rates(cloud.state.size());
+  sim.rhs(0.0, cloud.state.data(), rates.data());
+  // Every rank's (id, x, h).
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < n; ++i) {
+    mine.push_back(static_cast<double>(cloud.id[i]));
+    for (int d = 0; d < D; ++d) mine.push_back(cloud.x()[D * i + d]);
+    mine.push_back(cloud.h[i]);
+  }
+  const int ranks = Communicator::world().size();
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(counts.size(), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t q = 1; q < counts.size(); ++q) offsets[q] = offsets[q - 1] + counts[q - 1];
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, MPI_COMM_WORLD);
+  std::set<std::int64_t> here(cloud.id.begin(), cloud.id.begin() + static_cast<std::ptrdiff_t>(n));
+  const auto& remote = sim.halo().remoteIds();
+  here.insert(remote.begin(), remote.end());
+  constexpr double kSupport = 2.0;  // the cubic spline's, in h
+  constexpr std::size_t kRow = D + 2;
+  long missing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < all.size() / kRow; ++k) {
+      const double* r = all.data() + kRow * k;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        double dx = std::abs(cloud.x()[D * i + d] - r[1 + d]);
+        if (period > 0.0 && d == D - 1) {  // periodic along the last axis: the nearest image
+          dx = std::fmod(dx, period);
+          dx = std::min(dx, period - dx);
+        }
+        r2 += dx * dx;
+      }
+      const double reach = kSupport * std::max(cloud.h[i], r[1 + D]);
+      if (r2 < reach * reach && !here.count(static_cast<std::int64_t>(r[0]))) ++missing;
+    }
+  }
+  return {missing, remote.size()};
+}
+
+TEST(Halo, HoldsEveryNeighbourWithWalls) {
+  SourceScene s("scenes/2d/sedov.toml", {"discretization.dx=0.02", "run.t_end=0.05"});
+  Simulation<2> sim(s.scene, s.catalog);
+  const auto [missingAtStart, haloAtStart] = missingNeighbours(sim, 0.0);
+  EXPECT_EQ(missingAtStart, 0);
+  if (Communicator::world().distributed()) {
+    EXPECT_GT(haloAtStart, 0u);
+  }
+  EXPECT_LT(haloAtStart, sim.particles());
+  pecm::test::runWithoutOutput(sim);  // the blast moves the particles across the ranks' parts
+  EXPECT_EQ(missingNeighbours(sim, 0.0).first, 0);
+}
+
+TEST(Halo, HoldsEveryNeighbourAcrossAPeriodicFace) {
+  // Periodic along y over 0.025, ten spacings: images of images of one particle.
+  SourceScene s("scenes/2d/sod-planar.toml", {"run.t_end=0.02"});
+  Simulation<2> sim(s.scene, s.catalog);
+  EXPECT_EQ(missingNeighbours(sim, 0.025).first, 0);
+  pecm::test::runWithoutOutput(sim);
+  EXPECT_EQ(missingNeighbours(sim, 0.025).first, 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int rc = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return rc;
+}
