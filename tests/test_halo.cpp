@@ -90,6 +90,23 @@ TEST(Halo, HoldsEveryNeighbourAcrossAPeriodicFace) {
   EXPECT_EQ(missingNeighbours(sim, 0.025).first, 0);
 }
 
+// docs/distributed.md, "The halo and the messages, a model": on a uniform lattice a rank
+// receives the w = floor(E / dx) lattice planes beyond each face it shares with another rank's
+// part, E = (1 + skin) 2 h = 3.75 dx at h = 1.5 dx. On two ranks RCB cuts the cube once.
+TEST(Halo, IsTheModelsOnAUniformLattice) {
+  if (Communicator::world().size() != 2) GTEST_SKIP() << "the model's count is for two ranks";
+  SourceScene s("scenes/3d/sedov.toml", {"discretization.dx=0.05"});
+  Simulation<3> sim(s.scene, s.catalog);
+  std::vector<double> rates(sim.cloud().state.size());
+  sim.rhs(0.0, sim.cloud().state.data(), rates.data());
+  const long halo = static_cast<long>(sim.halo().count());
+  long total = halo;
+  MPI_Allreduce(&halo, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  const long side = 20, w = 3;  // 1 / 0.05 planes; floor(3.75)
+  const long model = 2 * w * side * side;
+  EXPECT_NEAR(static_cast<double>(total), static_cast<double>(model), 0.2 * model);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

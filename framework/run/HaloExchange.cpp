@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <limits>
 
@@ -110,6 +111,7 @@ void HaloExchange::fill(void* a, std::size_t bytes, std::size_t n) const {
 #ifdef PECM_WITH_MPI
   ++exchanges_;
   if (neighbours_.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
   bytesSent_ += static_cast<double>(sendIndex_.size() * bytes);
   char* base = static_cast<char*>(a);
   sendBuffer_.resize(sendIndex_.size() * bytes);
@@ -129,6 +131,8 @@ void HaloExchange::fill(void* a, std::size_t bytes, std::size_t n) const {
               MPI_BYTE, nb.rank, kFillTag, MPI_COMM_WORLD, &requests[neighbours_.size() + k]);
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+  exchangeSeconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t k = 0; k < neighbours_.size(); ++k) {
     if (statuses[k].MPI_TAG == kFailTag) throw RemoteFailure();
   }
@@ -137,9 +141,18 @@ void HaloExchange::fill(void* a, std::size_t bytes, std::size_t n) const {
 #endif
 }
 
+namespace {
+double gSettleSeconds = 0.0;
+}  // namespace
+
+double HaloExchange::settleSeconds() {
+  return gSettleSeconds;
+}
+
 void HaloExchange::settle() {
 #ifdef PECM_WITH_MPI
   if (!Communicator::world().distributed()) return;
+  const auto start = std::chrono::steady_clock::now();
   MPI_Request barrier;
   MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
   std::vector<char> scratch;
@@ -161,6 +174,7 @@ void HaloExchange::settle() {
     }
     MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
   }
+  gSettleSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 #endif
 }
 

@@ -43,6 +43,10 @@ class HaloExchange : public RemoteGhosts {
   // Exchanges (fill calls) and bytes this rank has sent in them since the program started.
   long exchanges() const { return exchanges_; }
   double bytesSent() const { return bytesSent_; }
+  // Seconds this rank spent in exchanges (packing, sending, waiting for its neighbours), and
+  // at the ends of collective sections (waiting for the slowest rank), since the start.
+  double exchangeSeconds() const { return exchangeSeconds_; }
+  static double settleSeconds();
   // Ends a collective section (see above). Collective.
   static void settle();
 
@@ -59,6 +63,7 @@ class HaloExchange : public RemoteGhosts {
   mutable std::vector<char> sendBuffer_;
   mutable long exchanges_ = 0;
   mutable double bytesSent_ = 0.0;
+  mutable double exchangeSeconds_ = 0.0;
 };
 
 }  // namespace pecm

@@ -70,10 +70,15 @@ Plausibility checkPlausibility(const Simulation<D>& simulation, const Scene& sce
   Plausibility result;
   const ParticleCloud<D>& cloud = simulation.cloud();
   double shortest = kInfinity;
+  // On several ranks each holds part of a matter's particles (or none): the same findings on
+  // every rank from the largest spacing and the shortest step of all.
+  const Communicator& comm = Communicator::world();
   for (const SubstantialMatter* m : simulation.matters()) {
     const SceneNode* node = matterNode(scene, *m);
-    if (!node || m->startsEmpty() || m->end() == m->begin()) continue;
-    const double spacing = cloud.h[static_cast<std::size_t>(m->begin())] / scene.hOverDx;
+    const bool here = m->end() > m->begin();
+    const double spacing =
+        comm.max(here ? cloud.h[static_cast<std::size_t>(m->begin())] / scene.hOverDx : 0.0);
+    if (!node || m->startsEmpty() || !(spacing > 0.0)) continue;
     for (int a = 0; a < D; ++a) {
       if (scene.boundary[a][0] == "periodic") continue;  // a slab: its images continue it
       const double across = (m->region().hi[a] - m->region().lo[a]) / spacing;
@@ -124,8 +129,9 @@ Plausibility checkPlausibility(const Simulation<D>& simulation, const Scene& sce
         " s: waves may reach their outer ends before the end (a run restarted to a later "
         "t_end keeps its particles; size the first run's buffers with boundary.buffer_time)");
   }
+  shortest = comm.min(shortest);
   RunEstimate& e = result.estimate;
-  e.particles = cloud.size();
+  e.particles = simulation.particles();
   e.steps = std::isfinite(shortest) ? std::ceil(scene.tEnd / (scene.integrator.cfl * shortest)) : 0;
   e.rhsPerStep = rhsPerStep(scene.integrator);
   e.nanosecondsPerParticleRhs = estimatedCostNs(scene.method, D);

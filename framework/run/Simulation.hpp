@@ -86,8 +86,10 @@ struct RunSummary {
   long migrations = 0;
   long haloParticles = 0;
   long haloNeighbours = 0;
-  long haloExchanges = 0;  // per rank (every rank exchanges as often)
-  double haloBytes = 0.0;  // sent by all ranks together
+  long haloExchanges = 0;        // per rank (every rank exchanges as often)
+  double haloBytes = 0.0;        // sent by all ranks together
+  double exchangeSeconds = 0.0;  // the most one rank spent in exchanges
+  double settleSeconds = 0.0;    // the most one rank waited at the ends of sections
 };
 
 // The /errors group of the output file for a report.

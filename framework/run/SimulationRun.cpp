@@ -121,17 +121,21 @@ io::HistoryRow Simulation<D>::writeOutput(RunOutput& out, ErrorReport& report, d
                                           const std::string& status, const std::string& reason) {
   collectively([&] { updateDerived(); });
   gatherCloud();
-  if (!writesOutput()) return {};
-  const io::HistoryRow row = conservationTotals(wholeCloud(), t);
-  if (riemann_) {
-    report.gapTimes.push_back(t);
-    report.gaps.push_back(
-        interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
-  } else if (!interfaceGaps_.empty()) {
-    report.gapTimes.push_back(t);
-    report.gaps.push_back(interfaceGaps_.measure(snapshot(t, step)).max);
-  }
-  out.write(snapshot(t, step), row, status, reason);
+  // Rank 0 writes; a failure there stops every rank.
+  io::HistoryRow row;
+  collectively([&] {
+    if (!writesOutput()) return;
+    row = conservationTotals(wholeCloud(), t);
+    if (riemann_) {
+      report.gapTimes.push_back(t);
+      report.gaps.push_back(
+          interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
+    } else if (!interfaceGaps_.empty()) {
+      report.gapTimes.push_back(t);
+      report.gaps.push_back(interfaceGaps_.measure(snapshot(t, step)).max);
+    }
+    out.write(snapshot(t, step), row, status, reason);
+  });
   return row;
 }
 
@@ -269,7 +273,8 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.exactFailure = exactFailure_;
   if (options.explain) options.explain(explain());
   const std::optional<RestartPoint> restart = loadRestart(options);
-  RunOutput out = openOutput(options, restart ? &*restart : nullptr, summary);
+  RunOutput out;
+  collectively([&] { out = openOutput(options, restart ? &*restart : nullptr, summary); });
 
   double t = 0.0;
   double scale0 = 0.0;
@@ -323,7 +328,8 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   if (!distributed_) summary.particleUpdates = integrator.particleUpdates(globalParticles_);
   summary.implicitEvaluations = integrator.implicitEvaluations() + run.carriedImplicit;
   summary.linearIterations = integrator.linearIterations() + run.carriedLinear;
-  summary.integratorReals = static_cast<long>(comm.sum(std::int64_t{integrator.workspaceReals()}));
+  // (A parallel vector counts the lengths of all ranks.)
+  summary.integratorReals = integrator.workspaceReals();
   summary.rejectedSteps = integrator.rejectedSteps() + run.carriedRejected;
   summary.neighborBuilds = neighbors_.buildCount();
   summary.neighborLists = static_cast<long>(comm.sum(std::int64_t{neighbors_.gatheredLists()}));
@@ -337,9 +343,13 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.haloNeighbours = static_cast<long>(comm.max(static_cast<double>(halo_.neighbourRanks())));
   summary.haloExchanges = halo_.exchanges();
   summary.haloBytes = comm.sum(halo_.bytesSent());
-  if (writesOutput()) finishReport(summary);
-  out.writeErrors(errorRecord(summary.report));
-  out.finish("complete");
+  summary.exchangeSeconds = comm.max(halo_.exchangeSeconds());
+  summary.settleSeconds = comm.max(HaloExchange::settleSeconds());
+  collectively([&] {
+    if (writesOutput()) finishReport(summary);
+    out.writeErrors(errorRecord(summary.report));
+    out.finish("complete");
+  });
   summary.wallSeconds = run.wall();
   return summary;
 }
