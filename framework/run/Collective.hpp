@@ -4,6 +4,9 @@
 // message of the lowest rank that failed (naming that rank), so that all ranks take the same
 // branch: a step rejected anywhere is rejected everywhere, a guard that stops one rank stops
 // all with one message (docs/distributed.md). On one rank it is the call itself.
+// A section may hold halo exchanges anywhere (a rank that failed answers them, settle()), but
+// its reductions over all ranks (Communicator) only before anything in it that may throw: a
+// rank that failed earlier in the section would not join them.
 #include <exception>
 #include <string>
 

@@ -409,18 +409,27 @@ void Simulation<D>::rhsImplicit(double t, const double* y, double* ydot) {
 
 template <int D>
 double Simulation<D>::stableStep(double t, const double* y) {
+  localStableStep(t, y);
+  return reduceStableStep();
+}
+
+template <int D>
+void Simulation<D>::localStableStep(double t, const double* y) {
   if (!haveRates_) rhs(t, y, scratchRates_.data());
   stepLimit_ = scheduler_->stableTimeStep();
   stepLimit_.offer(energyLimitedStep(y));
-  if (distributed_) {
-    // The smallest of all ranks (a step that is not finite or positive anywhere is so here).
-    const Communicator& comm = Communicator::world();
-    const bool bad = !(stepLimit_.dt > 0.0 && std::isfinite(stepLimit_.dt));
-    const double global =
-        comm.any(bad) ? (bad ? stepLimit_.dt : std::nan("")) : comm.min(stepLimit_.dt);
-    if (!(stepLimit_.dt == global || bad)) stepLimit_ = StepLimit{global, -1, "another rank's"};
-    stepLimit_.dt = global;
-  }
+}
+
+template <int D>
+double Simulation<D>::reduceStableStep() {
+  if (!distributed_) return stepLimit_.dt;
+  // The smallest of all ranks (a step that is not finite or positive anywhere is so here).
+  const Communicator& comm = Communicator::world();
+  const bool bad = !(stepLimit_.dt > 0.0 && std::isfinite(stepLimit_.dt));
+  const double global =
+      comm.any(bad) ? (bad ? stepLimit_.dt : std::nan("")) : comm.min(stepLimit_.dt);
+  if (!(stepLimit_.dt == global || bad)) stepLimit_ = StepLimit{global, -1, "another rank's"};
+  stepLimit_.dt = global;
   return stepLimit_.dt;
 }
 

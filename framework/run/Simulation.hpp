@@ -118,8 +118,14 @@ class Simulation {
   void realNeighbours(std::size_t i, std::vector<Index>& out);
   // The module graph and the integrator that will run it (pecm run --explain).
   std::string explain() const;
-  // Largest stable step at Courant number 1, from the latest right-hand-side evaluation.
+  // Largest stable step at Courant number 1, from the latest right-hand-side evaluation (the
+  // smallest of all ranks): localStableStep, then reduceStableStep.
   double stableStep(double t, const double* y);
+  // This rank's limit (a right-hand side first if there are no rates), and its reduction over
+  // the ranks: a collective section holds the first alone, so that a rank that fails in it
+  // does not leave the others in the reduction.
+  void localStableStep(double t, const double* y);
+  double reduceStableStep();
   // Positivity limit: no step lowers a particle's e by more than half (at Courant number 1) of
   // its distance to the EOS's admissible bound, e - minimumEnergy(rho), at the latest rates.
   StepLimit energyLimitedStep(const double* y) const;

@@ -290,12 +290,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     summary.report.gapTimes = restart->gapTimes;
     summary.report.gaps = restart->gaps;
   } else {
-    collectively([&] {
-      updateSummedDensity(t);
-      settleSmoothingLengths(t);
-      if (pressureStart_) startFromPressure();
-      if (massStart_) startFromMass(t);
-    });
+    // One section each: a section's reductions stand before anything that may throw.
+    collectively([&] { updateSummedDensity(t); });
+    collectively([&] { settleSmoothingLengths(t); });
+    if (pressureStart_) collectively([&] { startFromPressure(); });
+    if (massStart_) collectively([&] { startFromMass(t); });
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
     scale0 = writesOutput() ? momentumScale(wholeCloud()) : 0.0;
   }
@@ -361,9 +360,8 @@ std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
     collectively([&] { rhs(tt, y, ydot); });
   };
   TimeIntegrator::StableStep stable = [this](double tt, const double* y) {
-    double dt = 0.0;
-    collectively([&] { dt = stableStep(tt, y); });
-    return dt;
+    collectively([&] { localStableStep(tt, y); });
+    return reduceStableStep();
   };
   TimeIntegrator::Validate validate = [this](double tt, const double* y) {
     collectively([&] { checkPhysicalState(stateView(tt, y), matterView_); });
