@@ -94,7 +94,8 @@ TEST(Halo, HoldsEveryNeighbourAcrossAPeriodicFace) {
 // receives the w = floor(E / dx) lattice planes beyond each face it shares with another rank's
 // part, E = (1 + skin) 2 h = 3.75 dx at h = 1.5 dx. On two ranks RCB cuts the cube once.
 TEST(Halo, IsTheModelsOnAUniformLattice) {
-  if (Communicator::world().size() != 2) GTEST_SKIP() << "the model's count is for two ranks";
+  const int ranks = Communicator::world().size();
+  if (ranks > 2) GTEST_SKIP() << "the model's count here is for one cut (two ranks)";
   SourceScene s("scenes/3d/sedov.toml", {"discretization.dx=0.05"});
   Simulation<3> sim(s.scene, s.catalog);
   std::vector<double> rates(sim.cloud().state.size());
@@ -102,8 +103,8 @@ TEST(Halo, IsTheModelsOnAUniformLattice) {
   const long halo = static_cast<long>(sim.halo().count());
   long total = halo;
   MPI_Allreduce(&halo, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  const long side = 20, w = 3;  // 1 / 0.05 planes; floor(3.75)
-  const long model = 2 * w * side * side;
+  const long side = 20, w = 3;                              // 1 / 0.05 planes; floor(3.75)
+  const long model = ranks == 1 ? 0 : 2 * w * side * side;  // one rank: no halo
   EXPECT_NEAR(static_cast<double>(total), static_cast<double>(model), 0.2 * model);
 }
 
