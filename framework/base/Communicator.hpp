@@ -63,11 +63,6 @@ class Communicator {
 #endif
     return text;
   }
-  void barrier() const {
-#ifdef PECM_WITH_MPI
-    if (distributed()) MPI_Barrier(MPI_COMM_WORLD);
-#endif
-  }
 
  private:
   enum Op { kMin, kMax, kSum };

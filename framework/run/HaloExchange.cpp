@@ -118,8 +118,10 @@ void HaloExchange::fill(void* a, std::size_t bytes, std::size_t n) const {
   for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
     std::memcpy(sendBuffer_.data() + k * bytes, base + sendIndex_[k] * bytes, bytes);
   }
-  std::vector<MPI_Request> requests(2 * neighbours_.size());
-  std::vector<MPI_Status> statuses(requests.size());
+  std::vector<MPI_Request>& requests = requests_;
+  std::vector<MPI_Status>& statuses = statuses_;
+  requests.resize(2 * neighbours_.size());
+  statuses.resize(requests.size());
   for (std::size_t k = 0; k < neighbours_.size(); ++k) {
     const Neighbour& nb = neighbours_[k];
     MPI_Irecv(base + (n + nb.recvBegin) * bytes, static_cast<int>(nb.recvCount * bytes), MPI_BYTE,

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "framework/base/Communicator.hpp"
 #include "framework/module/GhostSet.hpp"
 
 namespace pecm {
@@ -37,8 +38,7 @@ class HaloExchange : public RemoteGhosts {
   void fill(void* a, std::size_t bytes, std::size_t n) const override;
   // The ids of the remote ghosts, in ghost order.
   const std::vector<std::int64_t>& remoteIds() const { return remoteIds_; }
-  // Points sent to other ranks at the last selection, and the neighbour ranks.
-  std::size_t sentPoints() const { return sendIndex_.size(); }
+  // The neighbour ranks at the last selection.
   std::size_t neighbourRanks() const { return neighbours_.size(); }
   // Exchanges (fill calls) and bytes this rank has sent in them since the program started.
   long exchanges() const { return exchanges_; }
@@ -60,7 +60,12 @@ class HaloExchange : public RemoteGhosts {
   std::vector<std::size_t> sendIndex_;
   std::size_t received_ = 0;
   std::vector<std::int64_t> remoteIds_;
+  // Kept between exchanges (13 per right-hand side for sph): no allocation per exchange.
   mutable std::vector<char> sendBuffer_;
+#ifdef PECM_WITH_MPI
+  mutable std::vector<MPI_Request> requests_;
+  mutable std::vector<MPI_Status> statuses_;
+#endif
   mutable long exchanges_ = 0;
   mutable double bytesSent_ = 0.0;
   mutable double exchangeSeconds_ = 0.0;
