@@ -102,6 +102,44 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+// A restart on any rank count: every rank reads the whole snapshot, takes its particles' rows and
+// the ranks partition the snapshot anew. Half written on 2 ranks and continued on 1 and on 3,
+// half written on 1 and continued on 2 (in place: the restart file is the output) all give the
+// uninterrupted one-rank file, bit for bit ("cfl" steps).
+TEST(Distributed, ARestartContinuesOnAnyRankCount) {
+  const std::string args = "run " + std::string(PECM_SOURCE_DIR) +
+                           "/scenes/2d/sedov.toml --method pecm --quiet " + kSedov +
+                           " --set output.every=0.025";
+  const std::string half = " --set run.t_end=0.05";
+  const fs::path full = freshDir("restart-full");
+  ASSERT_EQ(runPecm(args + " --out " + full.string()).code, 0);
+  const fs::path onTwo = freshDir("restart-half-on-2");
+  ASSERT_EQ(runRanks(2, args + half + " --out " + onTwo.string()).code, 0);
+  for (int ranks : {1, 3}) {
+    const fs::path dir = freshDir("restart-continued-on-" + std::to_string(ranks));
+    const std::string rest =
+        " --out " + dir.string() + " --restart " + (onTwo / "sedov.h5").string();
+    const CommandResult r = ranks == 1 ? runPecm(args + rest) : runRanks(ranks, args + rest);
+    ASSERT_EQ(r.code, 0) << r.output;
+    expectSameFile(full / "sedov.h5", dir / "sedov.h5");
+  }
+  const fs::path inPlace = freshDir("restart-half-on-1");
+  ASSERT_EQ(runPecm(args + half + " --out " + inPlace.string()).code, 0);
+  const CommandResult r = runRanks(
+      2, args + " --out " + inPlace.string() + " --restart " + (inPlace / "sedov.h5").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expectSameFile(full / "sedov.h5", inPlace / "sedov.h5");
+  // A file that is not the scene's is the same bad input as on one rank, said once.
+  const CommandResult bad = runRanks(
+      2, "run " + std::string(PECM_SOURCE_DIR) +
+             "/scenes/2d/sedov.toml --method pecm --quiet --set discretization.dx=0.025 "
+             "--out " +
+             freshDir("restart-other").string() + " --restart " + (full / "sedov.h5").string());
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("are not the scene's"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.output.find("error: "), bad.output.rfind("error: ")) << bad.output;
+}
+
 // cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate
 // (tests/test_reliability.cpp); the interface lies between the two ranks' parts.
 TEST(Distributed, AnUnstableRunStopsEveryRankWithOneMessage) {

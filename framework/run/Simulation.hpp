@@ -177,6 +177,9 @@ class Simulation {
   void keepParticles(const std::vector<Index>& keep);
   // Sends each particle to rank dest[i]; every rank's particles then in id order.
   void migrate(const std::vector<int>& dest);
+  // A new partition of the whole cloud at positions x (every particle's, in id order, alike on
+  // every rank: a restart's snapshot), and each particle sent to its new rank. Collective.
+  void repartition(const double* x);
   // The order keys of every point after a rebuild's ghosts (NeighborOrderKey): reals and remote
   // ghosts by id, images by the boundaries (firstImage[b]: boundary b's first ghost).
   void makeOrderKeys(const std::vector<std::size_t>& firstImage);
@@ -234,7 +237,8 @@ class Simulation {
   void beginStep();
   void rebuildNeighbors(const double* x, const double* v, const double* rho, const double* e);
   io::SnapshotView snapshot(double t, long step) const;
-  // Sets the state (x, v, e, rho, h) to a snapshot's (a restart).
+  // Sets the state (x, v, e, rho, m, h) to a snapshot's (a restart); on several ranks each
+  // takes its particles' rows of the whole snapshot, which the ranks then partition anew.
   void restoreState(const io::SnapshotData& s);
   void finishReport(RunSummary& summary) const;
 
@@ -323,8 +327,9 @@ class Simulation {
   std::size_t globalParticles_ = 0;
   HaloExchange halo_;
   std::vector<NeighborOrderKey> orderKeys_;
-  ParticleCloud<D> gathered_;          // rank 0: the whole cloud in id order (gatherCloud)
-  std::vector<double> wholeInitialX_;  // the initial positions of every particle, in id order
+  ParticleCloud<D> gathered_;              // rank 0: the whole cloud in id order (gatherCloud)
+  std::vector<double> wholeInitialX_;      // the initial positions of every particle, in id order
+  std::vector<std::int32_t> wholeMatter_;  // the scene's matter of every particle, in id order
   std::unique_ptr<Decomposition> decomposition_;
   std::vector<double> migratedFrom_;  // positions at the last migration
   long migrations_ = 0;

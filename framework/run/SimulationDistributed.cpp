@@ -19,6 +19,7 @@ void Simulation<D>::distribute() {
   globalParticles_ = cloud_.size();
   wholeInitialX_ = initialX_;
   if (!comm.distributed()) return;
+  wholeMatter_ = cloud_.matter;
   distributed_ = true;
   decomposition_ = std::make_unique<Decomposition>(cloud_.x(), cloud_.size(), D);
   std::vector<Index> keep;
@@ -154,6 +155,17 @@ void Simulation<D>::migrate(const std::vector<int>& dest) {
 #else
   (void)dest;
 #endif
+}
+
+template <int D>
+void Simulation<D>::repartition(const double* x) {
+  if (!distributed_) return;
+  decomposition_ = std::make_unique<Decomposition>(x, globalParticles_, D);
+  std::vector<int> dest(cloud_.size());
+  for (std::size_t i = 0; i < cloud_.size(); ++i) {
+    dest[i] = decomposition_->owners()[static_cast<std::size_t>(cloud_.id[i])];
+  }
+  migrate(dest);
 }
 
 template <int D>

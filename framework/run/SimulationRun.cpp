@@ -52,34 +52,53 @@ io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
 
 template <int D>
 void Simulation<D>::restoreState(const io::SnapshotData& s) {
+  // A distributed run's snapshot is the whole cloud in id order (ids are the serial indices):
+  // each rank takes its particles' rows, and the partition starts again from the snapshot.
   const std::size_t n = cloud_.size();
-  std::copy(s.x.begin(), s.x.end(), cloud_.x());
-  std::copy(s.v.begin(), s.v.end(), cloud_.v());
-  std::copy(s.e.begin(), s.e.end(), cloud_.e());
-  // Under summation the state's rho is not used (its rate is zero) and keeps its initial value.
-  if (!densitySummation_) std::copy(s.rho.begin(), s.rho.end(), cloud_.rho());
-  // The masses too: a run may have set them at its start (summation_start = "mass").
-  std::copy(s.m.begin(), s.m.begin() + static_cast<std::ptrdiff_t>(n), cloud_.m.begin());
-  std::copy(s.h.begin(), s.h.begin() + static_cast<std::ptrdiff_t>(n), cloud_.h.begin());
+  auto row = [&](std::size_t i) {
+    return distributed_ ? static_cast<std::size_t>(cloud_.id[i]) : i;
+  };
+  double* x = cloud_.x();
+  double* v = cloud_.v();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      x[D * i + d] = s.x[D * row(i) + d];
+      v[D * i + d] = s.v[D * row(i) + d];
+    }
+    cloud_.e()[i] = s.e[row(i)];
+    // Under summation the state's rho is not used (its rate is zero) and keeps its initial value.
+    if (!densitySummation_) cloud_.rho()[i] = s.rho[row(i)];
+    // The masses too: a run may have set them at its start (summation_start = "mass").
+    cloud_.m[i] = s.m[row(i)];
+    cloud_.h[i] = s.h[row(i)];
+  }
   double hMax = 0.0;
   for (std::size_t i = 0; i < n; ++i) hMax = std::max(hMax, cloud_.h[i]);
-  if (variableH_) range_ = support_ * hMax;
+  if (variableH_) range_ = support_ * Communicator::world().max(hMax);
+  repartition(s.x.data());
 }
 
 template <int D>
 std::optional<RestartPoint> Simulation<D>::loadRestart(const RunOptions& options) {
   if (options.restartFile.empty()) return std::nullopt;
-  if (distributed_) {
-    throw InputError("--restart " + options.restartFile.string() +
-                     ": a restart runs on one rank only for now (docs/distributed.md, \"What "
-                     "runs on ranks\")");
-  }
   std::optional<std::pair<int, int>> gapMatters;
   if (riemann_) gapMatters = std::make_pair(riemann_->left().id(), riemann_->right().id());
   const bool transfers = scheduler_->transfersMatter();
-  RestartPoint restart = readRestartPoint(options.restartFile, D, cloud_.size(), cloud_.id.data(),
-                                          cloud_.matter.data(), scene_.tEnd, gapMatters, transfers);
-  if (transfers && !adoptOrder(restart.state.id, restart.state.matter)) {
+  // Every rank reads the whole snapshot and checks it against the whole scene's particles.
+  std::vector<std::int64_t> wholeId;
+  if (distributed_) {
+    wholeId.resize(globalParticles_);
+    for (std::size_t i = 0; i < globalParticles_; ++i) wholeId[i] = static_cast<std::int64_t>(i);
+  }
+  std::optional<RestartPoint> restart;
+  // (Collective: every rank has closed the file before rank 0 writes to it.)
+  collectively([&] {
+    restart = readRestartPoint(options.restartFile, D, globalParticles_,
+                               distributed_ ? wholeId.data() : cloud_.id.data(),
+                               distributed_ ? wholeMatter_.data() : cloud_.matter.data(),
+                               scene_.tEnd, gapMatters, transfers);
+  });
+  if (transfers && !adoptOrder(restart->state.id, restart->state.matter)) {
     throw InputError("--restart " + options.restartFile.string() +
                      ": its particles are not grouped by matter; the file is damaged");
   }
@@ -280,11 +299,12 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   double scale0 = 0.0;
   if (restart) {
     restoreState(restart->state);
+    // The external-energy account: each rank holds its part, the snapshot's on rank 0.
     if (double* external = cloud_.layout.external(cloud_.state.data())) {
-      *external = restart->external;
+      *external = writesOutput() ? restart->external : 0.0;
     }
     t = restart->state.time;
-    updateSummedDensity(t);
+    collectively([&] { updateSummedDensity(t); });
     summary.initial = restart->initial;
     scale0 = restart->initialMomentumScale;
     summary.report.gapTimes = restart->gapTimes;
