@@ -13,9 +13,14 @@
 // DIR/<scene>-bench.png (apps/plot_bench.py): error against wall time, log-log, one line per
 // method and integrator. Integrators are named presets (kIntegrators below) or "scene" (the
 // scene's own [integrator]). Every combination is checked (pecm check) before anything runs.
+// --ranks 1,2,4: each rung on each rank count under mpirun (ChildRun.hpp; a build with MPI), the
+// ranks column saying which, and the line of each count beyond the first gives its speed-up
+// over the first count's median (a strong-scaling table: apps/plot_bench.py writes it into the
+// .md). Without --ranks the runs are plain processes and the column says 1.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -56,6 +61,36 @@ const IntegratorPreset& preset(const std::string& name) {
   throw InputError("--integrators: unknown integrator '" + name + "'. Valid integrators: " + valid);
 }
 
+// One row of the table (the header in commandBench).
+void writeRow(std::ofstream& f, const std::string& stem, const std::string& method,
+              const std::string& integrator, const std::string& ladderKey, const std::string& value,
+              bool ok, const ChildRun& last, const std::vector<double>& walls, double median,
+              const std::string& sceneSha256, const std::vector<std::string>& overrides, int ranks,
+              const std::string& tag) {
+  f << csvQuote(stem) << "," << method << (tag.empty() ? "" : "/" + tag) << "," << integrator << ","
+    << ladderKey << "," << value << "," << (ok ? "completed" : "stopped") << ","
+    << last.field("particles") << "," << last.field("steps") << "," << last.field("rhs_evals")
+    << ",";
+  if (ok) {
+    f << median << "," << walls.front() << "," << walls.size() << ","
+      << static_cast<double>(last.peakKb) / 1024.0;
+  } else {
+    f << ",,,";
+  }
+  f << "," << last.field("L1_rho") << "," << last.field("mean_rho") << ",";
+  // Particle updates, energy drift; for Noh and Sedov the shock radius's relative error and the
+  // peak density.
+  f << last.field("updates") << "," << last.field("dE_rel") << ",";
+  const std::string radius = last.field("shock_radius");
+  const std::string exact = last.field("shock_radius_exact");
+  if (ok && !radius.empty() && !exact.empty() && std::stod(exact) > 0.0) {
+    f << std::stod(radius) / std::stod(exact) - 1.0;
+  }
+  f << "," << last.field("plateau_rho") << "," << csvQuote(ok ? "" : last.lastError) << ","
+    << csvQuote(joinOverrides(overrides)) << "," << sceneSha256 << "," << csvQuote(programVersion())
+    << "," << csvQuote(buildFlags()) << "," << ranks << "\n";
+}
+
 }  // namespace
 
 int commandBench(const CommandOptions& options) {
@@ -64,6 +99,19 @@ int commandBench(const CommandOptions& options) {
   std::vector<std::string> integrators = options.integrators;
   if (integrators.empty()) integrators = {"scene"};
   for (const auto& i : integrators) preset(i);
+  // 0: no mpirun.
+  std::vector<int> rankCounts(options.ranks.begin(), options.ranks.end());
+  if (rankCounts.empty()) rankCounts = {0};
+  if (!options.ranks.empty()) {
+#ifndef PECM_WITH_MPI
+    throw InputError(
+        "--ranks: this pecm is built without MPI (PECM_WITH_MPI=OFF); build it with "
+        "MPI and Zoltan (make deps) to run on ranks");
+#endif
+    if (std::system("command -v mpirun >/dev/null 2>&1") != 0) {
+      throw InputError("--ranks: mpirun is not on PATH (Debian: openmpi-bin, make deps)");
+    }
+  }
   std::string ladderKey;
   std::vector<std::string> ladder = {""};
   if (!options.ladder.empty()) {
@@ -132,7 +180,7 @@ int commandBench(const CommandOptions& options) {
   const std::string header =
       "scene,method,integrator,ladder_key,ladder_value,status,particles,steps,rhs_evals,"
       "wall_median_s,wall_min_s,repeats,peak_rss_mb,L1_rho,mean_rho,updates,dE_rel,"
-      "shock_radius_err,peak_rho,message,overrides,scene_sha256,pecm_version,build_flags";
+      "shock_radius_err,peak_rho,message,overrides,scene_sha256,pecm_version,build_flags,ranks";
   f << header << "\n";
   if (options.append && std::filesystem::exists(csv)) {  // keep the earlier rows
     std::ifstream old(csv);
@@ -147,56 +195,50 @@ int commandBench(const CommandOptions& options) {
   for (const auto& m : options.methods) {
     for (const auto& i : integrators) {
       for (const auto& value : ladder) {
-        std::vector<std::string> args = {options.scene, "--method", m,
-                                         "--quiet",     "--out",    (out / "bench-runs").string()};
-        args.insert(args.end(),
-                    {"--threads", std::to_string(options.threads > 0 ? options.threads : 1)});
-        for (const auto& s : overridesFor(i, value)) args.insert(args.end(), {"--set", s});
-        std::vector<double> walls;
-        ChildRun last;
-        for (long r = 0; r < options.repeat; ++r) {
-          if (options.interrupt && *options.interrupt) {
-            throw InterruptedError("pecm bench: stopped by signal " +
-                                       std::to_string(*options.interrupt) +
-                                       "; the table is partial",
-                                   *options.interrupt);
+        double firstMedian = 0.0;
+        for (const int ranks : rankCounts) {
+          const std::string label = ranks > 0 ? "-r" + std::to_string(ranks) : "";
+          std::vector<std::string> args = {
+              options.scene, "--method", m, "--quiet", "--out", (out / "bench-runs").string()};
+          args.insert(args.end(),
+                      {"--threads", std::to_string(options.threads > 0 ? options.threads : 1)});
+          for (const auto& s : overridesFor(i, value)) args.insert(args.end(), {"--set", s});
+          std::vector<double> walls;
+          ChildRun last;
+          for (long r = 0; r < options.repeat; ++r) {
+            if (options.interrupt && *options.interrupt) {
+              throw InterruptedError("pecm bench: stopped by signal " +
+                                         std::to_string(*options.interrupt) +
+                                         "; the table is partial",
+                                     *options.interrupt);
+            }
+            last = runChild(args, out / "bench-runs" / (stem + "-" + m + "-" + i + label + ".log"),
+                            0.0, ranks);
+            if (last.status != 0) break;
+            walls.push_back(last.wall);
           }
-          last = runChild(args, out / "bench-runs" / (stem + "-" + m + "-" + i + ".log"));
-          if (last.status != 0) break;
-          walls.push_back(last.wall);
+          std::sort(walls.begin(), walls.end());
+          const bool ok = last.status == 0 && !walls.empty();
+          const double median = ok ? walls[walls.size() / 2] : 0.0;
+          std::string scaling;
+          if (ok && ranks > 0 && firstMedian > 0.0) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, ", speed-up %.2fx over %d rank(s)", firstMedian / median,
+                          rankCounts.front());
+            scaling = buf;
+          }
+          if (ok && ranks == rankCounts.front()) firstMedian = median;
+          std::printf("  %-16s %-26s %s%s%-8s %s%s\n", m.c_str(), i.c_str(), ladderKey.c_str(),
+                      ladderKey.empty() ? "" : "=", value.c_str(),
+                      ranks > 0 ? ("ranks " + std::to_string(ranks) + " ").c_str() : "",
+                      ok ? ("median " + std::to_string(median) + " s, L1_rho " +
+                            last.field("L1_rho") + ", mean_rho " + last.field("mean_rho") + scaling)
+                               .c_str()
+                         : ("stopped: " + last.lastError).c_str());
+          std::fflush(stdout);
+          writeRow(f, stem, m, i, ladderKey, value, ok, last, walls, median, sceneSha256,
+                   overridesFor(i, value), ranks > 0 ? ranks : 1, options.tag);
         }
-        std::sort(walls.begin(), walls.end());
-        const bool ok = last.status == 0 && !walls.empty();
-        const double median = ok ? walls[walls.size() / 2] : 0.0;
-        std::printf("  %-16s %-26s %s%s%-8s %s\n", m.c_str(), i.c_str(), ladderKey.c_str(),
-                    ladderKey.empty() ? "" : "=", value.c_str(),
-                    ok ? ("median " + std::to_string(median) + " s, L1_rho " +
-                          last.field("L1_rho") + ", mean_rho " + last.field("mean_rho"))
-                             .c_str()
-                       : ("stopped: " + last.lastError).c_str());
-        std::fflush(stdout);
-        f << csvQuote(stem) << "," << m << (options.tag.empty() ? "" : "/" + options.tag) << ","
-          << i << "," << ladderKey << "," << value << "," << (ok ? "completed" : "stopped") << ","
-          << last.field("particles") << "," << last.field("steps") << "," << last.field("rhs_evals")
-          << ",";
-        if (ok) {
-          f << median << "," << walls.front() << "," << walls.size() << ","
-            << static_cast<double>(last.peakKb) / 1024.0;
-        } else {
-          f << ",,,";
-        }
-        f << "," << last.field("L1_rho") << "," << last.field("mean_rho") << ",";
-        // Particle updates, energy drift; for Noh and Sedov the shock radius's relative error
-        // and the peak density.
-        f << last.field("updates") << "," << last.field("dE_rel") << ",";
-        const std::string radius = last.field("shock_radius");
-        const std::string exact = last.field("shock_radius_exact");
-        if (ok && !radius.empty() && !exact.empty() && std::stod(exact) > 0.0) {
-          f << std::stod(radius) / std::stod(exact) - 1.0;
-        }
-        f << "," << last.field("plateau_rho") << "," << csvQuote(ok ? "" : last.lastError) << ","
-          << csvQuote(joinOverrides(overridesFor(i, value))) << "," << sceneSha256 << ","
-          << csvQuote(programVersion()) << "," << csvQuote(buildFlags()) << "\n";
       }
     }
   }

@@ -70,15 +70,36 @@ std::string ChildRun::field(const char* key) const {
 }
 
 ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::path& log,
-                  double timeoutSeconds) {
+                  double timeoutSeconds, int ranks) {
   ChildProgram& program = childProgram();
   std::vector<std::string> argv = {program.path, "run"};
+  std::vector<std::string> environment = program.environment;
+  if (ranks > 0) {
+    // (mpirun's ranks would read /proc/self/exe as their own launcher's.)
+    argv.front() = std::filesystem::canonical(argv.front()).string();
+    argv.insert(argv.begin(),
+                {"mpirun", "-n", std::to_string(ranks), "--bind-to", "none", "--oversubscribe"});
+    if (environment.empty()) {
+      for (char** e = environ; *e; ++e) environment.push_back(*e);
+    }
+    auto add = [&](const std::string& name, const std::string& value) {
+      for (const auto& e : environment) {
+        if (e.rfind(name + "=", 0) == 0) return;
+      }
+      environment.push_back(name + "=" + value);
+    };
+    if (geteuid() == 0) {
+      add("OMPI_ALLOW_RUN_AS_ROOT", "1");
+      add("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
+    }
+    add("OMP_WAIT_POLICY", "passive");
+  }
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;
   for (auto& a : argv) cargs.push_back(a.data());
   cargs.push_back(nullptr);
   std::vector<char*> cenv;
-  for (auto& e : program.environment) cenv.push_back(e.data());
+  for (auto& e : environment) cenv.push_back(e.data());
   cenv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -88,10 +109,10 @@ ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::p
   ChildRun c;
   pid_t pid = 0;
   const auto start = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, program.path.c_str(), &actions, nullptr, cargs.data(),
-                             program.environment.empty() ? environ : cenv.data());
+  const int rc = posix_spawnp(&pid, argv.front().c_str(), &actions, nullptr, cargs.data(),
+                              environment.empty() ? environ : cenv.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start a child process (pecm run)");
+  if (rc != 0) throw std::runtime_error("cannot start a child process (" + argv.front() + ")");
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };

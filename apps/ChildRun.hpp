@@ -27,8 +27,12 @@ struct ChildRun {
 // starts; returns the copy's path.
 std::filesystem::path useProgramCopy(const std::filesystem::path& dir);
 
-// Runs `pecm run ARGS...`; a child still running after timeoutSeconds (> 0) is killed.
+// Runs `pecm run ARGS...`; a child still running after timeoutSeconds (> 0) is killed. With
+// ranks > 0 it runs on that many ranks, `mpirun -n RANKS --bind-to none --oversubscribe pecm
+// run ARGS...` (mpirun from PATH; as root with OMPI_ALLOW_RUN_AS_ROOT, and OMP_WAIT_POLICY =
+// passive unless set, docs/distributed.md): the wall time is mpirun's, the peak memory the
+// largest rank's.
 ChildRun runChild(const std::vector<std::string>& args, const std::filesystem::path& log,
-                  double timeoutSeconds = 0.0);
+                  double timeoutSeconds = 0.0, int ranks = 0);
 
 }  // namespace pecm

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "framework/base/Communicator.hpp"
 #include "framework/base/Errors.hpp"
 #include "framework/catalog/Catalog.hpp"
 #include "framework/kernels/Kernels.hpp"
@@ -350,7 +351,8 @@ namespace {
 template <int D>
 void writeExactSamples(const LoadedScene& l, const std::string& sceneName, double t, long n,
                        const std::filesystem::path& out) {
-  Simulation<D> simulation(*l.scene, *l.catalog);
+  Simulation<D> simulation(*l.scene, *l.catalog);  // (collective under mpirun)
+  if (Communicator::world().rank() != 0) return;   // rank 0 writes
   if (!simulation.exactFailure().empty()) {
     throw InputError(sceneName + ": no exact solution: " + simulation.exactFailure());
   }

@@ -29,6 +29,7 @@ struct CommandOptions {
   long repeat = 3;                       // pecm bench --repeat
   bool append = false;                   // pecm bench --append
   std::string tag;                       // pecm bench --tag
+  std::vector<int> ranks;                // pecm bench --ranks 1,2,4 (empty: no mpirun)
   std::string scenesList;                // pecm stress --scenes A.toml,B.toml
   std::vector<std::string> axes;         // pecm stress --axis KEY=V1,V2,...
   long jobs = 2;                         // pecm stress --jobs

@@ -3,7 +3,8 @@
 // the runs' snapshots in DIR/<scene>-<method>.h5, the exact solution (1D two-state scenes) in
 // DIR/<scene>-exact.csv, and the figure DIR/<scene>-compare.png drawn by apps/plot_compare.py.
 // Every method name is checked before anything runs; a method whose run goes unstable gets a
-// row that says where and why it stopped.
+// row that says where and why it stopped. Under mpirun every method runs on the ranks and rank 0
+// writes the tables (their ranks column and title say how many).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <set>
 
 #include "apps/Commands.hpp"
+#include "framework/base/Communicator.hpp"
 #include "framework/base/Errors.hpp"
 #include "framework/run/Provenance.hpp"
 #include "framework/run/Simulation.hpp"
@@ -42,7 +44,7 @@ void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& 
   for (const char* q : kErrorFields) f << ",L1_" << q;
   for (const char* q : kErrorFields) f << ",L1n_" << q;
   f << ",mean_rho,gap_max,overheat,dE_rel,dP_rel,steps,rhs_evals,rejected_steps,wall_s,message,"
-       "overrides,scene_sha256,pecm_version\n";
+       "overrides,scene_sha256,pecm_version,ranks\n";
   for (const auto& r : rows) {
     const RunSummary& s = r.summary;
     const ErrorReport& e = s.report;
@@ -62,7 +64,8 @@ void writeCsv(const std::filesystem::path& path, const std::vector<CompareRow>& 
       f << ",,,,,,,,,";
     }
     f << csvQuote(r.message) << "," << csvQuote(provenance.overridesText()) << ","
-      << provenance.sceneSha256 << "," << csvQuote(provenance.version) << "\n";
+      << provenance.sceneSha256 << "," << csvQuote(provenance.version) << ","
+      << Communicator::world().size() << "\n";
   }
   f.close();
   if (!f) throw InputError("--out: write failed for " + path.string());
@@ -135,7 +138,9 @@ int commandCompare(const CommandOptions& options) {
     }
   }
   const std::filesystem::path dir = options.outDir;
-  std::filesystem::create_directories(dir);
+  const Communicator& comm = Communicator::world();
+  const bool writer = comm.rank() == 0;
+  if (writer) std::filesystem::create_directories(dir);
   std::string stem;
   std::vector<CompareRow> rows;
   Provenance provenance;
@@ -156,7 +161,8 @@ int commandCompare(const CommandOptions& options) {
       }
       title = options.scene + " (t_end = " + cell(tEnd, "%.4g") +
               " s, dx = " + cell(l.scene->dx, "%.4g") + " m" +
-              (options.overrides.empty() ? "" : ", " + joinOverrides(options.overrides)) + ")";
+              (options.overrides.empty() ? "" : ", " + joinOverrides(options.overrides)) +
+              (comm.size() > 1 ? ", " + std::to_string(comm.size()) + " ranks" : "") + ")";
     }
     dimension = l.scene->dimension;
     RunOptions run;
@@ -182,16 +188,19 @@ int commandCompare(const CommandOptions& options) {
     rows.push_back(std::move(row));
   }
   const std::filesystem::path csv = dir / (stem + "-compare.csv");
-  writeCsv(csv, rows, provenance);
-  writeMarkdown(dir / (stem + "-compare.md"), title, rows, provenance);
-  std::printf("wrote %s and %s\n", csv.c_str(), (dir / (stem + "-compare.md")).c_str());
+  if (writer) {
+    writeCsv(csv, rows, provenance);
+    writeMarkdown(dir / (stem + "-compare.md"), title, rows, provenance);
+    std::printf("wrote %s and %s\n", csv.c_str(), (dir / (stem + "-compare.md")).c_str());
+  }
   if (dimension == 1) {
     try {
+      // (Every rank builds the scene; rank 0 writes.)
       writeExactCsv(loadScene(options), options.scene, tEnd, 4001, dir / (stem + "-exact.csv"));
     } catch (const InputError& e) {
       std::printf("  no exact solution: %s\n", e.what());
     }
-    runPlotScript("plot_compare.py", csv.string());
+    if (writer) runPlotScript("plot_compare.py", csv.string());
   }
   return 0;
 }

@@ -65,7 +65,7 @@ const std::vector<std::pair<std::string, std::string>> kCommands = {
      "bench SCENE.toml --methods sph,... [--integrators scene,ssprk3-cfl,leapfrog,leapfrog-bins,\n"
      "        heun-euler-adaptive,bogacki-shampine-adaptive] [--ladder KEY=V1,V2,... | --variant "
      "NAME:KEY=V;KEY=V]...\n"
-     "        [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]"},
+     "        [--ranks 1,2,4] [--repeat N] [--append] [--tag NAME] [--set ...] [--out DIR]"},
     {"stress",
      "stress --methods LIST --scenes A.toml,B.toml --axis KEY=V1,V2,... [--axis ...]\n"
      "        [--jobs N] [--timeout S] [--set ...] [--out DIR]"},
@@ -89,6 +89,7 @@ const std::map<std::string, std::vector<std::string>> kOptionCommands = {
     {"repeat", {"bench"}},
     {"append", {"bench"}},
     {"tag", {"bench"}},
+    {"ranks", {"bench"}},
     {"scenes", {"stress"}},
     {"axis", {"stress"}},
     {"jobs", {"stress"}},
@@ -199,7 +200,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   pecm::CommandOptions options;
-  std::string methods, integrators;
+  std::string methods, integrators, ranks;
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("method", po::value<std::string>(&options.method),
                                                  "method (overrides run.method)")(
@@ -225,6 +226,8 @@ int main(int argc, char** argv) {
       "repeat", po::value<long>(&options.repeat)->default_value(3), "runs per rung (pecm bench)")(
       "append", po::bool_switch(&options.append), "add rows to the existing table (pecm bench)")(
       "tag", po::value<std::string>(&options.tag), "method column METHOD/TAG (pecm bench)")(
+      "ranks", po::value<std::string>(&ranks),
+      "comma-separated rank counts: each rung on each under mpirun (pecm bench)")(
       "scenes", po::value<std::string>(&options.scenesList),
       "comma-separated scenes (pecm stress)")(
       "axis", po::value<std::vector<std::string>>(&options.axes)->composing(),
@@ -252,6 +255,21 @@ int main(int argc, char** argv) {
     options.outGiven = !vm["out"].defaulted();
     options.methods = pecm::splitList(methods);
     options.integrators = pecm::splitList(integrators);
+    for (const auto& r : pecm::splitList(ranks)) {
+      std::size_t end = 0;
+      int count = 0;
+      try {
+        count = std::stoi(r, &end);
+      } catch (const std::exception&) {
+        end = 0;
+      }
+      if (end != r.size() || count < 1) {
+        std::cerr << "pecm " << command << ": --ranks: '" << r
+                  << "' is not a rank count (give positive integers: --ranks 1,2,4)\n";
+        return 2;
+      }
+      options.ranks.push_back(count);
+    }
     if (command == "help") {
       if (options.scene.empty()) {
         std::cout << usage();

@@ -5,7 +5,9 @@ integrator; mean_rho where the scene reports it, else L1 rho) and DIR/<scene>-be
 rows and, for sod-1d, the first rung of each method and integrator that reaches each target
 error in TARGETS, with its time; for Noh and Sedov, whose rows carry the shock radius, the
 particle updates, shock radius error, peak density and energy drift, and the time to each
-shock radius error in SHOCK_TARGETS).
+shock radius error in SHOCK_TARGETS). A table of several rank counts (pecm bench --ranks) has one
+line per rank count and a strong-scaling table: each rung's median wall time on each count, the
+speed-up over the first count and the parallel efficiency.
 
 usage: plot_bench.py DIR/<scene>-bench.csv
 """
@@ -38,11 +40,13 @@ def main(path):
         return
     metric = "mean_rho" if any(r["mean_rho"] for r in rows) else "L1_rho"
     radial = any(r.get("shock_radius_err") for r in rows)
+    scaled = len({r.get("ranks") or "1" for r in rows}) > 1
     lines = {}
     for r in rows:
         if r["status"] != "completed":
             continue
-        lines.setdefault((r["method"], r["integrator"]), []).append(
+        integrator = r["integrator"] + (f", {r['ranks']} ranks" if scaled else "")
+        lines.setdefault((r["method"], integrator), []).append(
             (number(r["wall_median_s"]), number(r[metric]), r))
     stem = os.path.splitext(path)[0]
     fig, ax = plt.subplots(figsize=(7, 5))
@@ -68,6 +72,8 @@ def main(path):
 
     if radial:
         write_radial(stem, rows, lines)
+        if scaled:
+            write_scaling(stem, rows)
         print(f"  wrote {stem}.md")
         return
     with open(stem + ".md", "w") as out:
@@ -93,7 +99,31 @@ def main(path):
                     hit = [p for p in sorted(points, key=lambda p: p[0]) if p[1] <= t]
                     cells.append(f"{hit[0][0]:.3g} s ({hit[0][2]['ladder_value']})" if hit else "-")
                 out.write(f"| {method} | {integrator} | " + " | ".join(cells) + " |\n")
+    if scaled:
+        write_scaling(stem, rows)
     print(f"  wrote {stem}.md")
+
+
+def write_scaling(stem, rows):
+    """Strong scaling: each rung's median wall time per rank count, against the first count."""
+    with open(stem + ".md", "a") as out:
+        out.write("\nStrong scaling (the same rung on each rank count; speed-up and efficiency "
+                  "against the first count's median):\n\n")
+        out.write(f"| method | integrator | {rows[0]['ladder_key'] or 'rung'} | particles | ranks | "
+                  "wall median [s] | speed-up | efficiency |\n")
+        out.write("|---|---|---|---|---|---|---|---|\n")
+        first = {}
+        for r in rows:
+            key = (r["method"], r["integrator"], r["ladder_value"])
+            if r["status"] != "completed":
+                out.write(f"| {key[0]} | {key[1]} | {key[2]} | | {r['ranks']} | "
+                          f"stopped: {r['message']} | | |\n")
+                continue
+            wall, ranks = number(r["wall_median_s"]), int(r["ranks"])
+            base = first.setdefault(key, (wall, ranks))
+            speedup = base[0] / wall
+            out.write(f"| {key[0]} | {key[1]} | {key[2]} | {r['particles']} | {ranks} | "
+                      f"{wall:.4g} | {speedup:.2f} | {speedup * base[1] / ranks:.2f} |\n")
 
 
 def write_radial(stem, rows, lines):

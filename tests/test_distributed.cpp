@@ -4,10 +4,15 @@
 // with one message and a valid file; what runs on one rank only is refused. Label `mpi`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "framework/io/Hdf5Reader.hpp"
 #include "tests/PecmCommand.hpp"
@@ -138,6 +143,77 @@ TEST(Distributed, ARestartContinuesOnAnyRankCount) {
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("are not the scene's"), std::string::npos) << bad.output;
   EXPECT_EQ(bad.output.find("error: "), bad.output.rfind("error: ")) << bad.output;
+}
+
+// The cells of a CSV line (no quoted commas in the columns read here).
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+std::vector<std::vector<std::string>> csvRows(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(cells(line));
+  return rows;
+}
+
+// pecm bench --ranks 1,2: each rung under mpirun on each count, a row per count with its ranks
+// column (the last), the same numbers (the runs are bitwise) and the strong-scaling table.
+TEST(Distributed, BenchRunsEachRungOnEachRankCount) {
+  const fs::path dir = freshDir("bench");
+  const std::string bench = "bench " + std::string(PECM_SOURCE_DIR) +
+                            "/scenes/paper/ex4.toml --methods sph --set discretization.dx=1e-3 "
+                            "--repeat 1 --out " +
+                            dir.string();
+  const CommandResult r = runPecm(bench + " --ranks 1,2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("ranks 2 median"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("speed-up"), std::string::npos) << r.output;
+  const auto rows = csvRows(dir / "ex4-bench.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].back(), "ranks");
+  EXPECT_EQ(rows[1].back(), "1");
+  EXPECT_EQ(rows[2].back(), "2");
+  for (std::size_t c : {5u, 6u, 7u, 8u, 13u, 15u, 16u}) {  // status .. rhs_evals, L1_rho, dE_rel
+    EXPECT_EQ(rows[1][c], rows[2][c]) << rows[0][c];
+  }
+  EXPECT_EQ(rows[2][5], "completed");
+  std::ifstream md(dir / "ex4-bench.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Strong scaling"), std::string::npos) << text;
+  const CommandResult bad = runPecm(bench + " --ranks 1,0");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--ranks: '0' is not a rank count"), std::string::npos) << bad.output;
+}
+
+// mpirun -n 2 pecm compare: every method on the ranks, rank 0's tables with a ranks column,
+// the numbers and the files of the one-rank compare.
+TEST(Distributed, CompareRunsEveryMethodOnTheRanks) {
+  const std::string args = "compare " + std::string(PECM_SOURCE_DIR) +
+                           "/scenes/paper/ex4.toml --methods sph,pecm --quiet --set "
+                           "discretization.dx=1e-3 --out ";
+  const fs::path serial = freshDir("compare-serial"), ranks = freshDir("compare-ranks");
+  ASSERT_EQ(runPecm(args + serial.string()).code, 0);
+  const CommandResult r = runRanks(2, args + ranks.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto one = csvRows(serial / "ex4-compare.csv"), two = csvRows(ranks / "ex4-compare.csv");
+  ASSERT_EQ(one.size(), 3u);
+  ASSERT_EQ(two.size(), 3u);
+  const std::size_t wall =
+      static_cast<std::size_t>(std::find(one[0].begin(), one[0].end(), "wall_s") - one[0].begin());
+  for (std::size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(one[k].back(), "1");
+    EXPECT_EQ(two[k].back(), "2");
+    for (std::size_t c = 0; c < wall; ++c) EXPECT_EQ(one[k][c], two[k][c]) << one[0][c];
+  }
+  for (const char* m : {"sph", "pecm"}) {
+    expectSameFile(serial / ("ex4-" + std::string(m) + ".h5"),
+                   ranks / ("ex4-" + std::string(m) + ".h5"));
+  }
+  EXPECT_TRUE(fs::exists(ranks / "ex4-exact.csv"));
 }
 
 // cspm on the ideal reading of example 4 at 1 mm: the metal and the products interpenetrate
