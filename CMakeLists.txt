@@ -23,7 +23,6 @@ set(CMAKE_BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
 find_package(GTest REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -41,6 +40,17 @@ if(PECM_WITH_MPI)
     message(STATUS "pecm: MPI or Zoltan not found, distributed runs off")
     set(PECM_WITH_MPI OFF)
   endif()
+endif()
+# HDF5's C library (pecm uses no C++ HDF5 API): with MPI its parallel build, through which every
+# rank writes its rows of the one output file (Debian: libhdf5-openmpi-dev, which
+# libsundials-dev brings); a build with MPI but a serial HDF5 runs on one rank only.
+if(PECM_WITH_MPI)
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(PECM_WITH_MPI AND NOT HDF5_IS_PARALLEL)
+  message(STATUS "pecm: HDF5 ${HDF5_VERSION} is not the parallel library, distributed runs off")
+  set(PECM_WITH_MPI OFF)
 endif()
 
 add_library(pecm_warnings INTERFACE)

@@ -107,6 +107,51 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The parallel HDF5 file (every rank writes its block of ids) read by h5py
+// (apps/compare_outputs.py): every group, dataset and attribute of the one-rank file, bit for
+// bit, and the same XDMF index. ex4 on 3 ranks (1D: the XDMF zeros, the interface gaps and the
+// Riemann errors in /errors), the 2D plate on 2. The script finds a difference where there is
+// one (a shorter run).
+TEST(Distributed, H5pyReadsTheParallelFileAsTheOneRankFile) {
+  if (runShell("/usr/bin/python3 -c 'import h5py'").code != 0) {
+    GTEST_SKIP() << "python3-h5py is not installed";
+  }
+  const std::string compare =
+      "/usr/bin/python3 " + std::string(PECM_SOURCE_DIR) + "/apps/compare_outputs.py ";
+  const std::vector<std::tuple<std::string, std::string, int>> cases = {
+      {"paper/ex4.toml", "--method pecm --set discretization.dx=1e-3", 3},
+      {"2d/detonation-plate.toml", "--method sph " + kPlate, 2}};
+  fs::path ex4;  // the one-rank file of ex4
+  for (const auto& [scene, set, ranks] : cases) {
+    const std::string stem = fs::path(scene).stem().string();
+    const std::string args =
+        "run " + std::string(PECM_SOURCE_DIR) + "/scenes/" + scene + " --quiet " + set + " --out ";
+    const fs::path one = freshDir("h5py-" + stem + "-1"), many = freshDir("h5py-" + stem + "-R");
+    ASSERT_EQ(runPecm(args + one.string()).code, 0);
+    ASSERT_EQ(runRanks(ranks, args + many.string()).code, 0);
+    const CommandResult r = runShell(compare + (one / (stem + ".h5")).string() + " " +
+                                     (many / (stem + ".h5")).string());
+    EXPECT_EQ(r.code, 0) << scene << ": " << r.output;
+    EXPECT_NE(r.output.find("same"), std::string::npos) << r.output;
+    EXPECT_EQ(fileText(one / (stem + ".xdmf")), fileText(many / (stem + ".xdmf"))) << scene;
+    if (stem == "ex4") ex4 = one / "ex4.h5";
+  }
+  const fs::path shorter = freshDir("h5py-ex4-shorter");
+  ASSERT_EQ(runRanks(2, "run " + std::string(PECM_SOURCE_DIR) +
+                            "/scenes/paper/ex4.toml --quiet --method pecm --set "
+                            "discretization.dx=1e-3 --set run.t_end=4e-5 --out " +
+                            shorter.string())
+                .code,
+            0);
+  const CommandResult r = runShell(compare + ex4.string() + " " + (shorter / "ex4.h5").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+}
+
 // A restart on any rank count: every rank reads the whole snapshot, takes its particles' rows and
 // the ranks partition the snapshot anew. Half written on 2 ranks and continued on 1 and on 3,
 // half written on 1 and continued on 2 (in place: the restart file is the output) all give the

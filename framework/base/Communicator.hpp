@@ -63,6 +63,42 @@ class Communicator {
 #endif
     return text;
   }
+  // Rank `root`'s values on every rank.
+  std::vector<double> broadcast(std::vector<double> values, int root) const {
+#ifdef PECM_WITH_MPI
+    if (distributed()) {
+      long n = static_cast<long>(values.size());
+      MPI_Bcast(&n, 1, MPI_LONG, root, MPI_COMM_WORLD);
+      values.resize(static_cast<std::size_t>(n));
+      MPI_Bcast(values.data(), static_cast<int>(n), MPI_DOUBLE, root, MPI_COMM_WORLD);
+    }
+#else
+    (void)root;
+#endif
+    return values;
+  }
+  // A sequential accumulation in rank order: rank r takes the k accumulators acc as the ranks
+  // before it left them, adds its part (add(acc)) and hands them on; every rank gets the last
+  // rank's. The same additions in the same order as one rank adding every part in turn, so the
+  // sums are the one-rank sums bit for bit (docs/distributed.md, item 8). Collective.
+  template <class Add>
+  void accumulateInRankOrder(double* acc, int k, Add add) const {
+#ifdef PECM_WITH_MPI
+    if (distributed()) {
+      constexpr int kTag = 7103;
+      if (rank_ > 0) {
+        MPI_Recv(acc, k, MPI_DOUBLE, rank_ - 1, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      }
+      add(acc);
+      if (rank_ + 1 < size_) MPI_Send(acc, k, MPI_DOUBLE, rank_ + 1, kTag, MPI_COMM_WORLD);
+      MPI_Bcast(acc, k, MPI_DOUBLE, size_ - 1, MPI_COMM_WORLD);
+      return;
+    }
+#else
+    (void)k;
+#endif
+    add(acc);
+  }
 
  private:
   enum Op { kMin, kMax, kSum };

@@ -4,6 +4,13 @@
 
 #include "framework/io/Hdf5Support.hpp"
 
+#ifdef PECM_WITH_MPI
+#include <mpi.h>
+#ifndef H5_HAVE_PARALLEL
+#error "PECM_WITH_MPI needs the parallel HDF5 library (CMake: HDF5_PREFER_PARALLEL)"
+#endif
+#endif
+
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -69,16 +76,37 @@ void writeStringAttribute(hid_t object, const char* name, const std::string& val
   writeAttribute(object, name, type.get(), type.get(), &text, file);
 }
 
+// Rows [offset, offset + count) of a dataset of dims[0] rows: this rank's part of a collective
+// write (parallel mode), or all of them.
+struct Rows {
+  hsize_t offset = 0;
+  hsize_t count = 0;
+  hid_t transfer = H5P_DEFAULT;
+};
+
 void writeDataset(hid_t group, const char* name, hid_t fileType, hid_t memType, const void* data,
-                  const std::vector<hsize_t>& dims, const fs::path& file) {
+                  const std::vector<hsize_t>& dims, const fs::path& file, Rows rows) {
   H5Handle space = dataspace(dims, file);
   H5Handle dset(
       check(H5Dcreate2(group, name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
             "H5Dcreate2", file),
       H5Dclose);
-  if (dims[0] > 0) {
-    check(H5Dwrite(dset.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite", file);
+  if (dims[0] == 0) return;
+  std::vector<hsize_t> offset(dims.size(), 0), count = dims;
+  offset[0] = rows.offset;
+  count[0] = rows.count;
+  if (rows.count > 0) {
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(),
+                              nullptr),
+          "H5Sselect_hyperslab", file);
+  } else {
+    check(H5Sselect_none(space.get()), "H5Sselect_none", file);
   }
+  H5Handle memory = dataspace(count, file);
+  const double none = 0.0;  // (a rank without rows still joins a collective write)
+  check(H5Dwrite(dset.get(), memType, memory.get(), space.get(), rows.transfer,
+                 rows.count > 0 ? data : &none),
+        "H5Dwrite", file);
 }
 
 // Shape of an extendible dataset: `rows` followed by the fixed `rowShape` ({} gives a 1-D set).
@@ -102,19 +130,25 @@ H5Handle createExtendible(hid_t group, const char* name, const std::vector<hsize
                   H5Dclose);
 }
 
-// Grows an extendible dataset to `newRows` and writes rows [oldRows, newRows) from `values`.
+// Grows an extendible dataset to `newRows` and writes rows [oldRows, newRows) from `values`
+// (in parallel mode every rank grows it, the writer alone writes the rows).
 void appendRows(hid_t dset, hsize_t oldRows, hsize_t newRows, const std::vector<hsize_t>& rowShape,
-                const double* values, const fs::path& file) {
+                const double* values, const fs::path& file, hid_t transfer = H5P_DEFAULT,
+                bool writer = true) {
   check(H5Dset_extent(dset, withRows(newRows, rowShape).data()), "H5Dset_extent", file);
   H5Handle fileSpace(check(H5Dget_space(dset), "H5Dget_space", file), H5Sclose);
   std::vector<hsize_t> offset(rowShape.size() + 1, 0);
   offset[0] = oldRows;
-  const std::vector<hsize_t> count = withRows(newRows - oldRows, rowShape);
-  check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(),
-                            nullptr),
-        "H5Sselect_hyperslab", file);
+  const std::vector<hsize_t> count = withRows(writer ? newRows - oldRows : 0, rowShape);
+  if (writer) {
+    check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(),
+                              nullptr),
+          "H5Sselect_hyperslab", file);
+  } else {
+    check(H5Sselect_none(fileSpace.get()), "H5Sselect_none", file);
+  }
   H5Handle memSpace = dataspace(count, file);
-  check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, memSpace.get(), fileSpace.get(), H5P_DEFAULT, values),
+  check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, memSpace.get(), fileSpace.get(), transfer, values),
         "H5Dwrite", file);
 }
 
@@ -180,7 +214,32 @@ void H5Handle::reset() noexcept {
   id_ = -1;
 }
 
-Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
+void Hdf5Writer::openParallel(bool parallel) {
+  parallel_ = parallel;
+  if (!parallel) return;
+#ifdef PECM_WITH_MPI
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  rowsWriter_ = rank == 0;
+  access_ = H5Handle(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate", path_), H5Pclose);
+  check(H5Pset_fapl_mpio(access_.get(), MPI_COMM_WORLD, MPI_INFO_NULL), "H5Pset_fapl_mpio", path_);
+  transfer_ = H5Handle(check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate", path_), H5Pclose);
+  check(H5Pset_dxpl_mpio(transfer_.get(), H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio", path_);
+#else
+  throw std::runtime_error("Hdf5Writer for '" + path_.string() +
+                           "': parallel mode needs a build with MPI");
+#endif
+}
+
+H5Handle::Id Hdf5Writer::fileAccess() const {
+  return access_ ? access_.get() : H5P_DEFAULT;
+}
+
+H5Handle::Id Hdf5Writer::transfer() const {
+  return transfer_ ? transfer_.get() : H5P_DEFAULT;
+}
+
+Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info, bool parallel)
     : path_(file), dimension_(info.dimension) {
   if (dimension_ < 1 || dimension_ > 3) {
     throw std::runtime_error("Hdf5Writer for '" + path_.string() + "': dimension " +
@@ -189,8 +248,9 @@ Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
   for (const MatterInfo& matter : info.matters) validateMatterName(matter.name, path_);
 
   ErrorPrintSilencer silencer;
+  openParallel(parallel);
   file_ = H5Handle(
-      check(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate", path_),
+      check(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fileAccess()), "H5Fcreate", path_),
       H5Fclose);
   const hid_t root = file_.get();
   const std::int32_t dimension = dimension_;
@@ -224,9 +284,10 @@ Hdf5Writer::Hdf5Writer(const fs::path& file, const RunInfo& info)
   check(H5Fflush(root, H5F_SCOPE_LOCAL), "H5Fflush", path_);
 }
 
-Hdf5Writer::Hdf5Writer(const fs::path& file, Resume resume) : path_(file) {
+Hdf5Writer::Hdf5Writer(const fs::path& file, Resume resume, bool parallel) : path_(file) {
   ErrorPrintSilencer silencer;
-  file_ = H5Handle(check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen", path_),
+  openParallel(parallel);
+  file_ = H5Handle(check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, fileAccess()), "H5Fopen", path_),
                    H5Fclose);
   const hid_t root = file_.get();
   H5Handle attr(check(H5Aopen(root, "dimension", H5P_DEFAULT), "H5Aopen", path_), H5Aclose);
@@ -304,7 +365,8 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     writeStringAttribute(g, "status", s.status, path_);
     if (!s.reason.empty()) writeStringAttribute(g, "reason", s.reason, path_);
 
-    const hsize_t n = s.n;
+    const hsize_t n = s.total > 0 ? s.total : s.n;
+    const Rows rows{s.offset, s.n, transfer()};
     const std::vector<hsize_t> vectorDims{n, static_cast<hsize_t>(dimension_)};
     const std::vector<hsize_t> scalarDims{n};
     const std::int32_t checkpoint = s.checkpoint ? 1 : 0;
@@ -312,7 +374,7 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     // A snapshot that is no checkpoint leaves out the fields it was given no pointer for.
     auto writeDoubles = [&](const char* name, const double* data, const std::vector<hsize_t>& d) {
       if (data || s.checkpoint)
-        writeDataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, d, path_);
+        writeDataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, d, path_, rows);
     };
     writeDoubles("x", s.x, vectorDims);
     writeDoubles("v", s.v, vectorDims);
@@ -323,14 +385,14 @@ void Hdf5Writer::writeSnapshot(const SnapshotView& s) {
     writeDoubles("h", s.h, scalarDims);
     writeDoubles("m", s.m, scalarDims);
     if (s.matter || s.checkpoint) {
-      writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_);
+      writeDataset(g, "matter", H5T_STD_I32LE, H5T_NATIVE_INT32, s.matter, scalarDims, path_, rows);
     }
-    writeDataset(g, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, s.id, scalarDims, path_);
+    writeDataset(g, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, s.id, scalarDims, path_, rows);
     // A checkpoint has `region` (the XDMF lists it): all in the domain if the view has none.
     const std::vector<std::int32_t> domain(s.region ? 0 : s.n, 0);
     if (s.region || s.checkpoint) {
       writeDataset(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT32,
-                   s.region ? s.region : domain.data(), scalarDims, path_);
+                   s.region ? s.region : domain.data(), scalarDims, path_, rows);
     }
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
@@ -349,7 +411,8 @@ void Hdf5Writer::appendHistory(const HistoryRow& row) {
   static_assert(std::size(values) == std::tuple_size_v<decltype(history_)>);
   const hsize_t rows = historyRows_;
   for (std::size_t k = 0; k < history_.size(); ++k) {
-    appendRows(history_[k].get(), rows, rows + 1, historyRowShape(k, dimension_), values[k], path_);
+    appendRows(history_[k].get(), rows, rows + 1, historyRowShape(k, dimension_), values[k], path_,
+               transfer(), rowsWriter_);
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
   ++historyRows_;
@@ -368,9 +431,11 @@ void Hdf5Writer::writeErrors(const ErrorRecord& errors) {
   }
   if (!errors.gaps.empty()) {
     const std::vector<hsize_t> dims{errors.gaps.size()};
+    const Rows rows{0, rowsWriter_ ? dims[0] : 0, transfer()};
     writeDataset(g, "gap_time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, errors.gapTimes.data(), dims,
-                 path_);
-    writeDataset(g, "gap", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, errors.gaps.data(), dims, path_);
+                 path_, rows);
+    writeDataset(g, "gap", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, errors.gaps.data(), dims, path_,
+                 rows);
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
 }
@@ -389,7 +454,7 @@ void Hdf5Writer::writeZeros(std::size_t n) {
   }
   if (n > zerosRows_) {
     const std::vector<double> zeros(n - zerosRows_, 0.0);
-    appendRows(zeros_.get(), zerosRows_, n, {1}, zeros.data(), path_);
+    appendRows(zeros_.get(), zerosRows_, n, {1}, zeros.data(), path_, transfer(), rowsWriter_);
   }
   check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", path_);
   zerosRows_ = std::max(zerosRows_, n);

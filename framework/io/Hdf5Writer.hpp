@@ -36,15 +36,22 @@ class H5Handle {
 
 // Owns one output file for a run: run metadata, atomic snapshots and the extendible history.
 // Layout and guarantees are documented in docs/output-format.md.
+//
+// Parallel mode (a distributed run, built with MPI and parallel HDF5): every rank opens the
+// file together through MPI-IO and calls every member with the same arguments; each rank's
+// snapshot view holds its rows of the whole (SnapshotView::offset, total), written collectively
+// into the one dataset, so the file is the one a single rank writes (docs/distributed.md).
+// Rank 0 writes the history and zeros rows (every rank passes the same values).
 class Hdf5Writer {
  public:
-  Hdf5Writer(const std::filesystem::path& file, const RunInfo& info);  // truncates/creates
+  // Truncates/creates.
+  Hdf5Writer(const std::filesystem::path& file, const RunInfo& info, bool parallel = false);
   // Continues an existing output file (a restart): keeps its first `keep` snapshots and history
   // rows, removes the later ones, any snapshot being written and /errors; status "running".
   struct Resume {
     std::size_t keep;
   };
-  Hdf5Writer(const std::filesystem::path& file, Resume resume);
+  Hdf5Writer(const std::filesystem::path& file, Resume resume, bool parallel = false);
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
   Hdf5Writer(Hdf5Writer&&) noexcept = default;
@@ -71,6 +78,10 @@ class Hdf5Writer {
 
  private:
   void requireOpen(const char* operation) const;
+  // Opens the file through MPI-IO in parallel mode (the access property list, or H5P_DEFAULT).
+  void openParallel(bool parallel);
+  H5Handle::Id fileAccess() const;
+  H5Handle::Id transfer() const;
 
   std::filesystem::path path_;
   int dimension_ = 1;
@@ -81,6 +92,10 @@ class Hdf5Writer {
   H5Handle snapshots_;
   std::array<H5Handle, 7> history_;  // time, mass, momentum, kinetic, internal, total, external
   H5Handle zeros_;
+  bool parallel_ = false;
+  bool rowsWriter_ = true;  // writes the history and zeros rows (rank 0 in parallel mode)
+  H5Handle access_;         // parallel mode: the MPI-IO file access list
+  H5Handle transfer_;       // parallel mode: collective dataset transfers
 };
 
 }  // namespace pecm::io

@@ -57,6 +57,10 @@ struct SnapshotView {
   // A checkpoint holds every dataset (a restart point); another snapshot x, id, matter, m, rho and
   // the fields whose pointers are not null ([output] fields).
   bool checkpoint = true;
+  // A file written by every rank together (Hdf5Writer's parallel mode): these n particles are
+  // rows [offset, offset + n) of the snapshot's total rows. 0: n rows, this view all of them.
+  std::size_t offset = 0;
+  std::size_t total = 0;
 };
 
 // Global conserved quantities at one output time; only the first D momentum components are stored.

@@ -40,12 +40,9 @@ void refuseOverwritingAnotherScene(const std::filesystem::path& h5File, const io
 
 }  // namespace
 
-RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
-                     const std::filesystem::path& xdmfFile, const io::RunInfo& info,
-                     std::size_t particles, const RestartPoint* restart,
-                     const std::filesystem::path& restartFile, bool force,
-                     OutputSelection selection)
-    : selection_(std::move(selection)) {
+void RunOutput::prepare(const std::filesystem::path& dir, const std::filesystem::path& h5File,
+                        const io::RunInfo& info, const RestartPoint* restart,
+                        const std::filesystem::path& restartFile, bool force) {
   std::error_code failed;
   std::filesystem::create_directories(dir, failed);
   if (failed || access(dir.c_str(), W_OK) != 0) {
@@ -53,28 +50,41 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const std::filesystem::pa
                      (failed ? failed.message() : std::string("no write permission")) +
                      "); give a folder that can be created and written");
   }
+  if (!restart) {
+    refuseOverwritingAnotherScene(h5File, info, force);
+    return;
+  }
+  std::error_code same;
+  if (!std::filesystem::equivalent(restartFile, h5File, same)) {
+    std::filesystem::copy_file(restartFile, h5File,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+}
+
+RunOutput::RunOutput(const std::filesystem::path& h5File, const std::filesystem::path& xdmfFile,
+                     const io::RunInfo& info, std::size_t particles, const RestartPoint* restart,
+                     OutputSelection selection, OutputRanks ranks)
+    : selection_(std::move(selection)) {
   std::vector<std::string> names;
   for (const io::MatterInfo& m : info.matters) {
     if (m.id >= 0 && static_cast<std::size_t>(m.id) >= names.size()) names.resize(m.id + 1);
     if (m.id >= 0) names[static_cast<std::size_t>(m.id)] = m.name;
   }
-  xdmf_ =
-      std::make_unique<io::XdmfWriter>(xdmfFile, h5File.filename().string(), info.dimension, names);
+  if (ranks.index) {
+    xdmf_ = std::make_unique<io::XdmfWriter>(xdmfFile, h5File.filename().string(), info.dimension,
+                                             names);
+  }
   if (restart) {
-    std::error_code same;
-    if (!std::filesystem::equivalent(restartFile, h5File, same)) {
-      std::filesystem::copy_file(restartFile, h5File,
-                                 std::filesystem::copy_options::overwrite_existing);
-    }
-    h5_ = std::make_unique<io::Hdf5Writer>(h5File, io::Hdf5Writer::Resume{restart->index + 1});
+    h5_ = std::make_unique<io::Hdf5Writer>(h5File, io::Hdf5Writer::Resume{restart->index + 1},
+                                           ranks.parallel);
     h5_->writeProvenance(info);
     for (const io::SnapshotInfo& s : restart->kept) {
+      if (!xdmf_) break;
       xdmf_->addSnapshot(s.name, s.time, particles,
                          s.checkpoint ? std::vector<std::string>{} : selection_.fields);
     }
   } else {
-    refuseOverwritingAnotherScene(h5File, info, force);
-    h5_ = std::make_unique<io::Hdf5Writer>(h5File, info);
+    h5_ = std::make_unique<io::Hdf5Writer>(h5File, info, ranks.parallel);
     if (info.dimension == 1) h5_->writeZeros(particles);
   }
 }
@@ -109,7 +119,7 @@ void RunOutput::write(io::SnapshotView view, const io::HistoryRow& row, const st
     fields = selection_.fields;
     fields.insert(fields.end(), {"x", "id", "matter", "m", "rho"});
   }
-  xdmf_->addSnapshot(name, view.time, view.n, fields);
+  if (xdmf_) xdmf_->addSnapshot(name, view.time, view.total > 0 ? view.total : view.n, fields);
 }
 
 void RunOutput::finish(const std::string& status, const std::string& reason) {

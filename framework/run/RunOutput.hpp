@@ -26,19 +26,31 @@ struct OutputSelection {
   double tEnd = 0.0;  // the last snapshot, at t_end, is a checkpoint
 };
 
+// Where a run's ranks write: alone (one rank), or every rank into the one HDF5 file (parallel
+// HDF5, a distributed run), rank 0 the XDMF index.
+struct OutputRanks {
+  bool parallel = false;  // every rank opens the HDF5 file and writes its rows
+  bool index = true;      // this rank writes the XDMF index
+};
+
 class RunOutput {
  public:
   RunOutput() = default;
-  // Opens DIR/<stem>.h5 and .xdmf for a run of `particles` particles in `dimension`
-  // dimensions; with a restart, the files go on after its snapshot. An existing DIR/<stem>.h5
-  // of another scene file is bad input unless `force`.
-  RunOutput(const std::filesystem::path& dir, const std::filesystem::path& h5File,
-            const std::filesystem::path& xdmfFile, const io::RunInfo& info, std::size_t particles,
-            const RestartPoint* restart, const std::filesystem::path& restartFile,
-            bool force = false, OutputSelection selection = {});
+  // Before the files are opened (by one rank: rank 0 of a distributed run): the output folder
+  // (bad input if it cannot be made or written), an existing DIR/<stem>.h5 of another scene
+  // file (bad input unless `force`), and a restart's copy of its file (unless it is the output).
+  static void prepare(const std::filesystem::path& dir, const std::filesystem::path& h5File,
+                      const io::RunInfo& info, const RestartPoint* restart,
+                      const std::filesystem::path& restartFile, bool force);
+  // Opens DIR/<stem>.h5 and .xdmf (after prepare) for a run of `particles` particles; with a
+  // restart, the files go on after its snapshot. In parallel mode every rank constructs it.
+  RunOutput(const std::filesystem::path& h5File, const std::filesystem::path& xdmfFile,
+            const io::RunInfo& info, std::size_t particles, const RestartPoint* restart,
+            OutputSelection selection = {}, OutputRanks ranks = {});
 
   bool writing() const { return h5_ != nullptr; }
-  // A snapshot (with its status and reason) and its history row.
+  // A snapshot (with its status and reason) and its history row; in parallel mode this rank's
+  // rows of it (view.offset, view.total), and the same row on every rank.
   void write(io::SnapshotView view, const io::HistoryRow& row, const std::string& status,
              const std::string& reason);
   void writeErrors(const io::ErrorRecord& errors) {

@@ -186,6 +186,17 @@ class Simulation {
   // The whole cloud's state in id order on rank 0 (collective): gathered_, with the density
   // of density() in its rho. On one rank nothing (the cloud is the whole).
   void gatherCloud();
+  // Each rank's block of ids (rank r: [N r / R, (r + 1) N / R)) in id order (collective):
+  // blocked_, from blockOffset_, which the parallel output writes and the history sums add in
+  // rank order. On one rank nothing.
+  void blockCloud();
+  void collectCloud(ParticleCloud<D>& into, bool toRankZero, std::size_t& offset);
+  // After blockCloud: the conservation totals and the sum of m |v| of the whole cloud, on every
+  // rank, the one-rank sums bit for bit (collective).
+  io::HistoryRow historyRow(double t) const;
+  double wholeMomentumScale() const;
+  // This rank's rows of a snapshot (after blockCloud): the whole cloud on one rank.
+  io::SnapshotView outputView(double t, long step) const;
   // The cloud the outputs and reports read (rank 0 of a distributed run: gathered_).
   const ParticleCloud<D>& wholeCloud() const { return distributed_ ? gathered_ : cloud_; }
   const double* wholeDensity() const { return distributed_ ? gathered_.rho() : density(); }
@@ -328,6 +339,8 @@ class Simulation {
   HaloExchange halo_;
   std::vector<NeighborOrderKey> orderKeys_;
   ParticleCloud<D> gathered_;              // rank 0: the whole cloud in id order (gatherCloud)
+  ParticleCloud<D> blocked_;               // this rank's block of ids in id order (blockCloud)
+  std::size_t blockOffset_ = 0;            // its first id
   std::vector<double> wholeInitialX_;      // the initial positions of every particle, in id order
   std::vector<std::int32_t> wholeMatter_;  // the scene's matter of every particle, in id order
   std::unique_ptr<Decomposition> decomposition_;

@@ -6,6 +6,7 @@
 
 #include "framework/base/Errors.hpp"
 #include "framework/run/Collective.hpp"
+#include "framework/run/Conservation.hpp"
 #include "framework/run/Decomposition.hpp"
 #include "framework/run/RunGuards.hpp"
 #include "framework/run/Simulation.hpp"
@@ -268,15 +269,49 @@ void Simulation<D>::makeOrderKeys(const std::vector<std::size_t>& firstImage) {
 template <int D>
 void Simulation<D>::gatherCloud() {
   if (!distributed_) return;
+  std::size_t offset = 0;
+  collectCloud(gathered_, true, offset);
+}
+
+template <int D>
+void Simulation<D>::blockCloud() {
+  if (!distributed_) return;
+  collectCloud(blocked_, false, blockOffset_);
+}
+
+template <int D>
+void Simulation<D>::collectCloud(ParticleCloud<D>& into, bool toRankZero, std::size_t& offset) {
 #ifdef PECM_WITH_MPI
   const Communicator& comm = Communicator::world();
   const std::size_t n = cloud_.size();
+  const int ranks = comm.size();
+  const std::size_t N = globalParticles_;
+  // Rank r's block of ids: [N r / R, N (r + 1) / R) (ids are the serial indices).
+  auto blockStart = [&](int r) { return N * static_cast<std::size_t>(r) / ranks; };
+  auto blockOf = [&](std::size_t id) {
+    int r = static_cast<int>(id * static_cast<std::size_t>(ranks) / std::max<std::size_t>(N, 1));
+    while (r + 1 < ranks && blockStart(r + 1) <= id) ++r;
+    while (r > 0 && blockStart(r) > id) --r;
+    return r;
+  };
   // One row of doubles per particle: id, x, v, rho (density()), e, p, c, h, m, matter, region.
   constexpr std::size_t kRow = 8 + 2 * D;
+  std::vector<int> dest(n, 0);
+  std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!toRankZero) dest[i] = blockOf(static_cast<std::size_t>(cloud_.id[i]));
+    sendCounts[static_cast<std::size_t>(dest[i])] += static_cast<int>(kRow);
+  }
+  std::vector<int> sendOffsets(static_cast<std::size_t>(ranks), 0);
+  for (std::size_t q = 1; q < sendOffsets.size(); ++q) {
+    sendOffsets[q] = sendOffsets[q - 1] + sendCounts[q - 1];
+  }
   std::vector<double> rows(kRow * n);
+  std::vector<int> fill = sendOffsets;
   const double* rho = density();
   for (std::size_t i = 0; i < n; ++i) {
-    double* r = rows.data() + kRow * i;
+    double* r = rows.data() + fill[static_cast<std::size_t>(dest[i])];
+    fill[static_cast<std::size_t>(dest[i])] += static_cast<int>(kRow);
     r[0] = static_cast<double>(cloud_.id[i]);
     for (int d = 0; d < D; ++d) {
       r[1 + d] = cloud_.x()[D * i + d];
@@ -290,38 +325,33 @@ void Simulation<D>::gatherCloud() {
     r[6 + 2 * D] = cloud_.m[i];
     r[7 + 2 * D] = 2.0 * cloud_.matter[i] + cloud_.region[i];
   }
-  const int ranks = comm.size();
-  int count = static_cast<int>(rows.size());
-  std::vector<int> counts(static_cast<std::size_t>(ranks)),
-      offsets(static_cast<std::size_t>(ranks));
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<double> all;
-  if (comm.rank() == 0) {
-    int total = 0;
-    for (int q = 0; q < ranks; ++q) {
-      offsets[static_cast<std::size_t>(q)] = total;
-      total += counts[static_cast<std::size_t>(q)];
-    }
-    all.resize(static_cast<std::size_t>(total));
+  std::vector<int> recvCounts(static_cast<std::size_t>(ranks), 0),
+      recvOffsets(static_cast<std::size_t>(ranks), 0);
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t q = 1; q < recvOffsets.size(); ++q) {
+    recvOffsets[q] = recvOffsets[q - 1] + recvCounts[q - 1];
   }
-  MPI_Gatherv(rows.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, MPI_COMM_WORLD);
+  std::vector<double> all(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
+  MPI_Alltoallv(rows.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, all.data(),
+                recvCounts.data(), recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  // The external-energy account: each rank holds its part.
   const double external = cloud_.layout.extra ? *cloud_.layout.external(cloud_.state.data()) : 0.0;
-  double externalSum = 0.0;
-  MPI_Reduce(&external, &externalSum, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
-  if (comm.rank() != 0) return;
-  const std::size_t N = globalParticles_;
-  ParticleCloud<D>& g = gathered_;
-  g.layout.n = N;
+  const double externalSum = comm.sum(external);
+  const std::size_t lo = toRankZero ? 0 : blockStart(comm.rank());
+  const std::size_t hi = toRankZero ? (comm.rank() == 0 ? N : 0) : blockStart(comm.rank() + 1);
+  offset = lo;
+  const std::size_t k = hi - lo;
+  ParticleCloud<D>& g = into;
+  g.layout.n = k;
   g.layout.extra = cloud_.layout.extra;
   g.state.assign(g.layout.size(), 0.0);
-  for (auto* f : {&g.m, &g.h, &g.p, &g.c}) f->assign(N, 0.0);
-  g.matter.assign(N, 0);
-  g.region.assign(N, 0);
-  g.id.assign(N, 0);
-  for (std::size_t k = 0; k < all.size() / kRow; ++k) {
-    const double* r = all.data() + kRow * k;
-    const auto i = static_cast<std::size_t>(r[0]);  // ids are the serial indices
+  for (auto* f : {&g.m, &g.h, &g.p, &g.c}) f->assign(k, 0.0);
+  g.matter.assign(k, 0);
+  g.region.assign(k, 0);
+  g.id.assign(k, 0);
+  for (std::size_t q = 0; q < all.size() / kRow; ++q) {
+    const double* r = all.data() + kRow * q;
+    const auto i = static_cast<std::size_t>(r[0]) - lo;  // in id order
     g.id[i] = static_cast<std::int64_t>(r[0]);
     for (int d = 0; d < D; ++d) {
       g.x()[D * i + d] = r[1 + d];
@@ -338,7 +368,46 @@ void Simulation<D>::gatherCloud() {
     g.region[i] = code % 2;
   }
   if (g.layout.extra) *g.layout.external(g.state.data()) = externalSum;
+#else
+  (void)into;
+  (void)toRankZero;
+  offset = 0;
 #endif
+}
+
+template <int D>
+io::HistoryRow Simulation<D>::historyRow(double t) const {
+  const ParticleCloud<D>& c = distributed_ ? blocked_ : cloud_;
+  double acc[6] = {};  // mass, momentum (3), kinetic, internal
+  Communicator::world().accumulateInRankOrder(acc, 6, [&](double* a) {
+    io::HistoryRow part;
+    part.mass = a[0];
+    part.momentum = {a[1], a[2], a[3]};
+    part.kinetic = a[4];
+    part.internal = a[5];
+    addConservationSums(c, part);
+    a[0] = part.mass;
+    for (int d = 0; d < 3; ++d) a[1 + d] = part.momentum[static_cast<std::size_t>(d)];
+    a[4] = part.kinetic;
+    a[5] = part.internal;
+  });
+  io::HistoryRow r;
+  r.time = t;
+  r.mass = acc[0];
+  r.momentum = {acc[1], acc[2], acc[3]};
+  r.kinetic = acc[4];
+  r.internal = acc[5];
+  r.total = r.kinetic + r.internal;
+  if (const double* external = c.layout.external(c.state.data())) r.external = *external;
+  return r;
+}
+
+template <int D>
+double Simulation<D>::wholeMomentumScale() const {
+  const ParticleCloud<D>& c = distributed_ ? blocked_ : cloud_;
+  double s = 0.0;
+  Communicator::world().accumulateInRankOrder(&s, 1, [&](double* a) { *a = momentumScale(c, *a); });
+  return s;
 }
 
 template class Simulation<1>;

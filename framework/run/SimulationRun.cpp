@@ -28,17 +28,45 @@
 
 namespace pecm {
 
+namespace {
+
+// Rank 0's error record on every rank (one rank: the record).
+io::ErrorRecord sharedRecord(io::ErrorRecord r) {
+  const Communicator& comm = Communicator::world();
+  if (!comm.distributed()) return r;
+  r.exactSolution = comm.broadcast(r.exactSolution, 0);
+  std::string names;
+  std::vector<double> values;
+  for (const auto& [name, value] : r.attributes) {
+    names += name + "\n";
+    values.push_back(value);
+  }
+  names = comm.broadcast(names, 0);
+  values = comm.broadcast(values, 0);
+  r.attributes.clear();
+  std::size_t k = 0;
+  for (std::size_t at = 0, end; (end = names.find('\n', at)) != std::string::npos; at = end + 1) {
+    r.attributes.emplace_back(names.substr(at, end - at), values[k++]);
+  }
+  r.gapTimes = comm.broadcast(r.gapTimes, 0);
+  r.gaps = comm.broadcast(r.gaps, 0);
+  return r;
+}
+
+}  // namespace
+
+namespace {
+
+// The view of a cloud's particles, with density rho.
 template <int D>
-io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
-  // The whole cloud: this one, or on rank 0 of a distributed run the gathered one.
-  const ParticleCloud<D>& cloud = wholeCloud();
+io::SnapshotView viewOf(const ParticleCloud<D>& cloud, const double* rho, double t, long step) {
   io::SnapshotView s;
   s.time = t;
   s.step = step;
   s.n = cloud.size();
   s.x = cloud.x();
   s.v = cloud.v();
-  s.rho = wholeDensity();
+  s.rho = rho;
   s.e = cloud.e();
   s.p = cloud.p.data();
   s.c = cloud.c.data();
@@ -47,6 +75,23 @@ io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
   s.matter = cloud.matter.data();
   s.id = cloud.id.data();
   s.region = cloud.region.data();
+  return s;
+}
+
+}  // namespace
+
+template <int D>
+io::SnapshotView Simulation<D>::snapshot(double t, long step) const {
+  // The whole cloud: this one, or on rank 0 of a distributed run the gathered one.
+  return viewOf(wholeCloud(), wholeDensity(), t, step);
+}
+
+template <int D>
+io::SnapshotView Simulation<D>::outputView(double t, long step) const {
+  if (!distributed_) return snapshot(t, step);
+  io::SnapshotView s = viewOf(blocked_, blocked_.rho(), t, step);
+  s.offset = blockOffset_;
+  s.total = globalParticles_;
   return s;
 }
 
@@ -108,7 +153,7 @@ std::optional<RestartPoint> Simulation<D>::loadRestart(const RunOptions& options
 template <int D>
 RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoint* restart,
                                     RunSummary& summary) const {
-  if (!options.writeOutput || !writesOutput()) return {};
+  if (!options.writeOutput) return {};
   const std::string stem = options.outStem.empty() ? scene_.stem() : options.outStem;
   summary.h5File = options.outDir / (stem + ".h5");
   summary.xdmfFile = options.outDir / (stem + ".xdmf");
@@ -131,29 +176,40 @@ RunOutput Simulation<D>::openOutput(const RunOptions& options, const RestartPoin
   selection.checkpointRatio = scene_.checkpointRatio;
   selection.fields = scene_.outputFields;
   selection.tEnd = scene_.tEnd;
-  return RunOutput(options.outDir, summary.h5File, summary.xdmfFile, info, cloud_.size(), restart,
-                   options.restartFile, options.force, selection);
+  // Rank 0 checks and prepares; then every rank of a distributed run opens the one file
+  // (parallel HDF5) and rank 0 the XDMF index.
+  collectively([&] {
+    if (writesOutput()) {
+      RunOutput::prepare(options.outDir, summary.h5File, info, restart, options.restartFile,
+                         options.force);
+    }
+  });
+  RunOutput out;
+  collectively([&] {
+    out = RunOutput(summary.h5File, summary.xdmfFile, info, globalParticles_, restart, selection,
+                    OutputRanks{distributed_, writesOutput()});
+  });
+  return out;
 }
 
 template <int D>
 io::HistoryRow Simulation<D>::writeOutput(RunOutput& out, ErrorReport& report, double t, long step,
                                           const std::string& status, const std::string& reason) {
   collectively([&] { updateDerived(); });
-  gatherCloud();
-  // Rank 0 writes; a failure there stops every rank.
-  io::HistoryRow row;
+  // Every rank its block of ids: the history sums in id order, and the rows it writes.
+  blockCloud();
+  const io::HistoryRow row = historyRow(t);
+  // The interface gaps read the whole cloud: rank 0 measures them on the gathered one.
+  const bool gaps = riemann_ || !interfaceGaps_.empty();
+  if (gaps) gatherCloud();
   collectively([&] {
-    if (!writesOutput()) return;
-    row = conservationTotals(wholeCloud(), t);
-    if (riemann_) {
+    if (gaps && writesOutput()) {
       report.gapTimes.push_back(t);
-      report.gaps.push_back(
-          interfaceGap(snapshot(t, step), D, riemann_->left().id(), riemann_->right().id()));
-    } else if (!interfaceGaps_.empty()) {
-      report.gapTimes.push_back(t);
-      report.gaps.push_back(interfaceGaps_.measure(snapshot(t, step)).max);
+      report.gaps.push_back(riemann_ ? interfaceGap(snapshot(t, step), D, riemann_->left().id(),
+                                                    riemann_->right().id())
+                                     : interfaceGaps_.measure(snapshot(t, step)).max);
     }
-    out.write(snapshot(t, step), row, status, reason);
+    out.write(outputView(t, step), row, status, reason);
   });
   return row;
 }
@@ -292,8 +348,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.exactFailure = exactFailure_;
   if (options.explain) options.explain(explain());
   const std::optional<RestartPoint> restart = loadRestart(options);
-  RunOutput out;
-  collectively([&] { out = openOutput(options, restart ? &*restart : nullptr, summary); });
+  RunOutput out = openOutput(options, restart ? &*restart : nullptr, summary);
 
   double t = 0.0;
   double scale0 = 0.0;
@@ -316,7 +371,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
     if (pressureStart_) collectively([&] { startFromPressure(); });
     if (massStart_) collectively([&] { startFromMass(t); });
     summary.initial = writeOutput(out, summary.report, t, 0, "complete", {});
-    scale0 = writesOutput() ? momentumScale(wholeCloud()) : 0.0;
+    scale0 = wholeMomentumScale();
   }
   std::unique_ptr<TimeIntegrator> stepper = makeIntegrator(t);
   summary.integrator = stepper->describe();
@@ -338,9 +393,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   }
   const TimeIntegrator& integrator = run.integrator();
   const Communicator& comm = Communicator::world();
-  gatherCloud();
-  summary.final = conservationTotals(wholeCloud(), t);
-  summary.momentumScale = std::max(scale0, momentumScale(wholeCloud()));
+  blockCloud();
+  summary.final = historyRow(t);
+  summary.momentumScale = std::max(scale0, wholeMomentumScale());
+  // The exact solutions' errors and the interface gaps read the whole cloud (rank 0's).
+  if (radial_ || riemann_ || !interfaceGaps_.empty()) gatherCloud();
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations() + run.carriedRhs;
   summary.particleUpdates = summary.rhsEvaluations * static_cast<long>(globalParticles_);
@@ -366,7 +423,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.settleSeconds = comm.max(HaloExchange::settleSeconds());
   collectively([&] {
     if (writesOutput()) finishReport(summary);
-    out.writeErrors(errorRecord(summary.report));
+  });
+  // Rank 0's record, which every rank of a parallel file writes.
+  const io::ErrorRecord record = sharedRecord(errorRecord(summary.report));
+  collectively([&] {
+    out.writeErrors(record);
     out.finish("complete");
   });
   summary.wallSeconds = run.wall();
