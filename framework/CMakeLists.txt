@@ -91,7 +91,7 @@ pecm_layer(run DEPENDS catalog diagnostics time PCH ${pecm_pch_run} PRIVATE_LIBS
   SOURCES run/Decomposition.cpp run/HaloExchange.cpp run/Lattice.cpp run/Restart.cpp run/RunGuards.cpp run/RunOutput.cpp run/Scheduler.cpp
           run/Simulation.cpp run/SimulationModules.cpp run/SimulationParticles.cpp
           run/SimulationRun.cpp run/SimulationSummation.cpp run/SimulationSubsets.cpp
-          run/SimulationDistributed.cpp
+          run/SimulationDistributed.cpp run/SimulationBlocks.cpp run/SimulationOutput.cpp
           run/Plausibility.cpp run/Provenance.cpp run/Version.cpp)
 
 if(PECM_WITH_MPI)

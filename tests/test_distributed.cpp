@@ -98,7 +98,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"pecm", "2d/detonation-plate.toml", kPlate},
                       Case{"crksph", "2d/detonation-plate.toml", kPlate},
                       // ex3's vacuum opening: particles leave at high speed.
-                      Case{"sph", "paper/ex3.toml", ""}),
+                      Case{"sph", "paper/ex3.toml", ""},
+                      // Program burn: particles change matter and the cloud is regrouped.
+                      Case{"sph", "multiphysics/detonation-tnt.toml", ""},
+                      Case{"pecm", "multiphysics/explosive-plate.toml", "--set run.t_end=1e-5"}),
     [](const auto& param) {
       std::string n = std::get<0>(param.param) + "_" + std::get<1>(param.param);
       for (char& c : n) {
@@ -315,11 +318,29 @@ TEST(Distributed, ASignalToOneRankStopsEveryRank) {
 
 TEST(Distributed, RefusesWhatRunsOnOneRankOnly) {
   const CommandResult r = runRanks(2, "run " + std::string(PECM_SOURCE_DIR) +
-                                          "/scenes/multiphysics/explosive-plate.toml --quiet "
-                                          "--out " +
-                                          freshDir("burn").string());
+                                          "/scenes/paper/ex4.toml --quiet --set "
+                                          "integrator.type=\\\"leapfrog-bins\\\" --out " +
+                                          freshDir("bins").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("runs on one rank only for now"), std::string::npos) << r.output;
+}
+
+// A restart through a program burn: the file written on 2 ranks holds the regrouped cloud (ids in
+// the one-rank order); 3 ranks take each particle's place from it and go on as one rank does.
+TEST(Distributed, ARestartContinuesThroughMassTransferOnOtherRanks) {
+  const std::string args = "run " + std::string(PECM_SOURCE_DIR) +
+                           "/scenes/multiphysics/detonation-tnt.toml --quiet --set "
+                           "output.every=2e-6 --set run.t_end=6e-6";
+  const fs::path full = freshDir("burn-restart-full"), half = freshDir("burn-restart-half"),
+                 rest = freshDir("burn-restart-rest");
+  ASSERT_EQ(runPecm(args + " --out " + full.string()).code, 0);
+  ASSERT_EQ(runRanks(2, args + " --set run.t_end=4e-6 --out " + half.string()).code, 0);
+  const CommandResult r = runRanks(
+      3, args + " --out " + rest.string() + " --restart " + (half / "detonation-tnt.h5").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expectSameFile(full / "detonation-tnt.h5", rest / "detonation-tnt.h5");
+  const pecm::io::Hdf5Reader file(full / "detonation-tnt.h5");
+  EXPECT_NE(file.read(1).id, file.read(3).id);  // the order did change on the way
 }
 
 }  // namespace

@@ -48,8 +48,11 @@ struct RunSetup {
   const FieldRegistry* fields = nullptr;
   // The grid spacing of the scene's lattice (m).
   double dx = 0.0;
-  // The initial positions, D per particle, indexed by particle id (a burn's lighting times).
+  // The initial positions (D per particle) and matter ids of every particle of the run,
+  // indexed by particle id (a burn's lighting times): on every rank of a distributed run the
+  // whole cloud's, as particles may come to it from any other.
   const double* initialX = nullptr;
+  const std::int32_t* initialMatter = nullptr;
   std::size_t particles = 0;
   // The method the modules are built for, whose option table ([pecm], [crksph], ...) they
   // read: the scene's, or another method's when its table is checked (SimulationModules.cpp).

@@ -240,7 +240,7 @@ void Simulation<D>::rebuildNeighbors(const double* x, const double* v, const dou
     }
     std::vector<double> extended(n);
     for (std::size_t i = 0; i < n; ++i) extended[i] = (1.0 + skinFactor_) * support_ * cloud_.h[i];
-    halo_.select(x, n, D, extended.data(), period.data(), cloud_.id.data());
+    halo_.select(x, n, D, extended.data(), period.data(), serial_.data());
     ghosts.setRemote(&halo_);
   }
   ghosts.update(x, v, rho, e, n);

@@ -175,26 +175,38 @@ class Simulation {
   void refuseUndistributable() const;
   // Keeps the real particles keep (in order), in every per-particle array.
   void keepParticles(const std::vector<Index>& keep);
-  // Sends each particle to rank dest[i]; every rank's particles then in id order.
+  // Sends each particle to rank dest[i]; every rank's particles then in the one-rank order.
   void migrate(const std::vector<int>& dest);
-  // A new partition of the whole cloud at positions x (every particle's, in id order, alike on
-  // every rank: a restart's snapshot), and each particle sent to its new rank. Collective.
+  // A distributed mass transfer: every particle's place in the one-rank cloud after the
+  // regrouping by matter (a stable partition over all ranks), each rank's particles in that
+  // order; the new local index of each old one (collective).
+  std::vector<Index> regroupAcrossRanks();
+  // A new partition of the whole cloud at positions x (every particle's, in the one-rank order,
+  // alike on every rank: a restart's snapshot), and each particle sent to its new rank. Collective.
   void repartition(const double* x);
   // The order keys of every point after a rebuild's ghosts (NeighborOrderKey): reals and remote
-  // ghosts by id, images by the boundaries (firstImage[b]: boundary b's first ghost).
+  // ghosts by place (serial_), images by the boundaries (firstImage[b]: boundary b's first
+  // ghost).
   void makeOrderKeys(const std::vector<std::size_t>& firstImage);
-  // The whole cloud's state in id order on rank 0 (collective): gathered_, with the density
-  // of density() in its rho. On one rank nothing (the cloud is the whole).
+  // The whole cloud's state in the one-rank order (serial_) on rank 0 (collective): gathered_,
+  // with the density of density() in its rho. On one rank nothing (the cloud is the whole).
   void gatherCloud();
-  // Each rank's block of ids (rank r: [N r / R, (r + 1) N / R)) in id order (collective):
-  // blocked_, from blockOffset_, which the parallel output writes and the history sums add in
-  // rank order. On one rank nothing.
+  // Each rank's block of places (serial_; rank r: [N r / R, (r + 1) N / R)) in order
+  // (collective): blocked_, from blockOffset_, which the parallel output writes and the history
+  // sums add in rank order. On one rank nothing.
   void blockCloud();
   void collectCloud(ParticleCloud<D>& into, bool toRankZero, std::size_t& offset);
   // After blockCloud: the conservation totals and the sum of m |v| of the whole cloud, on every
   // rank, the one-rank sums bit for bit (collective).
   io::HistoryRow historyRow(double t) const;
   double wholeMomentumScale() const;
+  // Rank 0 of a distributed run, after gatherCloud: the interface tracker and the initial
+  // positions in the rows of gathered_ (the tracker and wholeInitialX_ name particles by id);
+  // on one rank the tracker and initialX_ as they are.
+  InterfaceGapTracker gapTrackerInRows() const;
+  std::vector<double> initialXInRows() const;
+  // Rank 0: gathered_ in id order (the distributed order guard reads it so after a transfer).
+  void orderGatheredById();
   // This rank's rows of a snapshot (after blockCloud): the whole cloud on one rank.
   io::SnapshotView outputView(double t, long step) const;
   // The cloud the outputs and reports read (rank 0 of a distributed run: gathered_).
@@ -338,11 +350,15 @@ class Simulation {
   std::size_t globalParticles_ = 0;
   HaloExchange halo_;
   std::vector<NeighborOrderKey> orderKeys_;
-  ParticleCloud<D> gathered_;              // rank 0: the whole cloud in id order (gatherCloud)
-  ParticleCloud<D> blocked_;               // this rank's block of ids in id order (blockCloud)
+  ParticleCloud<D> gathered_;              // rank 0: the whole cloud in order (gatherCloud)
+  ParticleCloud<D> blocked_;               // this rank's block of places (blockCloud)
   std::size_t blockOffset_ = 0;            // its first id
   std::vector<double> wholeInitialX_;      // the initial positions of every particle, in id order
   std::vector<std::int32_t> wholeMatter_;  // the scene's matter of every particle, in id order
+  // Each particle's index in the one-rank cloud: its id until a mass transfer regroups the
+  // cloud by matter (the order keys, the blocks and the gathered rows follow it).
+  std::vector<std::int64_t> serial_;
+  std::vector<Index> rowOfId_;  // rank 0: the row of each id in gathered_
   std::unique_ptr<Decomposition> decomposition_;
   std::vector<double> migratedFrom_;  // positions at the last migration
   long migrations_ = 0;

@@ -1,6 +1,7 @@
 // The distributed parts of a Simulation (docs/distributed.md): the partition of the cloud
-// among the ranks, the order keys that give every rank's neighbour sums the serial order, and
-// the gathering of the whole cloud on rank 0 for the outputs.
+// among the ranks, the migrations, what runs on one rank only, and the order keys that give
+// every rank's neighbour sums the one-rank order (the blocks and the gathering of the one-rank
+// order: SimulationBlocks.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -21,6 +22,7 @@ void Simulation<D>::distribute() {
   wholeInitialX_ = initialX_;
   if (!comm.distributed()) return;
   wholeMatter_ = cloud_.matter;
+  serial_ = cloud_.id;
   distributed_ = true;
   decomposition_ = std::make_unique<Decomposition>(cloud_.x(), cloud_.size(), D);
   std::vector<Index> keep;
@@ -72,10 +74,12 @@ void Simulation<D>::migrate(const std::vector<int>& dest) {
 #ifdef PECM_WITH_MPI
   const Communicator& comm = Communicator::world();
   const std::size_t n = cloud_.size();
-  // One row of doubles per particle: id, x, v, rho, e, m, h, matter, region, x0, summed rho.
-  constexpr std::size_t kRow = 9 + 3 * D;
+  // One row of doubles per particle: serial, x, v, rho, e, m, h, matter, region, x0, summed rho,
+  // p, id.
+  constexpr std::size_t kRow = 10 + 3 * D;
   auto pack = [&](std::size_t i, double* r) {
-    r[0] = static_cast<double>(cloud_.id[i]);
+    r[0] = static_cast<double>(serial_[i]);
+    r[9 + 3 * D] = static_cast<double>(cloud_.id[i]);
     for (int d = 0; d < D; ++d) {
       r[1 + d] = cloud_.x()[D * i + d];
       r[1 + D + d] = cloud_.v()[D * i + d];
@@ -106,7 +110,7 @@ void Simulation<D>::migrate(const std::vector<int>& dest) {
   std::vector<double> rows(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
   MPI_Alltoallv(sendRows.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, rows.data(),
                 recvCounts.data(), recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  // In id order (the serial order of the particles: grouped by matter).
+  // In the one-rank order (grouped by matter).
   const std::size_t k = rows.size() / kRow;
   std::vector<std::size_t> order(k);
   for (std::size_t q = 0; q < k; ++q) order[q] = q;
@@ -122,13 +126,15 @@ void Simulation<D>::migrate(const std::vector<int>& dest) {
   cloud_.matter.resize(k);
   cloud_.region.resize(k);
   cloud_.id.resize(k);
+  serial_.resize(k);
   cloud_.p.resize(k);
   cloud_.c.resize(k);
   initialX_.resize(D * k);
   summedRho_.resize(k);
   for (std::size_t q = 0; q < k; ++q) {
     const double* r = rows.data() + kRow * order[q];
-    cloud_.id[q] = static_cast<std::int64_t>(r[0]);
+    serial_[q] = static_cast<std::int64_t>(r[0]);
+    cloud_.id[q] = static_cast<std::int64_t>(r[9 + 3 * D]);
     for (int d = 0; d < D; ++d) {
       now.x(state.data())[D * q + d] = r[1 + d];
       now.v(state.data())[D * q + d] = r[1 + D + d];
@@ -164,7 +170,7 @@ void Simulation<D>::repartition(const double* x) {
   decomposition_ = std::make_unique<Decomposition>(x, globalParticles_, D);
   std::vector<int> dest(cloud_.size());
   for (std::size_t i = 0; i < cloud_.size(); ++i) {
-    dest[i] = decomposition_->owners()[static_cast<std::size_t>(cloud_.id[i])];
+    dest[i] = decomposition_->owners()[static_cast<std::size_t>(serial_[i])];
   }
   migrate(dest);
 }
@@ -177,9 +183,6 @@ void Simulation<D>::refuseUndistributable() const {
     throw InputError(where + ": " + what + " runs on one rank only for now, and this run has " +
                      std::to_string(ranks) + " (docs/distributed.md, \"What runs on ranks\")");
   };
-  if (scheduler_->transfersMatter()) {
-    refuse(scene_.root.location(), "mass transfer between matters (program burn)");
-  }
   if (scene_.integrator.type == "leapfrog-bins") {
     refuse(scene_.integrator.typeWhere, "integrator type \"leapfrog-bins\"");
   }
@@ -222,6 +225,7 @@ void Simulation<D>::keepParticles(const std::vector<Index>& keep) {
   restrict(cloud_.p, 1);
   restrict(cloud_.c, 1);
   restrict(cloud_.id, 1);
+  restrict(serial_, 1);
   restrict(cloud_.region, 1);
   restrict(initialX_, D);
   restrict(summedRho_, 1);
@@ -239,7 +243,7 @@ void Simulation<D>::makeOrderKeys(const std::vector<std::size_t>& firstImage) {
   const auto& images = cloud_.ghosts.images();
   const std::size_t all = n + images.size();
   orderKeys_.resize(all);
-  for (std::size_t i = 0; i < n; ++i) orderKeys_[i] = {0, cloud_.id[i], 0};
+  for (std::size_t i = 0; i < n; ++i) orderKeys_[i] = {0, serial_[i], 0};
   const auto& remote = halo_.remoteIds();
   for (std::size_t r = 0; r < remote.size(); ++r) orderKeys_[n + r] = {0, remote[r], 0};
   // Boundary b made the images [firstImage[b], firstImage[b + 1]); the images of one source
@@ -264,150 +268,6 @@ void Simulation<D>::makeOrderKeys(const std::vector<std::size_t>& firstImage) {
       orderKeys_[n + k] = key;
     }
   }
-}
-
-template <int D>
-void Simulation<D>::gatherCloud() {
-  if (!distributed_) return;
-  std::size_t offset = 0;
-  collectCloud(gathered_, true, offset);
-}
-
-template <int D>
-void Simulation<D>::blockCloud() {
-  if (!distributed_) return;
-  collectCloud(blocked_, false, blockOffset_);
-}
-
-template <int D>
-void Simulation<D>::collectCloud(ParticleCloud<D>& into, bool toRankZero, std::size_t& offset) {
-#ifdef PECM_WITH_MPI
-  const Communicator& comm = Communicator::world();
-  const std::size_t n = cloud_.size();
-  const int ranks = comm.size();
-  const std::size_t N = globalParticles_;
-  // Rank r's block of ids: [N r / R, N (r + 1) / R) (ids are the serial indices).
-  auto blockStart = [&](int r) { return N * static_cast<std::size_t>(r) / ranks; };
-  auto blockOf = [&](std::size_t id) {
-    int r = static_cast<int>(id * static_cast<std::size_t>(ranks) / std::max<std::size_t>(N, 1));
-    while (r + 1 < ranks && blockStart(r + 1) <= id) ++r;
-    while (r > 0 && blockStart(r) > id) --r;
-    return r;
-  };
-  // One row of doubles per particle: id, x, v, rho (density()), e, p, c, h, m, matter, region.
-  constexpr std::size_t kRow = 8 + 2 * D;
-  std::vector<int> dest(n, 0);
-  std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!toRankZero) dest[i] = blockOf(static_cast<std::size_t>(cloud_.id[i]));
-    sendCounts[static_cast<std::size_t>(dest[i])] += static_cast<int>(kRow);
-  }
-  std::vector<int> sendOffsets(static_cast<std::size_t>(ranks), 0);
-  for (std::size_t q = 1; q < sendOffsets.size(); ++q) {
-    sendOffsets[q] = sendOffsets[q - 1] + sendCounts[q - 1];
-  }
-  std::vector<double> rows(kRow * n);
-  std::vector<int> fill = sendOffsets;
-  const double* rho = density();
-  for (std::size_t i = 0; i < n; ++i) {
-    double* r = rows.data() + fill[static_cast<std::size_t>(dest[i])];
-    fill[static_cast<std::size_t>(dest[i])] += static_cast<int>(kRow);
-    r[0] = static_cast<double>(cloud_.id[i]);
-    for (int d = 0; d < D; ++d) {
-      r[1 + d] = cloud_.x()[D * i + d];
-      r[1 + D + d] = cloud_.v()[D * i + d];
-    }
-    r[1 + 2 * D] = rho[i];
-    r[2 + 2 * D] = cloud_.e()[i];
-    r[3 + 2 * D] = cloud_.p[i];
-    r[4 + 2 * D] = cloud_.c[i];
-    r[5 + 2 * D] = cloud_.h[i];
-    r[6 + 2 * D] = cloud_.m[i];
-    r[7 + 2 * D] = 2.0 * cloud_.matter[i] + cloud_.region[i];
-  }
-  std::vector<int> recvCounts(static_cast<std::size_t>(ranks), 0),
-      recvOffsets(static_cast<std::size_t>(ranks), 0);
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (std::size_t q = 1; q < recvOffsets.size(); ++q) {
-    recvOffsets[q] = recvOffsets[q - 1] + recvCounts[q - 1];
-  }
-  std::vector<double> all(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
-  MPI_Alltoallv(rows.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, all.data(),
-                recvCounts.data(), recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  // The external-energy account: each rank holds its part.
-  const double external = cloud_.layout.extra ? *cloud_.layout.external(cloud_.state.data()) : 0.0;
-  const double externalSum = comm.sum(external);
-  const std::size_t lo = toRankZero ? 0 : blockStart(comm.rank());
-  const std::size_t hi = toRankZero ? (comm.rank() == 0 ? N : 0) : blockStart(comm.rank() + 1);
-  offset = lo;
-  const std::size_t k = hi - lo;
-  ParticleCloud<D>& g = into;
-  g.layout.n = k;
-  g.layout.extra = cloud_.layout.extra;
-  g.state.assign(g.layout.size(), 0.0);
-  for (auto* f : {&g.m, &g.h, &g.p, &g.c}) f->assign(k, 0.0);
-  g.matter.assign(k, 0);
-  g.region.assign(k, 0);
-  g.id.assign(k, 0);
-  for (std::size_t q = 0; q < all.size() / kRow; ++q) {
-    const double* r = all.data() + kRow * q;
-    const auto i = static_cast<std::size_t>(r[0]) - lo;  // in id order
-    g.id[i] = static_cast<std::int64_t>(r[0]);
-    for (int d = 0; d < D; ++d) {
-      g.x()[D * i + d] = r[1 + d];
-      g.v()[D * i + d] = r[1 + D + d];
-    }
-    g.rho()[i] = r[1 + 2 * D];
-    g.e()[i] = r[2 + 2 * D];
-    g.p[i] = r[3 + 2 * D];
-    g.c[i] = r[4 + 2 * D];
-    g.h[i] = r[5 + 2 * D];
-    g.m[i] = r[6 + 2 * D];
-    const int code = static_cast<int>(r[7 + 2 * D]);  // 2 matter + region
-    g.matter[i] = code / 2;
-    g.region[i] = code % 2;
-  }
-  if (g.layout.extra) *g.layout.external(g.state.data()) = externalSum;
-#else
-  (void)into;
-  (void)toRankZero;
-  offset = 0;
-#endif
-}
-
-template <int D>
-io::HistoryRow Simulation<D>::historyRow(double t) const {
-  const ParticleCloud<D>& c = distributed_ ? blocked_ : cloud_;
-  double acc[6] = {};  // mass, momentum (3), kinetic, internal
-  Communicator::world().accumulateInRankOrder(acc, 6, [&](double* a) {
-    io::HistoryRow part;
-    part.mass = a[0];
-    part.momentum = {a[1], a[2], a[3]};
-    part.kinetic = a[4];
-    part.internal = a[5];
-    addConservationSums(c, part);
-    a[0] = part.mass;
-    for (int d = 0; d < 3; ++d) a[1 + d] = part.momentum[static_cast<std::size_t>(d)];
-    a[4] = part.kinetic;
-    a[5] = part.internal;
-  });
-  io::HistoryRow r;
-  r.time = t;
-  r.mass = acc[0];
-  r.momentum = {acc[1], acc[2], acc[3]};
-  r.kinetic = acc[4];
-  r.internal = acc[5];
-  r.total = r.kinetic + r.internal;
-  if (const double* external = c.layout.external(c.state.data())) r.external = *external;
-  return r;
-}
-
-template <int D>
-double Simulation<D>::wholeMomentumScale() const {
-  const ParticleCloud<D>& c = distributed_ ? blocked_ : cloud_;
-  double s = 0.0;
-  Communicator::world().accumulateInRankOrder(&s, 1, [&](double* a) { *a = momentumScale(c, *a); });
-  return s;
 }
 
 template class Simulation<1>;

@@ -73,8 +73,9 @@ void Simulation<D>::buildModules() {
   RunSetup<D> setup{scene_, matterView_, kernel_, req};
   setup.fields = &catalog_.fields();
   setup.dx = scene_.dx;
-  setup.initialX = initialX_.data();
-  setup.particles = cloud_.size();
+  setup.initialX = distributed_ ? wholeInitialX_.data() : initialX_.data();
+  setup.initialMatter = distributed_ ? wholeMatter_.data() : cloud_.matter.data();
+  setup.particles = globalParticles_;
   setup.method = scene_.method;
   // Option tables of the other methods ([sph], [rkpm], ...) configure them in comparisons
   // (pecm compare, --method): their keys and values are checked here by building those

@@ -237,9 +237,11 @@ void Simulation<D>::depositHotSpots() {
 
 template <int D>
 std::vector<Index> Simulation<D>::transferMatter(double t) {
-  if (!scheduler_->transferMatter(t, cloud_.id.data(), cloud_.matter.data(), cloud_.size())) {
-    return {};
-  }
+  const bool moved =
+      scheduler_->transferMatter(t, cloud_.id.data(), cloud_.matter.data(), cloud_.size());
+  if (distributed_)
+    return Communicator::world().any(moved) ? regroupAcrossRanks() : std::vector<Index>{};
+  if (!moved) return {};
   // A stable counting sort by matter id: each matter's particles keep their order.
   const std::size_t n = cloud_.size();
   std::vector<std::size_t> next(matterView_.size() + 1, 0);
@@ -260,6 +262,24 @@ template <int D>
 bool Simulation<D>::adoptOrder(const std::vector<std::int64_t>& id,
                                const std::vector<std::int32_t>& matter) {
   const std::size_t n = cloud_.size();
+  if (distributed_) {
+    // Each particle's row of the whole snapshot is its place in the one-rank cloud.
+    std::vector<Index> rowOf(id.size(), -1);
+    for (std::size_t k = 0; k < id.size(); ++k) rowOf[static_cast<std::size_t>(id[k])] = Index(k);
+    std::vector<Index> from(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      serial_[i] = rowOf[static_cast<std::size_t>(cloud_.id[i])];
+      from[i] = static_cast<Index>(i);
+    }
+    std::sort(from.begin(), from.end(), [&](Index a, Index b) {
+      return serial_[static_cast<std::size_t>(a)] < serial_[static_cast<std::size_t>(b)];
+    });
+    permuteParticles(from);
+    for (std::size_t i = 0; i < n; ++i) {
+      cloud_.matter[i] = matter[static_cast<std::size_t>(serial_[i])];
+    }
+    return updateRanges();
+  }
   std::vector<Index> where(n, -1), from(n);
   for (std::size_t i = 0; i < n; ++i) where[static_cast<std::size_t>(cloud_.id[i])] = Index(i);
   for (std::size_t k = 0; k < n; ++k) from[k] = where[static_cast<std::size_t>(id[k])];
@@ -290,12 +310,14 @@ void Simulation<D>::permuteParticles(const std::vector<Index>& from) {
   permute(cloud_.p.data(), 1);
   permute(cloud_.c.data(), 1);
   permute(cloud_.id.data(), 1);
+  if (!serial_.empty()) permute(serial_.data(), 1);
   permute(cloud_.region.data(), 1);
   permute(initialX_.data(), D);
   permute(summedRho_.data(), 1);
   std::vector<Index> to(n);
   for (std::size_t k = 0; k < n; ++k) to[static_cast<std::size_t>(from[k])] = Index(k);
-  interfaceGaps_.renumber(to);
+  // (A distributed run's tracker names particles by id, in the gathered cloud.)
+  if (!distributed_) interfaceGaps_.renumber(to);
   for (std::size_t k = 0; k < n; ++k) radius_[k] = support_ * cloud_.h[k];
   neighbors_.invalidate();  // ghosts and lists name the old indices
   haveRates_ = false;       // and so do the latest rates

@@ -62,14 +62,15 @@ ProgramBurn<D>::ProgramBurn(const RunSetup<D>& setup)
   tau_ = explosive_->burnWidth() * h0_ / speed_;
   lighting_.assign(setup.particles, std::numeric_limits<double>::infinity());
   const auto& point = explosive_->detonationPoint();
-  // At construction particle ids are the cloud's indices.
-  for (Index i = explosive_->begin(); i < explosive_->end(); ++i) {
+  // Every particle of the explosive, by id (a distributed run's whole cloud).
+  for (std::size_t i = 0; i < setup.particles; ++i) {
+    if (setup.initialMatter[i] != explosive_->id()) continue;
     double r2 = 0.0;
     for (int a = 0; a < D; ++a) {
-      r2 += std::pow(setup.initialX[D * static_cast<std::size_t>(i) + a] - point[a], 2);
+      r2 += std::pow(setup.initialX[D * i + a] - point[a], 2);
     }
-    lighting_[static_cast<std::size_t>(i)] = explosive_->detonationTime() + std::sqrt(r2) / speed_;
-    lastLit_ = std::max(lastLit_, lighting_[static_cast<std::size_t>(i)]);
+    lighting_[i] = explosive_->detonationTime() + std::sqrt(r2) / speed_;
+    lastLit_ = std::max(lastLit_, lighting_[i]);
   }
 }
 
