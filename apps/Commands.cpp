@@ -235,18 +235,20 @@ int commandRun(const CommandOptions& options) {
   std::string ranks;
   if (s.ranks > 1) {
     std::printf(
-        "  ranks: %d (Zoltan RCB), %ld migrations; at the last neighbour rebuild %ld remote "
+        "  ranks: %d (Zoltan RCB), %ld migrations, %ld new partitions; at the last neighbour "
+        "rebuild %ld remote "
         "ghosts on all ranks (%.1f%% of the particles), up to %ld neighbour ranks each; "
         "%.1f halo exchanges per right-hand side, %.3g MB sent per right-hand side; a rank "
         "spent up to %.2f s in exchanges and waited up to %.2f s for the others at the ends "
         "of sections\n",
-        s.ranks, s.migrations, s.haloParticles,
+        s.ranks, s.migrations, s.rebalances, s.haloParticles,
         100.0 * static_cast<double>(s.haloParticles) / static_cast<double>(s.particles),
         s.haloNeighbours,
         static_cast<double>(s.haloExchanges) / static_cast<double>(std::max(1L, s.rhsEvaluations)),
         s.haloBytes / 1e6 / static_cast<double>(std::max(1L, s.rhsEvaluations)), s.exchangeSeconds,
         s.settleSeconds);
     ranks = " ranks=" + std::to_string(s.ranks) + " migrations=" + std::to_string(s.migrations) +
+            " rebalances=" + std::to_string(s.rebalances) +
             " halo=" + std::to_string(s.haloParticles);
   }
   if (!s.h5File.empty()) {

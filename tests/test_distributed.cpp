@@ -115,6 +115,28 @@ std::string fileText(const fs::path& file) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// [run] rebalance: at snapshots the ranks partition the particles again, weighted by their
+// neighbours (1: whenever one rank has more work than the mean, here every snapshot); the run
+// stays the one-rank run bit for bit, and the result line counts the new partitions.
+TEST(Distributed, ARebalancedRunIsTheOneRankRun) {
+  const std::string args = "run " + std::string(PECM_SOURCE_DIR) +
+                           "/scenes/2d/sedov.toml --method sph --quiet " + kSedov +
+                           " --set output.every=0.025 --set run.rebalance=1.0 --out ";
+  const fs::path one = freshDir("rebalance-1"), two = freshDir("rebalance-2");
+  ASSERT_EQ(runPecm(args + one.string()).code, 0);
+  const CommandResult r = runRanks(2, args + two.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::size_t at = r.output.find(" rebalances=");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_GE(std::stol(r.output.substr(at + 12)), 1) << r.output;
+  expectSameFile(one / "sedov.h5", two / "sedov.h5");
+  const CommandResult bad = runPecm("check " + std::string(PECM_SOURCE_DIR) +
+                                    "/scenes/2d/sedov.toml --set run.rebalance=0.5");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("run.rebalance: must be 0 (never) or >= 1"), std::string::npos)
+      << bad.output;
+}
+
 // The parallel HDF5 file (every rank writes its block of ids) read by h5py
 // (apps/compare_outputs.py): every group, dataset and attribute of the one-rank file, bit for
 // bit, and the same XDMF index. ex4 on 3 ranks (1D: the XDMF zeros, the interface gaps and the

@@ -14,11 +14,14 @@ namespace pecm {
 #ifdef PECM_WITH_MPI
 namespace {
 
-// The block of points this rank hands Zoltan, and their positions.
+// The points this rank hands Zoltan: x[begin .. end), their global ids (place[k], else
+// begin + k) and weights (none: equal).
 struct ZoltanInput {
   const double* x;
   std::size_t begin, end;
   int dimension;
+  const std::int64_t* place = nullptr;
+  const double* weight = nullptr;
 };
 
 int objectCount(void* data, int* ierr) {
@@ -28,11 +31,12 @@ int objectCount(void* data, int* ierr) {
 }
 
 void objectList(void* data, int /*gidSize*/, int /*lidSize*/, ZOLTAN_ID_PTR gid, ZOLTAN_ID_PTR lid,
-                int /*weightDim*/, float* /*weights*/, int* ierr) {
+                int weightDim, float* weights, int* ierr) {
   const auto* in = static_cast<const ZoltanInput*>(data);
   for (std::size_t k = 0; k < in->end - in->begin; ++k) {
-    gid[k] = static_cast<ZOLTAN_ID_TYPE>(in->begin + k);
+    gid[k] = static_cast<ZOLTAN_ID_TYPE>(in->place ? in->place[k] : in->begin + k);
     lid[k] = static_cast<ZOLTAN_ID_TYPE>(k);
+    if (weightDim > 0) weights[k] = static_cast<float>(in->weight[in->begin + k]);
   }
   *ierr = ZOLTAN_OK;
 }
@@ -60,10 +64,42 @@ void check(int rc, const char* call) {
 }  // namespace
 #endif
 
+#ifdef PECM_WITH_MPI
+struct Decomposition::Input : ZoltanInput {};
+#else
+struct Decomposition::Input {};
+#endif
+
 Decomposition::Decomposition(const double* x, std::size_t n, int dimension)
     : dimension_(dimension), owners_(n, 0) {
   const Communicator& comm = Communicator::world();
   if (!comm.distributed()) return;
+#ifdef PECM_WITH_MPI
+  const auto ranks = static_cast<std::size_t>(comm.size());
+  const auto rank = static_cast<std::size_t>(comm.rank());
+  partition(Input{{x, rank * n / ranks, (rank + 1) * n / ranks, dimension}});
+  for (std::size_t i = 0; i < n; ++i)
+    owners_[i] = owner(x + static_cast<std::size_t>(dimension) * i);
+#else
+  (void)x;
+#endif
+}
+
+Decomposition::Decomposition(const double* x, const std::int64_t* place, const double* weight,
+                             std::size_t n, int dimension)
+    : dimension_(dimension) {
+  if (!Communicator::world().distributed()) return;
+#ifdef PECM_WITH_MPI
+  partition(Input{{x, 0, n, dimension, place, weight}});
+#else
+  (void)x;
+  (void)place;
+  (void)weight;
+  (void)n;
+#endif
+}
+
+void Decomposition::partition(const Input& given) {
 #ifdef PECM_WITH_MPI
   static const bool initialized = [] {
     float version = 0.0f;
@@ -73,16 +109,14 @@ Decomposition::Decomposition(const double* x, std::size_t n, int dimension)
   (void)initialized;
   Zoltan_Struct* zz = Zoltan_Create(MPI_COMM_WORLD);
   zoltan_ = zz;
-  const auto ranks = static_cast<std::size_t>(comm.size());
-  const auto rank = static_cast<std::size_t>(comm.rank());
-  ZoltanInput in{x, rank * n / ranks, (rank + 1) * n / ranks, dimension};
+  ZoltanInput in = given;
   Zoltan_Set_Param(zz, "DEBUG_LEVEL", "0");
   Zoltan_Set_Param(zz, "LB_METHOD", "RCB");
   Zoltan_Set_Param(zz, "KEEP_CUTS", "1");
   Zoltan_Set_Param(zz, "RETURN_LISTS", "NONE");
   Zoltan_Set_Param(zz, "NUM_GID_ENTRIES", "1");
   Zoltan_Set_Param(zz, "NUM_LID_ENTRIES", "1");
-  Zoltan_Set_Param(zz, "OBJ_WEIGHT_DIM", "0");
+  Zoltan_Set_Param(zz, "OBJ_WEIGHT_DIM", in.weight ? "1" : "0");
   Zoltan_Set_Param(zz, "IMBALANCE_TOL", "1.02");
   Zoltan_Set_Num_Obj_Fn(zz, objectCount, &in);
   Zoltan_Set_Obj_List_Fn(zz, objectList, &in);
@@ -97,10 +131,8 @@ Decomposition::Decomposition(const double* x, std::size_t n, int dimension)
         "Zoltan_LB_Partition");
   Zoltan_LB_Free_Part(&importGid, &importLid, &importProc, &importPart);
   Zoltan_LB_Free_Part(&exportGid, &exportLid, &exportProc, &exportPart);
-  for (std::size_t i = 0; i < n; ++i)
-    owners_[i] = owner(x + static_cast<std::size_t>(dimension) * i);
 #else
-  (void)x;
+  (void)given;
 #endif
 }
 

@@ -84,6 +84,7 @@ struct RunSummary {
   // most neighbour ranks one rank exchanged with.
   int ranks = 1;
   long migrations = 0;
+  long rebalances = 0;  // new partitions ([run] rebalance)
   long haloParticles = 0;
   long haloNeighbours = 0;
   long haloExchanges = 0;        // per rank (every rank exchanges as often)
@@ -299,6 +300,12 @@ class Simulation {
   // rank, each particle moves to the rank whose part holds it (Zoltan's point assignment on
   // the partition's cuts), and a new integrator takes the new cloud. Collective.
   void migrateIfMoved(RunContext& run, double t);
+  // At a snapshot, with [run] rebalance: when the largest rank's work (its particles and their
+  // neighbours) passes rebalance times the mean, a new RCB partition of the particles weighted
+  // by their work, and each particle to its rank; true if it did. Collective.
+  bool rebalanceIfUneven(RunContext& run, double t);
+  // Sends each particle to rank dest[i] and starts a new integrator on the new cloud.
+  void moveParticles(RunContext& run, double t, const std::vector<int>& dest);
   [[noreturn]] void interrupt(RunContext& run, double t, bool betweenOutputs, int signal);
 
   const Scene& scene_;
@@ -362,6 +369,7 @@ class Simulation {
   std::unique_ptr<Decomposition> decomposition_;
   std::vector<double> migratedFrom_;  // positions at the last migration
   long migrations_ = 0;
+  long rebalances_ = 0;
 };
 
 // Builds and runs (or, with run = false, only builds) the scene in its dimension.

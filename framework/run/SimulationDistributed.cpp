@@ -36,6 +36,7 @@ void Simulation<D>::distribute() {
 template <int D>
 void Simulation<D>::migrateIfMoved(RunContext& run, double t) {
   if (!distributed_) return;
+  if (rebalanceIfUneven(run, t)) return;
   const Communicator& comm = Communicator::world();
   const std::size_t n = cloud_.size();
   const double* x = cloud_.x();
@@ -56,9 +57,39 @@ void Simulation<D>::migrateIfMoved(RunContext& run, double t) {
     migratedFrom_.assign(x, x + D * n);
     return;
   }
+  moveParticles(run, t, dest);
+  ++migrations_;
+}
+
+template <int D>
+bool Simulation<D>::rebalanceIfUneven(RunContext& run, double t) {
+  if (scene_.rebalance < 1.0) return false;
+  const Communicator& comm = Communicator::world();
+  // A particle's work: its neighbours at the last build (the lists are kept until the next),
+  // and itself.
+  const std::size_t n = cloud_.size();
+  std::vector<double> work(n, 1.0);
+  const std::size_t listed = std::min(n, neighbors_.ownerCount());
+  for (std::size_t i = 0; i < listed; ++i) {
+    if (neighbors_.gathered(i)) work[i] += static_cast<double>(neighbors_.neighbors(i).size());
+  }
+  double mine = 0.0;
+  for (double w : work) mine += w;
+  const double largest = comm.max(mine);
+  const double mean = comm.sum(mine) / comm.size();
+  if (!(largest > scene_.rebalance * mean)) return false;
+  decomposition_ = std::make_unique<Decomposition>(cloud_.x(), serial_.data(), work.data(), n, D);
+  std::vector<int> dest(n);
+  for (std::size_t i = 0; i < n; ++i) dest[i] = decomposition_->owner(cloud_.x() + D * i);
+  moveParticles(run, t, dest);
+  ++rebalances_;
+  return true;
+}
+
+template <int D>
+void Simulation<D>::moveParticles(RunContext& run, double t, const std::vector<int>& dest) {
   TimeIntegrator& old = run.integrator();
   migrate(dest);
-  ++migrations_;
   run.carriedRhs += old.rhsEvaluations();
   run.carriedImplicit += old.implicitEvaluations();
   run.carriedLinear += old.linearIterations();

@@ -242,6 +242,7 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.moduleReports = scheduler_->reports();
   summary.ranks = comm.size();
   summary.migrations = migrations_;
+  summary.rebalances = rebalances_;
   summary.haloParticles = static_cast<long>(comm.sum(static_cast<std::int64_t>(halo_.count())));
   summary.haloNeighbours = static_cast<long>(comm.max(static_cast<double>(halo_.neighbourRanks())));
   summary.haloExchanges = halo_.exchanges();

@@ -36,6 +36,12 @@ Scene Scene::parse(std::shared_ptr<SceneDocument> document) {
     run.fail("dimension", "must be 1, 2 or 3 (got " + std::to_string(dimension) + ")");
   }
   s.dimension = static_cast<int>(dimension);
+  s.rebalance = run.number("rebalance", 0.0);
+  if (s.rebalance != 0.0 && !(s.rebalance >= 1.0)) {
+    run.fail("rebalance",
+             "must be 0 (never) or >= 1 (the largest rank's work over the mean, "
+             "e.g. 1.1)");
+  }
 
   const SceneNode disc = root.table("discretization");
   s.matters = root.tableArray("matter");

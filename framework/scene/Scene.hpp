@@ -85,6 +85,7 @@ struct Scene {
   double tEnd = 0.0;
   std::string method;
   int dimension = 1;
+  double rebalance = 0.0;  // [run] rebalance: the imbalance past which ranks partition again
   double dx = 0.0;
   double hOverDx = 1.5;
   bool hOverDxDefault = false;      // h_over_dx absent: defaultHOverDx

@@ -34,6 +34,10 @@ void addRunKeys(KeyReference& keys) {
       {"run", "method", "string", "", "\"sph\"", "pecm list: methods",
        "the discretization method (--method overrides it)", ""},
       {"run", "dimension", "integer", "", "1", "1 | 2 | 3", "the space dimension D", ""},
+      {"run", "rebalance", "number", "", "0", "0 | >= 1",
+       "on several ranks: at a snapshot, partition again (Zoltan RCB weighted by each "
+       "particle's neighbours) when the largest rank's work over the mean passes this; 0: never",
+       "mpirun with several ranks"},
   });
 }
 
