@@ -215,7 +215,6 @@ void H5Handle::reset() noexcept {
 }
 
 void Hdf5Writer::openParallel(bool parallel) {
-  parallel_ = parallel;
   if (!parallel) return;
 #ifdef PECM_WITH_MPI
   int rank = 0;

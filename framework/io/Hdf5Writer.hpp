@@ -92,7 +92,6 @@ class Hdf5Writer {
   H5Handle snapshots_;
   std::array<H5Handle, 7> history_;  // time, mass, momentum, kinetic, internal, total, external
   H5Handle zeros_;
-  bool parallel_ = false;
   bool rowsWriter_ = true;  // writes the history and zeros rows (rank 0 in parallel mode)
   H5Handle access_;         // parallel mode: the MPI-IO file access list
   H5Handle transfer_;       // parallel mode: collective dataset transfers

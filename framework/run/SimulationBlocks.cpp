@@ -38,13 +38,11 @@ std::vector<Index> Simulation<D>::regroupAcrossRanks() {
   const std::size_t N = globalParticles_;
   const std::size_t M = matterView_.size();
   const PlaceBlocks blocks{N, ranks};
-  auto blockStart = [&](int r) { return blocks.start(r); };
-  auto blockOf = [&](std::size_t k) { return blocks.of(k); };
   // Each particle's (place, matter) to the rank whose block of places holds it.
   std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0), sendOffsets(sendCounts),
       recvCounts(sendCounts), recvOffsets(sendCounts);
   for (std::size_t i = 0; i < n; ++i) {
-    sendCounts[static_cast<std::size_t>(blockOf(static_cast<std::size_t>(serial_[i])))] += 2;
+    sendCounts[static_cast<std::size_t>(blocks.of(static_cast<std::size_t>(serial_[i])))] += 2;
   }
   for (std::size_t q = 1; q < sendCounts.size(); ++q) {
     sendOffsets[q] = sendOffsets[q - 1] + sendCounts[q - 1];
@@ -53,7 +51,7 @@ std::vector<Index> Simulation<D>::regroupAcrossRanks() {
   std::vector<std::size_t> slot(n);  // where particle i's pair went
   std::vector<int> fill = sendOffsets;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto q = static_cast<std::size_t>(blockOf(static_cast<std::size_t>(serial_[i])));
+    const auto q = static_cast<std::size_t>(blocks.of(static_cast<std::size_t>(serial_[i])));
     slot[i] = static_cast<std::size_t>(fill[q]);
     send[slot[i]] = serial_[i];
     send[slot[i] + 1] = cloud_.matter[i];
@@ -68,7 +66,7 @@ std::vector<Index> Simulation<D>::regroupAcrossRanks() {
                 recvCounts.data(), recvOffsets.data(), MPI_INT64_T, MPI_COMM_WORLD);
   // The block's matters in place order; the new place of each: the matters before its own
   // (all ranks), its matter's particles in the blocks before this one, and those before it here.
-  const std::size_t lo = blockStart(comm.rank());
+  const std::size_t lo = blocks.start(comm.rank());
   const std::size_t k = got.size() / 2;
   std::vector<std::int32_t> matterAt(k);
   for (std::size_t q = 0; q < k; ++q) {
@@ -174,15 +172,13 @@ void Simulation<D>::collectCloud(ParticleCloud<D>& into, bool toRankZero, std::s
   const int ranks = comm.size();
   const std::size_t N = globalParticles_;
   const PlaceBlocks blocks{N, ranks};
-  auto blockStart = [&](int r) { return blocks.start(r); };
-  auto blockOf = [&](std::size_t k) { return blocks.of(k); };
   // One row of doubles per particle: serial, x, v, rho (density()), e, p, c, h, m, matter,
   // region, id.
   constexpr std::size_t kRow = 9 + 2 * D;
   std::vector<int> dest(n, 0);
   std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!toRankZero) dest[i] = blockOf(static_cast<std::size_t>(serial_[i]));
+    if (!toRankZero) dest[i] = blocks.of(static_cast<std::size_t>(serial_[i]));
     sendCounts[static_cast<std::size_t>(dest[i])] += static_cast<int>(kRow);
   }
   std::vector<int> sendOffsets(static_cast<std::size_t>(ranks), 0);
@@ -221,8 +217,8 @@ void Simulation<D>::collectCloud(ParticleCloud<D>& into, bool toRankZero, std::s
   // The external-energy account: each rank holds its part.
   const double external = cloud_.layout.extra ? *cloud_.layout.external(cloud_.state.data()) : 0.0;
   const double externalSum = comm.sum(external);
-  const std::size_t lo = toRankZero ? 0 : blockStart(comm.rank());
-  const std::size_t hi = toRankZero ? (comm.rank() == 0 ? N : 0) : blockStart(comm.rank() + 1);
+  const std::size_t lo = toRankZero ? 0 : blocks.start(comm.rank());
+  const std::size_t hi = toRankZero ? (comm.rank() == 0 ? N : 0) : blocks.start(comm.rank() + 1);
   offset = lo;
   const std::size_t k = hi - lo;
   ParticleCloud<D>& g = into;
