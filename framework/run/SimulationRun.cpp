@@ -168,6 +168,9 @@ void Simulation<D>::interrupt(RunContext& run, double t, bool betweenOutputs, in
 template <int D>
 RunSummary Simulation<D>::run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  // The first stable step takes the rates at the run's own state: rates that a caller's rhs()
+  // left in its own buffer before the run are not the run's (and that buffer may be gone).
+  haveRates_ = false;
   RunSummary summary;
   summary.method = scene_.method;
   summary.particles = globalParticles_;
