@@ -87,6 +87,9 @@ TEST_P(SameFile, OnOneTwoAndThreeRanks) {
 
 const std::string kSedov = "--set discretization.dx=0.02 --set run.t_end=0.1";
 const std::string kPlate = "--set discretization.dx=1.0e-2 --set run.t_end=2.0e-5";
+// Individual time steps: the limiter and the wake-up read the remote ghosts' bins.
+const std::string kBins =
+    "--set integrator.type=\\\"leapfrog-bins\\\" --set integrator.step=\\\"cfl\\\"";
 
 INSTANTIATE_TEST_SUITE_P(
     Distributed, SameFile,
@@ -101,7 +104,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"sph", "paper/ex3.toml", ""},
                       // Program burn: particles change matter and the cloud is regrouped.
                       Case{"sph", "multiphysics/detonation-tnt.toml", ""},
-                      Case{"pecm", "multiphysics/explosive-plate.toml", "--set run.t_end=1e-5"}),
+                      Case{"pecm", "multiphysics/explosive-plate.toml", "--set run.t_end=1e-5"},
+                      // Individual time steps (walls; a periodic axis): the hot core's particles
+                      // wake their neighbours on other ranks.
+                      Case{"sph-gradh", "bench/sedov-3d.toml",
+                           "--set discretization.dx=0.1 --set matter.0.hot_spot.radius=0.1 "
+                           "--set run.t_end=0.1 --set output.every=0.05"},
+                      Case{"sph-gradh", "2d/sedov.toml", kSedov + " " + kBins},
+                      Case{"sph-gradh", "2d/sod-planar.toml",
+                           "--set discretization.dx=0.005 --set run.t_end=0.1 " + kBins}),
     [](const auto& param) {
       std::string n = std::get<0>(param.param) + "_" + std::get<1>(param.param);
       for (char& c : n) {
@@ -336,15 +347,6 @@ TEST(Distributed, ASignalToOneRankStopsEveryRank) {
   EXPECT_EQ(file.attribute("status"), "interrupted");
   const auto last = file.read(file.snapshots().size() - 1);
   EXPECT_EQ(last.x.size(), 2 * last.id.size());
-}
-
-TEST(Distributed, RefusesWhatRunsOnOneRankOnly) {
-  const CommandResult r = runRanks(2, "run " + std::string(PECM_SOURCE_DIR) +
-                                          "/scenes/paper/ex4.toml --quiet --set "
-                                          "integrator.type=\\\"leapfrog-bins\\\" --out " +
-                                          freshDir("bins").string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("runs on one rank only for now"), std::string::npos) << r.output;
 }
 
 // A restart through a program burn: the file written on 2 ranks holds the regrouped cloud (ids in

@@ -2,12 +2,13 @@
 // run this program (mpirun -n R test_halo): every particle within interaction range of a
 // rank's particle, directly or through a periodic face, is on that rank, its own or a remote
 // ghost, compared with a brute-force search over every rank's particles; at the start and
-// after the particles have moved.
+// after the particles have moved. The reverse exchange returns each ghost's value to its owner.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -88,6 +89,38 @@ TEST(Halo, HoldsEveryNeighbourAcrossAPeriodicFace) {
   EXPECT_EQ(missingNeighbours(sim, 0.025).first, 0);
   pecm::test::runWithoutOutput(sim);
   EXPECT_EQ(missingNeighbours(sim, 0.025).first, 0);
+}
+
+// The reverse of the fill (HaloExchange::returnToOwners, the wake-up of individual time steps):
+// each remote ghost's value reaches its owner, aligned with what the owner sends. Each rank
+// returns id * 8 + its rank for each of its remote ghosts; every value an owner receives names
+// the particle it sent there and another rank, and the counts add up over the ranks.
+TEST(Halo, ReturnsEachGhostsValueToItsOwner) {
+  SourceScene s("scenes/2d/sedov.toml", {"discretization.dx=0.02", "run.t_end=0.05"});
+  Simulation<2> sim(s.scene, s.catalog);
+  auto& cloud = sim.cloud();
+  std::vector<double> rates(cloud.state.size());
+  sim.rhs(0.0, cloud.state.data(), rates.data());
+  const pecm::HaloExchange& halo = sim.halo();
+  const std::size_t n = cloud.size();
+  const int rank = Communicator::world().rank();
+  std::vector<std::int64_t> values(n + halo.count(), -1);
+  for (std::size_t r = 0; r < halo.count(); ++r) values[n + r] = halo.remoteIds()[r] * 8 + rank;
+  std::vector<char> received;
+  halo.returnToOwners(values.data(), sizeof(std::int64_t), n, received);
+  const auto& sent = halo.sentIndex();
+  ASSERT_EQ(received.size(), sent.size() * sizeof(std::int64_t));
+  long wrong = 0;
+  for (std::size_t k = 0; k < sent.size(); ++k) {
+    std::int64_t v = 0;
+    std::memcpy(&v, received.data() + k * sizeof(std::int64_t), sizeof v);
+    if (v / 8 != cloud.id[sent[k]] || v % 8 == rank) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
+  const std::int64_t returned = Communicator::world().sum(static_cast<std::int64_t>(sent.size()));
+  const std::int64_t ghosts = Communicator::world().sum(static_cast<std::int64_t>(halo.count()));
+  EXPECT_EQ(returned, ghosts);
+  if (Communicator::world().distributed()) EXPECT_GT(ghosts, 0);
 }
 
 // docs/distributed.md, "The halo and the messages, a model": on a uniform lattice a rank

@@ -46,19 +46,21 @@ struct StageContext {
   const NeighborList<D>* neighbors = nullptr;
   KernelVariant kernel;
 
-  // Individual time steps (BinnedLeapfrogIntegrator): the real particles whose rates this
-  // evaluation must give, in ascending order (empty: all n); the others' rates may be left
-  // zero and their derived fields as their last evaluation left them. A module that honours
-  // it says so (PhysicsModule::evaluatesSubsets).
+  // Individual time steps (BinnedLeapfrogIntegrator): if `subset`, the real particles whose
+  // rates this evaluation must give, in ascending order (maybe none on a rank of a
+  // distributed run); otherwise all n. The others' rates may be left zero and their derived
+  // fields as their last evaluation left them. A module that honours it says so
+  // (PhysicsModule::evaluatesSubsets).
+  bool subset = false;
   std::span<const Index> active;
   // Per real particle, null unless the integrator asks: each active particle's stable step at
   // Courant number 1 from its own rates (the modules that limit the step take the minimum
   // with what is there, +inf before the first).
   double* ownStep = nullptr;
   // The k-th particle whose rates are wanted, k < owners().
-  std::size_t owners() const { return active.empty() ? n : active.size(); }
+  std::size_t owners() const { return subset ? active.size() : n; }
   std::size_t owner(std::size_t k) const {
-    return active.empty() ? k : static_cast<std::size_t>(active[k]);
+    return subset ? static_cast<std::size_t>(active[k]) : k;
   }
 
   // Rates of the real particles; modules add to them.

@@ -14,6 +14,18 @@ namespace {
 #ifdef PECM_WITH_MPI
 constexpr int kFillTag = 7101;  // an exchange's data
 constexpr int kFailTag = 7102;  // the answer of a rank that failed
+
+// Waits for an exchange's messages (the first `receives` requests are its receives) and adds
+// the time since `start` to `seconds`; a neighbour that had failed answered with kFailTag.
+void awaitExchange(std::vector<MPI_Request>& requests, std::vector<MPI_Status>& statuses,
+                   std::size_t receives, std::chrono::steady_clock::time_point start,
+                   double& seconds) {
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t k = 0; k < receives; ++k) {
+    if (statuses[k].MPI_TAG == kFailTag) throw RemoteFailure();
+  }
+}
 #endif
 }  // namespace
 
@@ -132,14 +144,38 @@ void HaloExchange::fill(void* a, std::size_t bytes, std::size_t n) const {
     MPI_Isend(sendBuffer_.data() + nb.sendBegin * bytes, static_cast<int>(nb.sendCount * bytes),
               MPI_BYTE, nb.rank, kFillTag, MPI_COMM_WORLD, &requests[neighbours_.size() + k]);
   }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
-  exchangeSeconds_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    if (statuses[k].MPI_TAG == kFailTag) throw RemoteFailure();
-  }
+  awaitExchange(requests, statuses, neighbours_.size(), start, exchangeSeconds_);
 #else
   (void)a, (void)bytes, (void)n;
+#endif
+}
+
+void HaloExchange::returnToOwners(const void* a, std::size_t bytes, std::size_t n,
+                                  std::vector<char>& received) const {
+  received.resize(sendIndex_.size() * bytes);
+#ifdef PECM_WITH_MPI
+  ++exchanges_;
+  if (neighbours_.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  bytesSent_ += static_cast<double>(received_ * bytes);
+  const char* base = static_cast<const char*>(a);
+  std::vector<MPI_Request>& requests = requests_;
+  std::vector<MPI_Status>& statuses = statuses_;
+  requests.resize(2 * neighbours_.size());
+  statuses.resize(requests.size());
+  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+    const Neighbour& nb = neighbours_[k];
+    MPI_Irecv(received.data() + nb.sendBegin * bytes, static_cast<int>(nb.sendCount * bytes),
+              MPI_BYTE, nb.rank, MPI_ANY_TAG, MPI_COMM_WORLD, &requests[k]);
+  }
+  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+    const Neighbour& nb = neighbours_[k];
+    MPI_Isend(base + (n + nb.recvBegin) * bytes, static_cast<int>(nb.recvCount * bytes), MPI_BYTE,
+              nb.rank, kFillTag, MPI_COMM_WORLD, &requests[neighbours_.size() + k]);
+  }
+  awaitExchange(requests, statuses, neighbours_.size(), start, exchangeSeconds_);
+#else
+  (void)a, (void)n;
 #endif
 }
 

@@ -36,6 +36,13 @@ class HaloExchange : public RemoteGhosts {
               const double* period, const std::int64_t* id);
   std::size_t count() const override { return received_; }
   void fill(void* a, std::size_t bytes, std::size_t n) const override;
+  // The reverse of fill: the remote ghosts' elements of `a` (ghost r at a + (n + r) * bytes)
+  // go back to their owners, and `received` holds, for each element k that this rank sends
+  // in fill (its particle sentIndex()[k]), the value of its ghost on the neighbour rank.
+  // Collective.
+  void returnToOwners(const void* a, std::size_t bytes, std::size_t n,
+                      std::vector<char>& received) const;
+  const std::vector<std::size_t>& sentIndex() const { return sendIndex_; }
   // The ids of the remote ghosts, in ghost order.
   const std::vector<std::int64_t>& remoteIds() const { return remoteIds_; }
   // The neighbour ranks at the last selection.

@@ -56,7 +56,6 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
   }
   distribute();
   buildModules();
-  refuseUndistributable();
   const std::string& type = scene.integrator.type;
   if (type.starts_with("leapfrog") && scheduler_->hasImplicit()) {
     throw InputError(scene.integrator.typeWhere + ": \"" + type +
@@ -321,7 +320,7 @@ void Simulation<D>::prepareStage(double t, const double* y) {
   }
   // The lists are gathered for the owners whose rates are wanted (all but under individual
   // time steps), from the last build's state: the same lists however many are gathered.
-  if (stage_.active.empty()) {
+  if (!stage_.subset) {
     neighbors_.gatherAll();
   } else {
     neighbors_.gather(stage_.active);

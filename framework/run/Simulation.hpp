@@ -25,6 +25,7 @@
 #include "framework/run/Restart.hpp"
 #include "framework/run/Scheduler.hpp"
 #include "framework/scene/Scene.hpp"
+#include "framework/time/BinnedLeapfrogIntegrator.hpp"
 
 namespace pecm {
 
@@ -115,8 +116,11 @@ class Simulation {
   // from its own rates (hydro limits and energy positivity) into ownStep (individual steps).
   void rhsSubset(double t, const double* y, double* ydot, std::span<const Index> active,
                  double* ownStep);
-  // The real particles in i's neighbour list (a ghost as its source), into out.
+  // The real particles in i's neighbour list (a ghost as its source; a remote ghost as
+  // itself, n + r), into out.
   void realNeighbours(std::size_t i, std::vector<Index>& out);
+  // The halo as the individual steps' limiter and wake-up see it (empty on one rank).
+  BinnedLeapfrogIntegrator::Ranks binRanks();
   // The module graph and the integrator that will run it (pecm run --explain).
   std::string explain() const;
   // Largest stable step at Courant number 1, from the latest right-hand-side evaluation (the
@@ -171,9 +175,8 @@ class Simulation {
   void checkForGaps() const;
   void buildParticles();
   // A distributed run: Zoltan's partition of the whole cloud, of which this rank keeps its part
-  // (SimulationDistributed.cpp); bad input for what does not run on several ranks yet.
+  // (SimulationDistributed.cpp).
   void distribute();
-  void refuseUndistributable() const;
   // Keeps the real particles keep (in order), in every per-particle array.
   void keepParticles(const std::vector<Index>& keep);
   // Sends each particle to rank dest[i]; every rank's particles then in the one-rank order.
@@ -277,6 +280,7 @@ class Simulation {
     std::chrono::steady_clock::time_point start;
     // The counts of the integrators that migrations replaced.
     long carriedRhs = 0, carriedImplicit = 0, carriedLinear = 0, carriedRejected = 0;
+    long carriedUpdates = 0;  // this rank's particles' (individual steps)
     TimeIntegrator& integrator() const { return **stepper; }
     double wall() const {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -356,6 +360,7 @@ class Simulation {
   bool distributed_ = false;
   std::size_t globalParticles_ = 0;
   HaloExchange halo_;
+  std::vector<char> returned_;  // the remote ghosts' values returned to this rank (binRanks)
   std::vector<NeighborOrderKey> orderKeys_;
   ParticleCloud<D> gathered_;              // rank 0: the whole cloud in order (gatherCloud)
   ParticleCloud<D> blocked_;               // this rank's block of places (blockCloud)

@@ -1,5 +1,5 @@
 // The distributed parts of a Simulation (docs/distributed.md): the partition of the cloud
-// among the ranks, the migrations, what runs on one rank only, and the order keys that give
+// among the ranks, the migrations, the rebalancing, and the order keys that give
 // every rank's neighbour sums the one-rank order (the blocks and the gathering of the one-rank
 // order: SimulationBlocks.cpp).
 #include <algorithm>
@@ -89,6 +89,7 @@ bool Simulation<D>::rebalanceIfUneven(RunContext& run, double t) {
 template <int D>
 void Simulation<D>::moveParticles(RunContext& run, double t, const std::vector<int>& dest) {
   TimeIntegrator& old = run.integrator();
+  run.carriedUpdates += old.particleUpdates(cloud_.size());  // this rank's, before the move
   migrate(dest);
   run.carriedRhs += old.rhsEvaluations();
   run.carriedImplicit += old.implicitEvaluations();
@@ -204,19 +205,6 @@ void Simulation<D>::repartition(const double* x) {
     dest[i] = decomposition_->owners()[static_cast<std::size_t>(serial_[i])];
   }
   migrate(dest);
-}
-
-template <int D>
-void Simulation<D>::refuseUndistributable() const {
-  if (!distributed_) return;
-  const int ranks = Communicator::world().size();
-  auto refuse = [&](const std::string& where, const std::string& what) {
-    throw InputError(where + ": " + what + " runs on one rank only for now, and this run has " +
-                     std::to_string(ranks) + " (docs/distributed.md, \"What runs on ranks\")");
-  };
-  if (scene_.integrator.type == "leapfrog-bins") {
-    refuse(scene_.integrator.typeWhere, "integrator type \"leapfrog-bins\"");
-  }
 }
 
 template <int D>

@@ -232,6 +232,11 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   summary.rhsEvaluations = integrator.rhsEvaluations() + run.carriedRhs;
   summary.particleUpdates = summary.rhsEvaluations * static_cast<long>(globalParticles_);
   if (!distributed_) summary.particleUpdates = integrator.particleUpdates(globalParticles_);
+  // (Individual steps: each rank counts its own particles' updates.)
+  if (distributed_ && scene_.integrator.type == "leapfrog-bins") {
+    summary.particleUpdates =
+        comm.sum(std::int64_t{integrator.particleUpdates(cloud_.size()) + run.carriedUpdates});
+  }
   summary.implicitEvaluations = integrator.implicitEvaluations() + run.carriedImplicit;
   summary.linearIterations = integrator.linearIterations() + run.carriedLinear;
   // (A parallel vector counts the lengths of all ranks.)
@@ -279,14 +284,19 @@ std::unique_ptr<TimeIntegrator> Simulation<D>::makeIntegrator(double t) {
     collectively([&] { checkPhysicalState(stateView(tt, y), matterView_); });
   };
   if (scene_.integrator.type == "leapfrog-bins") {
-    BinnedLeapfrogIntegrator::SubsetRhs subset =
-        [this](double tt, const double* y, double* ydot, std::span<const Index> active,
-               double* ownStep) { rhsSubset(tt, y, ydot, active, ownStep); };
+    BinnedLeapfrogIntegrator::SubsetRhs subset = [this](double tt, const double* y, double* ydot,
+                                                        std::span<const Index> active,
+                                                        double* ownStep) {
+      collectively([&] { rhsSubset(tt, y, ydot, active, ownStep); });
+      // The smallest limit of all ranks, for the guards (+inf where none is active).
+      const double global = Communicator::world().min(stepLimit_.dt);
+      if (stepLimit_.dt != global) stepLimit_ = StepLimit{global, -1, "another rank's"};
+    };
     BinnedLeapfrogIntegrator::Neighbours neighbours =
         [this](std::size_t i, std::vector<Index>& out) { realNeighbours(i, out); };
     return std::make_unique<BinnedLeapfrogIntegrator>(
         cloud_.state.data(), cloud_.state.size(), cloud_.size(), D, t, scene_.integrator,
-        std::move(subset), std::move(neighbours), std::move(validate));
+        std::move(subset), std::move(neighbours), std::move(validate), binRanks());
   }
   if (scene_.integrator.type == "leapfrog") {
     return std::make_unique<LeapfrogIntegrator>(

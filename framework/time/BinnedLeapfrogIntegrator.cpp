@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "framework/base/Communicator.hpp"
 #include "framework/base/Errors.hpp"
 #include "framework/base/Parallel.hpp"
 #include "framework/time/ButcherTables.hpp"
@@ -21,7 +22,7 @@ BinnedLeapfrogIntegrator::BinnedLeapfrogIntegrator(double* state, std::size_t si
                                                    int dimension, double t0,
                                                    const IntegratorSettings& settings,
                                                    SubsetRhs rhs, Neighbours neighbours,
-                                                   Validate validate)
+                                                   Validate validate, Ranks ranks)
     : TimeIntegrator(t0),
       y_(state),
       size_(size),
@@ -32,6 +33,8 @@ BinnedLeapfrogIntegrator::BinnedLeapfrogIntegrator(double* state, std::size_t si
       rhs_(std::move(rhs)),
       neighbours_(std::move(neighbours)),
       validate_(std::move(validate)),
+      ranks_(std::move(ranks)),
+      distributed_(static_cast<bool>(ranks_.toGhosts)),
       p0_(size),
       f0_(size),
       rates_(size),
@@ -40,12 +43,14 @@ BinnedLeapfrogIntegrator::BinnedLeapfrogIntegrator(double* state, std::size_t si
       bin_(n, 0),
       begin_(n, 0),
       length_(n, kTicks) {
-  if (n == 0 || size < 2 * positions_ || (size - 2 * positions_) % n != 0) {
+  // (A rank of a distributed run may hold no particle.)
+  const bool empty = n == 0 && size == 0 && distributed_;
+  if (!empty && (n == 0 || size < 2 * positions_ || (size - 2 * positions_) % n != 0)) {
     throw InputError(settings.typeWhere +
                      ": \"leapfrog-bins\" integrates per-particle state only (no external "
                      "energy account: a beam or a burn needs \"leapfrog\" or ARKODE)");
   }
-  scalars_ = (size - 2 * positions_) / n;
+  scalars_ = empty ? 0 : (size - 2 * positions_) / n;
   checkCfl(settings);
   if (settings.step != "cfl") {
     throw InputError(settings.typeWhere +
@@ -75,7 +80,7 @@ int BinnedLeapfrogIntegrator::binFor(std::size_t i) const {
   const double dt = cfl_ * ownStep_[i];
   if (!(dt > 0.0)) {
     std::ostringstream s;
-    s << "the stable time step of particle " << i << " is " << ownStep_[i] << " at t = " << t_
+    s << "the stable time step of particle " << idOf(i) << " is " << ownStep_[i] << " at t = " << t_
       << " s";
     throw StepCollapseError(s.str());
   }
@@ -83,8 +88,8 @@ int BinnedLeapfrogIntegrator::binFor(std::size_t i) const {
   while (b < kLevels && cycleLength_ * std::ldexp(1.0, -b) > dt) ++b;
   if (cycleLength_ * std::ldexp(1.0, -b) > dt) {
     std::ostringstream s;
-    s << "particle " << i << " needs a step of " << dt << " s at t = " << t_ << " s, below 2^-"
-      << kLevels << " of the cycle's " << cycleLength_ << " s";
+    s << "particle " << idOf(i) << " needs a step of " << dt << " s at t = " << t_
+      << " s, below 2^-" << kLevels << " of the cycle's " << cycleLength_ << " s";
     throw StepCollapseError(s.str());
   }
   // A step starts on a multiple of itself.
@@ -101,52 +106,97 @@ void BinnedLeapfrogIntegrator::setDrift(std::size_t i) {
 }
 
 void BinnedLeapfrogIntegrator::startSteps() {
-  // Bins from the particles' own steps, then the limiter: each active particle's bin is raised
-  // to its neighbours' less kLimiterLevels (the active ones' new bins, the others' current
-  // ones), until no bin changes (a raise can call for another along a chain). Raising a bin
-  // keeps the step's start aligned.
   isActive_.assign(n_, 0);
   for (Index i : active_) isActive_[static_cast<std::size_t>(i)] = 1;
-  for (Index i : active_) bin_[static_cast<std::size_t>(i)] = binFor(static_cast<std::size_t>(i));
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (Index a : active_) {
-      const auto i = static_cast<std::size_t>(a);
-      neighbours_(i, scratch_);
-      int b = bin_[i];
-      for (Index j : scratch_) b = std::max(b, bin_[static_cast<std::size_t>(j)] - kLimiterLevels);
-      if (b > bin_[i]) {
-        bin_[i] = std::min(b, kLevels);
-        changed = true;
-      }
-    }
+  auto ownBins = [&] {
+    for (Index i : active_) bin_[static_cast<std::size_t>(i)] = binFor(static_cast<std::size_t>(i));
+  };
+  if (distributed_) {
+    ranks_.section(ownBins);
+  } else {
+    ownBins();
   }
+  limitBins();
   for (Index a : active_) {
     const auto i = static_cast<std::size_t>(a);
     begin_[i] = tick_;
     length_[i] = ticksOf(bin_[i]);
     setDrift(i);
   }
-  // Wake-up: an inactive neighbour more than kLimiterLevels bins coarser than particle i ends
-  // its step at the next tick of bin b_i - kLimiterLevels (unless it ends sooner), and is then
-  // checked against its own neighbours in turn.
-  woken_.assign(active_.begin(), active_.end());
-  while (!woken_.empty()) {
-    const auto i = static_cast<std::size_t>(woken_.back());
-    woken_.pop_back();
-    const int level = bin_[i] - kLimiterLevels;
-    if (level <= 0) continue;
-    const std::uint64_t spacing = ticksOf(level);
-    const std::uint64_t end = (tick_ / spacing + 1) * spacing;
-    neighbours_(i, scratch_);
-    for (Index jj : scratch_) {
-      const auto j = static_cast<std::size_t>(jj);
-      if (isActive_[j] || bin_[j] >= level || end >= begin_[j] + length_[j]) continue;
-      length_[j] = end - begin_[j];
-      bin_[j] = level;
-      setDrift(j);
-      woken_.push_back(jj);
+  wakeNeighbours();
+}
+
+void BinnedLeapfrogIntegrator::limitBins() {
+  // Each active particle's bin is raised to its neighbours' less kLimiterLevels (the active
+  // ones' new bins, the others' current ones) until no bin changes (a raise can call for
+  // another along a chain; raising a bin keeps the step's start aligned). On ranks, each round
+  // starts from the remote ghosts' bins of the round before, until no rank changed one.
+  const Communicator& comm = Communicator::world();
+  for (;;) {
+    if (distributed_) {
+      ghostBin_.resize(n_ + ranks_.remoteCount());
+      std::copy(bin_.begin(), bin_.end(), ghostBin_.begin());
+      ranks_.toGhosts(ghostBin_.data());
     }
+    bool changedHere = false;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (Index a : active_) {
+        const auto i = static_cast<std::size_t>(a);
+        neighbours_(i, scratch_);
+        int b = bin_[i];
+        for (Index j : scratch_) b = std::max(b, binOf(j) - kLimiterLevels);
+        if (b > bin_[i]) {
+          bin_[i] = std::min(b, kLevels);
+          changed = changedHere = true;
+        }
+      }
+    }
+    if (!distributed_ || !comm.any(changedHere)) return;
+  }
+}
+
+bool BinnedLeapfrogIntegrator::wake(std::size_t j, int level) {
+  if (isActive_[j] || bin_[j] >= level) return false;
+  const std::uint64_t spacing = ticksOf(level);
+  const std::uint64_t end = (tick_ / spacing + 1) * spacing;
+  if (end > begin_[j] + length_[j]) return false;
+  length_[j] = end - begin_[j];
+  bin_[j] = level;
+  setDrift(j);
+  return true;
+}
+
+void BinnedLeapfrogIntegrator::wakeNeighbours() {
+  // An inactive neighbour more than kLimiterLevels bins coarser than particle i ends its step
+  // at the next tick of bin b_i - kLimiterLevels (unless it ends sooner), takes that bin, and
+  // is then checked against its own neighbours in turn. On ranks a remote neighbour's levels
+  // go to its owner (the largest counts) at the end of each round, until no rank woke one.
+  const Communicator& comm = Communicator::world();
+  woken_.assign(active_.begin(), active_.end());
+  for (;;) {
+    if (distributed_) ghostLevel_.assign(n_ + ranks_.remoteCount(), 0);
+    while (!woken_.empty()) {
+      const auto i = static_cast<std::size_t>(woken_.back());
+      woken_.pop_back();
+      const int level = bin_[i] - kLimiterLevels;
+      if (level <= 0) continue;
+      neighbours_(i, scratch_);
+      for (Index jj : scratch_) {
+        const auto j = static_cast<std::size_t>(jj);
+        if (j >= n_) {
+          ghostLevel_[j] = std::max(ghostLevel_[j], level);
+        } else if (wake(j, level)) {
+          woken_.push_back(jj);
+        }
+      }
+    }
+    if (!distributed_) return;
+    ranks_.toOwners(ghostLevel_.data());
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (ghostLevel_[j] > 0 && wake(j, ghostLevel_[j])) woken_.push_back(static_cast<Index>(j));
+    }
+    if (!comm.any(!woken_.empty())) return;
   }
 }
 
@@ -202,6 +252,10 @@ double BinnedLeapfrogIntegrator::step(double tStop) {
 void BinnedLeapfrogIntegrator::tick() {
   std::uint64_t next = kTicks;
   for (std::size_t i = 0; i < n_; ++i) next = std::min(next, begin_[i] + length_[i]);
+  // (Ticks count to 2^kLevels: exact as a double.)
+  if (distributed_) {
+    next = static_cast<std::uint64_t>(Communicator::world().min(static_cast<double>(next)));
+  }
   const double t = ticksToTime(next);
   const double dt = t - t_;
   const std::size_t D = dim_, P = positions_;

@@ -18,7 +18,10 @@
 // grouped differently).
 // Limiter: a particle's bin is at least its neighbours' less 2 (steps within a factor 4), and
 // an inactive neighbour of a particle 3 or more bins finer is woken: its step is cut at the
-// next tick of that finer bin less 2, and its end kick takes the shortened step.
+// next tick of that finer bin less 2 (its bin becomes that bin, also when its step ends there
+// already), and its end kick takes the shortened step. Both are the least fixed points of
+// monotone rules, so the bins do not depend on the order in which particles are visited: a
+// distributed run reaches the one-rank bins by rounds of exchanges (docs/decisions.md).
 // Conservation: a pair's two impulses are equal and opposite only while both particles are in
 // one bin; across bins momentum and energy are conserved to the integration error (stated and
 // measured in docs/multid.md).
@@ -47,6 +50,19 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
                                        std::span<const Index> active, double* ownStep)>;
   // The real particles in i's neighbour list (ghosts as their sources), into `out`.
   using Neighbours = std::function<void(std::size_t i, std::vector<Index>& out)>;
+  // A distributed run's halo as the limiter and the wake-up see it: a particle's neighbours may
+  // be remote ghosts (indices n + r, r < remoteCount()). toGhosts fills the remote ghosts'
+  // entries of a per-point array (n reals then the remote ghosts) from their owners; toOwners
+  // sends them back, each owner's entry becoming the largest of its own and those returned;
+  // section runs a part as a collective section (a throw on one rank is a throw on all); id
+  // names a particle in messages. All empty on one rank.
+  struct Ranks {
+    std::function<std::size_t()> remoteCount;
+    std::function<void(int*)> toGhosts;
+    std::function<void(int*)> toOwners;
+    std::function<void(const std::function<void()>&)> section;
+    std::function<std::int64_t(std::size_t)> id;
+  };
   // Bins 0 .. kLevels: a step as short as Delta 2^-kLevels.
   static constexpr int kLevels = 40;
   // Neighbours' bins differ by at most this (a factor 4 in their steps).
@@ -56,7 +72,7 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
   // scalars per particle, each a block of n.
   BinnedLeapfrogIntegrator(double* state, std::size_t size, std::size_t n, int dimension, double t0,
                            const IntegratorSettings& settings, SubsetRhs rhs, Neighbours neighbours,
-                           Validate validate = {});
+                           Validate validate = {}, Ranks ranks = {});
 
   double step(double tStop) override;
   void reset() override { haveRates_ = false; }
@@ -94,6 +110,19 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
   void evaluate(double t);
   // Starts a new step at tick_ for the particles in active_ (their p0, f0 are set).
   void startSteps();
+  // The limiter on the active particles' bins, then the wake-up of their neighbours.
+  void limitBins();
+  void wakeNeighbours();
+  // Cuts inactive particle j's step at the next tick of `level`; true if its bin rose.
+  bool wake(std::size_t j, int level);
+  // The bin of point j of a neighbour list (a remote ghost's from ghostBin_).
+  int binOf(Index j) const {
+    const auto k = static_cast<std::size_t>(j);
+    return k < n_ ? bin_[k] : ghostBin_[k];
+  }
+  std::int64_t idOf(std::size_t i) const {
+    return ranks_.id ? ranks_.id(i) : static_cast<std::int64_t>(i);
+  }
   int binFor(std::size_t i) const;
   double ticksToTime(std::uint64_t ticks) const;
   void setDrift(std::size_t i);
@@ -104,12 +133,15 @@ class BinnedLeapfrogIntegrator : public TimeIntegrator {
   SubsetRhs rhs_;
   Neighbours neighbours_;
   Validate validate_;
+  Ranks ranks_;
+  bool distributed_;
   std::vector<double> p0_;     // every entry at the start of its particle's step
   std::vector<double> f0_;     // their rates there (positions: w, the rate beyond v)
   std::vector<double> rates_;  // the latest evaluation's (active particles only)
   std::vector<double> drift_;  // per particle, D: the drift velocity of its step
   std::vector<double> ownStep_;
   std::vector<int> bin_;
+  std::vector<int> ghostBin_, ghostLevel_;     // per point (n reals, then the remote ghosts)
   std::vector<std::uint64_t> begin_, length_;  // in ticks
   std::vector<Index> active_;
   std::vector<Index> scratch_, woken_;

@@ -71,7 +71,7 @@ void GradhDensity<D>::solve(StageContext<D>& s) {
   // from its last h carried along its last div v (dh/dt = h div v / D): 1.55 kernel sums per
   // solve instead of 1.80 on 3D Sedov's octant.
   const std::size_t owners = s.owners();
-  const bool subset = !s.active.empty();
+  const bool subset = s.subset;
   solvedAt_.resize(n, s.t);
   parallelFor(owners, [&](std::size_t k) {
     const std::size_t i = s.owner(k);
