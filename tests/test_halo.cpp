@@ -120,7 +120,9 @@ TEST(Halo, ReturnsEachGhostsValueToItsOwner) {
   const std::int64_t returned = Communicator::world().sum(static_cast<std::int64_t>(sent.size()));
   const std::int64_t ghosts = Communicator::world().sum(static_cast<std::int64_t>(halo.count()));
   EXPECT_EQ(returned, ghosts);
-  if (Communicator::world().distributed()) EXPECT_GT(ghosts, 0);
+  if (Communicator::world().distributed()) {
+    EXPECT_GT(ghosts, 0);
+  }
 }
 
 // docs/distributed.md, "The halo and the messages, a model": on a uniform lattice a rank
