@@ -8,7 +8,7 @@ DEBIAN_PACKAGES = libeigen3-dev libboost-dev libboost-filesystem-dev libboost-pr
   libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev
 
 .PHONY: FORCE deps configure build run test clean format format-check paper convergence bench bench-sod bench-ex4 pecm-terms bench-3d-sedov bench-3d-box bench-micro \
-  test-asan fuzz deps-clang stress multid multiphysics scene-reference
+  test-asan test-asan-mpi fuzz deps-clang stress multid multiphysics scene-reference
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -45,7 +45,8 @@ test: build
 # sanitizers, 2m54s against 57s for one). CI runs it after `make test` without the tests
 # labelled sweep (the 1 mm sweep of the paper scenes, 31 min alone under the sanitizers),
 # paraview and long, and without mpi, the runs on several ranks under mpirun, which it leaves
-# to the plain build (ASAN_CTEST_FLAGS="-LE 'sweep|paraview|long|mpi'"; tests/CMakeLists.txt).
+# to the plain build (ASAN_CTEST_FLAGS="-LE 'sweep|paraview|long|mpi'"; tests/CMakeLists.txt)
+# but for the part that test-asan-mpi runs.
 ASAN_BUILD ?= $(BUILD)-asan
 ASAN_CXXFLAGS ?= -O1 -DNDEBUG -gline-tables-only
 ASAN_CTEST_FLAGS ?=
@@ -56,6 +57,16 @@ test-asan: deps-clang
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 900 $(ASAN_CTEST_FLAGS)
+
+# A part of the mpi label under the sanitizers, on the build of test-asan: the halo on 1-3
+# ranks, a stop by a guard and by a signal, rebalancing, and individual time steps on 1-3 ranks
+# (about 2 minutes; the whole label takes hours: ex4 alone 12 minutes). Without leak
+# detection: OpenMPI's own allocations at exit are reported as leaks.
+ASAN_MPI_TESTS ?= Halo|Unstable|Signal|Rebalanced|sph_gradh_bench
+test-asan-mpi:
+	ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) --timeout 900 -L mpi \
+	  -R '$(ASAN_MPI_TESTS)'
 
 # Fuzzing the scene parser and validator with libFuzzer (clang) for FUZZ_SECONDS; seeds: the
 # shipped scenes, the bad-scene corpus and the fuzz regression cases. A crash leaves its input

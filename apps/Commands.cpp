@@ -457,6 +457,7 @@ int commandList(const CommandOptions& options) {
   };
   section(catalog->matterClasses(), "matter classes");
   section(catalog->eos(), "equations of state");
+  section(catalog->strengthModels(), "strength models");
   section(catalog->methods(), "methods");
   section(catalog->modules(), "physics modules");
   section(catalog->boundaries(), "boundaries");

@@ -1,11 +1,16 @@
 #include "materials/MaterialsBuiltins.hpp"
 
+#include "materials/ElasticPlasticStrength.hpp"
 #include "materials/Explosive.hpp"
 #include "materials/Fluid.hpp"
 #include "materials/IdealGasEos.hpp"
+#include "materials/JohnsonCookStrength.hpp"
 #include "materials/JwlEos.hpp"
 #include "materials/LinearMieGruneisenEos.hpp"
+#include "materials/MieGruneisenEos.hpp"
 #include "materials/RayBeam.hpp"
+#include "materials/Solid.hpp"
+#include "materials/SteinbergGuinanStrength.hpp"
 
 namespace pecm {
 
@@ -24,6 +29,13 @@ void registerBuiltinMaterials(Catalog& catalog) {
         return std::make_unique<Explosive>(node, context);
       });
   catalog.addMatterClass(
+      "solid",
+      "substantial matter with strength: EOS and a strength model (shear modulus, yield "
+      "stress); read and checked, not yet run",
+      [](const SceneNode& node, const BuildContext& context) -> std::unique_ptr<Matter> {
+        return std::make_unique<Solid>(node, context);
+      });
+  catalog.addMatterClass(
       "ray-beam",
       "virtual matter: a collimated beam attenuated by dI/ds = -kappa_m rho I, heating the "
       "matter it crosses",
@@ -37,6 +49,21 @@ void registerBuiltinMaterials(Catalog& catalog) {
                  &JwlEos::fromScene);
   catalog.addEos("linear-mie-gruneisen", "p = c0^2 (rho - rho0) + (gamma - 1) rho e",
                  &LinearMieGruneisenEos::fromScene);
+  catalog.addEos("mie-gruneisen",
+                 "shock Mie-Grueneisen about the Us = c0 + s up Hugoniot, Gamma rho = Gamma0 rho0 "
+                 "(metals)",
+                 &MieGruneisenEos::fromScene);
+  catalog.addStrength("elastic-plastic",
+                      "elastic-perfectly-plastic: constant G and von Mises yield stress Y0",
+                      &ElasticPlasticStrength::fromScene);
+  catalog.addStrength("johnson-cook",
+                      "Y = (A + B eps_p^n)(1 + C ln eps_dot*)(1 - T*^m), constant G (Johnson & "
+                      "Cook 1983)",
+                      &JohnsonCookStrength::fromScene);
+  catalog.addStrength("steinberg-guinan",
+                      "G and Y with pressure hardening, thermal softening and melt (Steinberg, "
+                      "Cochran & Guinan 1980)",
+                      &SteinbergGuinanStrength::fromScene);
 }
 
 }  // namespace pecm

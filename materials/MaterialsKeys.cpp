@@ -1,7 +1,8 @@
-// The scene keys of the built-in matter classes (fluid, explosive, ray beam) and EOS
-// (ideal-gas, jwl, linear-mie-gruneisen): docs/scene-reference.md. The defaults and allowed
-// values are those of the readers in materials/*.cpp (and of the example plugins' EOS, whose
-// keys a scene may hold once the plugin is loaded). A table keyed by matter name (a beam's
+// The scene keys of the built-in matter classes (fluid, explosive, solid, ray beam), strength
+// models and EOS
+// (ideal-gas, jwl, linear-mie-gruneisen, mie-gruneisen): docs/scene-reference.md. The defaults and
+// allowed values are those of the readers in materials/*.cpp (and of the example plugins' EOS,
+// whose keys a scene may hold once the plugin is loaded). A table keyed by matter name (a beam's
 // absorption) is written with MATTER for the name.
 #include "materials/MaterialsBuiltins.hpp"
 
@@ -11,7 +12,7 @@ namespace {
 
 void addMatterClassKeys(KeyReference& keys) {
   const std::string m = "matter.N";
-  const std::string substantial = "class \"fluid\" | \"explosive\"";
+  const std::string substantial = "class \"fluid\" | \"explosive\" | \"solid\"";
   keys.add({
       {m, "eos", "table", "", "required", "a table with `type`",
        "the equation of state p(rho, e) and sound speed c(rho, e): matter.N.eos", substantial},
@@ -22,6 +23,9 @@ void addMatterClassKeys(KeyReference& keys) {
        "class \"fluid\""},
       {m, "detonation", "table", "", "required", "", "the program burn into the products matter",
        "class \"explosive\""},
+      {m, "strength", "table", "", "required", "a table with `model`",
+       "the strength model: shear modulus and yield stress of the deviator (matter.N.strength)",
+       "class \"solid\""},
       {m, "direction", "array of numbers", "", "+x", "D components, finite, not zero",
        "the beam's direction of propagation (normalised)", "class \"ray-beam\""},
       {m, "intensity", "number or table", "W/m^2", "0", ">= 0; a table { t, value }",
@@ -59,14 +63,61 @@ void addMatterClassKeys(KeyReference& keys) {
   });
 }
 
+void addStrengthKeys(KeyReference& keys) {
+  const std::string t = "matter.N.strength";
+  const std::string epp = "strength model \"elastic-plastic\"",
+                    jc = "strength model \"johnson-cook\"";
+  const std::string sg = "strength model \"steinberg-guinan\"";
+  keys.add({
+      {t, "model", "string", "", "required",
+       "\"elastic-plastic\" | \"johnson-cook\" | \"steinberg-guinan\" (pecm list: strength "
+       "models; plugins add more)",
+       "the strength model; its parameters follow (docs/solids.md)", "class \"solid\""},
+      {t, "G", "number", "Pa", "required", "> 0", "shear modulus", epp + " | " + jc},
+      {t, "Y0", "number", "Pa", "required", ">= 0",
+       "yield stress (von Mises, uniaxial; 0: no deviatoric stress)", epp + " | " + sg},
+      {t, "A", "number", "Pa", "required", ">= 0", "initial yield stress of Y = (A + B eps_p^n)...",
+       jc},
+      {t, "B", "number", "Pa", "required", ">= 0", "hardening modulus of B eps_p^n", jc},
+      {t, "n", "number", "", "required", "> 0 (steinberg-guinan: >= 0)", "hardening exponent",
+       jc + " | " + sg},
+      {t, "C", "number", "", "required", ">= 0", "strain-rate coefficient of 1 + C ln(eps_dot*)",
+       jc},
+      {t, "m", "number", "", "required", "> 0", "thermal softening exponent of 1 - T*^m", jc},
+      {t, "t_melt", "number", "K", "required", "> t_room", "melt temperature (Y = 0 from it on)",
+       jc},
+      {t, "t_room", "number", "K", "298", "> 0", "room temperature: T* = 0 and e = 0 there", jc},
+      {t, "eps_dot0", "number", "1/s", "1", "> 0", "reference strain rate of eps_dot*", jc},
+      {t, "cv", "number", "J/(kg K)", "required", "> 0", "specific heat: T = T0 + e / cv",
+       jc + " | " + sg},
+      {t, "G0", "number", "Pa", "required", "> 0", "shear modulus at p = 0, T = t0", sg},
+      {t, "Y_max", "number", "Pa", "required", ">= Y0", "the work-hardening cap", sg},
+      {t, "beta", "number", "", "required", ">= 0", "hardening of [1 + beta (eps_p + eps_i)]^n",
+       sg},
+      {t, "eps_i", "number", "", "0", ">= 0", "initial plastic strain", sg},
+      {t, "dG_dp", "number", "", "required", ">= 0", "dG/dp at the reference (A = dG_dp / G0)", sg},
+      {t, "dG_dT", "number", "Pa/K", "required", "<= 0", "dG/dT at the reference (h = -dG_dT / G0)",
+       sg},
+      {t, "t_melt0", "number", "K", "required", "> 0", "melt temperature at rho0", sg},
+      {t, "a", "number", "", "required", ">= 0",
+       "the melt law's exponent: T_m = t_melt0 exp(2a (1 - 1/eta)) eta^(2(gamma0 - a - 1/3))", sg},
+      {t, "gamma0", "number", "", "required", ">= 0", "Grueneisen Gamma of the melt law", sg},
+      {t, "rho0", "number", "kg/m^3", "the matter's rho", "> 0",
+       "reference density of eta = rho/rho0", sg},
+      {t, "t0", "number", "K", "300", "> 0", "reference temperature (e = 0 there)", sg},
+  });
+}
+
 void addEosKeys(KeyReference& keys) {
   const std::string e = "matter.N.eos";
   const std::string ideal = "eos type \"ideal-gas\"", jwl = "eos type \"jwl\"";
   const std::string mg = "eos type \"linear-mie-gruneisen\"";
+  const std::string shock = "eos type \"mie-gruneisen\"";
   const std::string stiffened = "eos type \"stiffened-gas\" (plugin pecm_stiffened_gas)";
   keys.add({
       {e, "type", "string", "", "required",
-       "\"ideal-gas\" | \"jwl\" | \"linear-mie-gruneisen\" (pecm list: eos; plugins add more)",
+       "\"ideal-gas\" | \"jwl\" | \"linear-mie-gruneisen\" | \"mie-gruneisen\" (pecm list: eos; "
+       "plugins add more)",
        "the EOS; its parameters follow", ""},
       {e, "gamma", "number", "", "required", "> 1", "adiabatic index: p = (gamma - 1) rho e",
        ideal},
@@ -87,6 +138,16 @@ void addEosKeys(KeyReference& keys) {
        "reference density of the compression term c0^2 (rho - rho0)", mg},
       {e, "sound_speed", "string", "", "\"consistent\"", "\"consistent\" | \"gamma-law\"",
        "c^2 = c0^2 + (gamma - 1)(e + p/rho), or gamma (gamma - 1) e (Table 2's two formulas)", mg},
+      {e, "c0", "number", "m/s", "required", "> 0",
+       "bulk sound speed, the intercept of the Hugoniot Us = c0 + s up", shock},
+      {e, "s", "number", "", "required", ">= 0",
+       "slope of the Hugoniot Us = c0 + s up (its pole: rho = rho0 s / (s - 1))", shock},
+      {e, "gamma0", "number", "", "required", ">= 0",
+       "Grueneisen Gamma at rho0; Gamma rho = Gamma0 rho0: p = p_H + Gamma0 rho0 (e - e_H)", shock},
+      {e, "rho0", "number", "kg/m^3", "the matter's rho", "> 0",
+       "reference density of the Hugoniot (eta = 1 - rho0 / rho); below it p = c0^2 (rho - rho0) "
+       "+ Gamma0 rho0 e",
+       shock},
       {e, "gamma", "number", "", "required", "> 1",
        "adiabatic index: p = (gamma - 1) rho e - gamma p_inf", stiffened},
       {e, "p_inf", "number", "Pa", "0", ">= 0", "stiffening pressure (water: 6.0e8)", stiffened},
@@ -98,6 +159,7 @@ void addEosKeys(KeyReference& keys) {
 void addMaterialKeys(KeyReference& keys) {
   addMatterClassKeys(keys);
   addEosKeys(keys);
+  addStrengthKeys(keys);
 }
 
 }  // namespace pecm

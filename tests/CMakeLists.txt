@@ -60,6 +60,12 @@ pecm_test(test_eos test_eos.cpp)
 # pecm check-eos and the EOS consistency checks (framework/core/EosConsistency.hpp).
 pecm_test(test_check_eos test_check_eos.cpp)
 add_dependencies(test_check_eos pecm pecm_stiffened_gas)
+# The metal EOS of solids (materials/MieGruneisenEos.hpp).
+pecm_test(test_metal_eos test_metal_eos.cpp)
+add_dependencies(test_metal_eos pecm)
+# Strength models, the radial return and the objective stress rate (docs/solids.md).
+pecm_test(test_strength test_strength.cpp)
+add_dependencies(test_strength pecm)
 pecm_test(test_scenes test_scenes.cpp)
 pecm_test(test_cli test_cli.cpp)
 pecm_test(test_provenance test_provenance.cpp)

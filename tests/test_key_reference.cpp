@@ -84,7 +84,7 @@ TEST(KeyReference, EveryKeyNameInTheSourcesIsDocumented) {
   std::set<std::string> documented;
   for (const auto& k : catalog->keys().all()) documented.insert(k.key);
   const std::regex call(
-      R"([.>](?:number|positive|integer|boolean|string|choice|numbers|strings|stringOrStrings|table|optionalTable|tableArray|isTable)\(\s*"([A-Za-z_][A-Za-z_0-9]*)\")");
+      R"([.>](?:number|positive|nonNegative|integer|boolean|string|choice|numbers|strings|stringOrStrings|table|optionalTable|tableArray|isTable)\(\s*"([A-Za-z_][A-Za-z_0-9]*)\")");
   std::size_t seen = 0;
   for (const char* folder : {"framework", "materials", "physics", "plugins"}) {
     for (const auto& entry : fs::recursive_directory_iterator(kSource / folder)) {

@@ -17,6 +17,12 @@ BuildContext buildContext(const Catalog& catalog, int dimension) {
     const std::string type = eos.string("type");
     return catalog.eos().at(type, eos.location("type") + ": " + eos.keyPath("type")).create(eos, c);
   };
+  context.makeStrength = [&catalog](const SceneNode& strength, const BuildContext& c) {
+    const std::string model = strength.string("model");
+    return catalog.strengthModels()
+        .at(model, strength.location("model") + ": " + strength.keyPath("model"))
+        .create(strength, c);
+  };
   return context;
 }
 
@@ -26,6 +32,7 @@ Catalog::~Catalog() {
   // Factories may hold code from plugins: destroy them before the libraries are unloaded.
   matters_ = Registry<MatterFactory>("matter class");
   eos_ = Registry<EosFactory>("EOS");
+  strength_ = Registry<StrengthFactory>("strength model");
   methods_ = Registry<MethodFactory>("method");
   modules_ = Registry<ModuleFactory>("module");
   boundaries_ = Registry<BoundaryFactory>("boundary");
@@ -43,6 +50,10 @@ void Catalog::addMatterClass(std::string name, std::string description, MatterFa
 void Catalog::addEos(std::string name, std::string description, EosFactory f) {
   note("EOS", name);
   eos_.add(std::move(name), std::move(description), std::move(f), origin_);
+}
+void Catalog::addStrength(std::string name, std::string description, StrengthFactory f) {
+  note("strength model", name);
+  strength_.add(std::move(name), std::move(description), std::move(f), origin_);
 }
 void Catalog::addMethod(std::string name, std::string description, MethodFactory f,
                         MethodNeeds needs) {

@@ -1,7 +1,7 @@
 #pragma once
-// The per-run catalog of extension points: matter classes, EOS, methods, physics modules and
-// boundaries, each a Registry of named factories. Built-ins are added by one registration
-// function per library; shared-library plugins are loaded with Boost.DLL and call
+// The per-run catalog of extension points: matter classes, EOS, strength models, methods,
+// physics modules and boundaries, each a Registry of named factories. Built-ins are added by one
+// registration function per library; shared-library plugins are loaded with Boost.DLL and call
 // pecm_plugin_register (see PluginApi.hpp).
 #include <filesystem>
 #include <functional>
@@ -16,6 +16,7 @@
 #include "framework/core/BuildContext.hpp"
 #include "framework/core/Eos.hpp"
 #include "framework/core/Matter.hpp"
+#include "framework/core/StrengthModel.hpp"
 #include "framework/module/Boundary.hpp"
 #include "framework/module/PhysicsModule.hpp"
 #include "framework/module/RunSetup.hpp"
@@ -56,6 +57,8 @@ struct PerDimension {
 
 using MatterFactory = std::function<std::unique_ptr<Matter>(const SceneNode&, const BuildContext&)>;
 using EosFactory = std::function<std::unique_ptr<Eos>(const SceneNode&, const BuildContext&)>;
+using StrengthFactory =
+    std::function<std::unique_ptr<StrengthModel>(const SceneNode&, const BuildContext&)>;
 // A method names the modules of its right-hand side, in order.
 using MethodFactory = std::function<std::vector<std::string>(const MethodRequirements&)>;
 using ModuleFactory = PerDimension<PhysicsModule, RunSetup>;
@@ -70,6 +73,7 @@ class Catalog {
 
   void addMatterClass(std::string name, std::string description, MatterFactory f);
   void addEos(std::string name, std::string description, EosFactory f);
+  void addStrength(std::string name, std::string description, StrengthFactory f);
   void addMethod(std::string name, std::string description, MethodFactory f,
                  MethodNeeds needs = {});
   void addModule(std::string name, std::string description, ModuleFactory f);
@@ -87,6 +91,7 @@ class Catalog {
 
   const Registry<MatterFactory>& matterClasses() const { return matters_; }
   const Registry<EosFactory>& eos() const { return eos_; }
+  const Registry<StrengthFactory>& strengthModels() const { return strength_; }
   const Registry<MethodFactory>& methods() const { return methods_; }
   // What the method presupposes (an unknown name: nothing; the registry reports it).
   MethodNeeds methodNeeds(const std::string& method) const;
@@ -119,6 +124,7 @@ class Catalog {
   std::string origin_ = "built-in";
   Registry<MatterFactory> matters_{"matter class"};
   Registry<EosFactory> eos_{"EOS"};
+  Registry<StrengthFactory> strength_{"strength model"};
   Registry<MethodFactory> methods_{"method"};
   std::map<std::string, MethodNeeds> methodNeeds_;
   Registry<ModuleFactory> modules_{"module"};

@@ -14,7 +14,8 @@
 //   - keep every registered factory valid while the library is loaded (the catalog unloads
 //     the library after the last factory is gone).
 // OPTIONAL
-//   - matter classes (addMatterClass), EOS (addEos), methods (addMethod), physics modules
+//   - matter classes (addMatterClass), EOS (addEos), strength models (addStrength), methods
+//     (addMethod), physics modules
 //     (addModule<Impl>, see framework/module/PhysicsModule.hpp for a module's contract),
 //     boundaries (addBoundary) and derived fields (addField: a name its modules look up
 //     through RunSetup::fields).
@@ -23,7 +24,7 @@
 
 namespace pecm {
 
-inline constexpr int kPluginAbiVersion = 9;
+inline constexpr int kPluginAbiVersion = 10;  // 10: strength models in the catalog
 
 struct PluginApi {
   int abiVersion;

@@ -33,6 +33,7 @@
 #include "framework/core/ModularizingFactors.hpp"
 #include "framework/core/Region.hpp"
 #include "framework/core/Shape.hpp"
+#include "framework/core/StrengthModel.hpp"
 
 namespace pecm {
 
@@ -83,6 +84,9 @@ class SubstantialMatter : public Matter {
     begin_ = begin;
     end_ = end;
   }
+
+  // The strength model of a solid (materials/Solid.hpp); null for a matter without strength.
+  virtual const StrengthModel* strength() const { return nullptr; }
 
   // Lowest pressure the matter sustains (exact solutions expand it no further); -infinity by
   // default: the EOS as it is, tension included.

@@ -77,6 +77,16 @@ Simulation<D>::Simulation(const Scene& scene, const Catalog& catalog)
     }
   }
   scene.document->checkUnknownKeys();
+  // A solid is read and checked whole, then refused: no method carries its deviatoric stress
+  // yet (docs/solids.md, "Not built yet").
+  for (std::size_t k = 0; k < matterView_.size(); ++k) {
+    if (!matterView_[k]->strength()) continue;
+    substantialNodes_[k].fail(
+        "class", "matter '" + matterView_[k]->name() +
+                     "' is a solid, whose deviatoric stress no method carries yet "
+                     "(docs/solids.md); class \"fluid\" with the same EOS is its hydrodynamic "
+                     "limit");
+  }
 }
 
 template <int D>

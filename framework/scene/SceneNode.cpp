@@ -164,6 +164,12 @@ double SceneNode::positive(std::string_view key, double fallback, bool allowZero
   return v;
 }
 
+double SceneNode::nonNegative(std::string_view key) const {
+  const double v = number(key);
+  if (!(v >= 0.0)) fail(key, "must be >= 0 (got " + std::to_string(v) + ")");
+  return v;
+}
+
 long SceneNode::integer(std::string_view key, long fallback) const {
   const toml::node* n = find(key);
   if (!n) return fallback;

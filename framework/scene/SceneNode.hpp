@@ -35,6 +35,8 @@ class SceneNode {
   // A number > 0 (or >= 0 with allowZero).
   double positive(std::string_view key) const;
   double positive(std::string_view key, double fallback, bool allowZero = false) const;
+  // A required number >= 0.
+  double nonNegative(std::string_view key) const;
   long integer(std::string_view key, long fallback) const;
   bool boolean(std::string_view key, bool fallback) const;
   std::string string(std::string_view key) const;
