@@ -1,5 +1,6 @@
 #include "materials/Solid.hpp"
 
+#include "framework/core/BuildContext.hpp"
 #include "framework/scene/SceneNode.hpp"
 
 namespace pecm {

@@ -95,3 +95,23 @@ TEST(MieGruneisen, BadParametersNameTheKey) {
   EXPECT_EQ(gamma.code, 2);
   EXPECT_NE(gamma.output.find("gamma0: must be >= 0"), std::string::npos) << gamma.output;
 }
+
+TEST(MieGruneisen, AMetalOfItRunsAgainstTheExactRiemannSolution) {
+  // The paper's ex4 with its metal as a tungsten-like Mie-Grueneisen solid (c0 = 4030 m/s,
+  // s = 1.23, Gamma0 = 1.54): the exact solver takes the EOS's Hugoniot and isentrope, and the
+  // run (pecm, dx = 2 mm) ends with its error against them. Measured: L1_rho = 13.3 kg/m^3
+  // (8e-4 of the metal's density), dE_rel = 3.5e-5.
+  const auto r = test::runPecm(
+      "run " + std::string(PECM_SOURCE_DIR) +
+      "/scenes/paper/ex4.toml --quiet --set discretization.dx=2e-3 --set 'matter.0.eos={ type = "
+      "\"mie-gruneisen\", c0 = 4030.0, s = 1.23, gamma0 = 1.54 }' --out " +
+      std::string(PECM_TEST_BINARY_DIR) + "/metal-eos-ex4");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto value = [&](const std::string& key) {
+    const auto at = r.output.find(" " + key + "=");
+    EXPECT_NE(at, std::string::npos) << key << " in " << r.output;
+    return at == std::string::npos ? 1e300 : std::stod(r.output.substr(at + key.size() + 2));
+  };
+  EXPECT_LT(value("L1_rho"), 20.0);
+  EXPECT_LT(std::abs(value("dE_rel")), 1e-4);
+}

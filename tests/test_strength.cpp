@@ -79,7 +79,9 @@ void checkRotation(const Tensor<D>& spin) {
   }
   EXPECT_NEAR(s.norm(), s0.norm(), 1e-12 * s0.norm());
   EXPECT_LT((s - s0).norm(), 1e-9 * s0.norm());  // the turn brings S back
-  if constexpr (D == 3) EXPECT_LT(std::abs(s.trace()), 1e-12 * s0.norm());
+  if constexpr (D == 3) {
+    EXPECT_LT(std::abs(s.trace()), 1e-12 * s0.norm());
+  }
 }
 
 double jcYield(const JohnsonCookStrength& jc, double eps, double rate, double t) {
