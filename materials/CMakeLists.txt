@@ -12,6 +12,7 @@ add_library(pecm_materials SHARED
   RayBeam.cpp
   Solid.cpp
   SteinbergGuinanStrength.cpp
+  TillotsonEos.cpp
 )
 target_link_libraries(pecm_materials PUBLIC pecm_framework PRIVATE pecm_warnings)
 target_precompile_headers(pecm_materials PRIVATE <Eigen/Dense>

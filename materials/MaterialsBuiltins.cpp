@@ -11,6 +11,7 @@
 #include "materials/RayBeam.hpp"
 #include "materials/Solid.hpp"
 #include "materials/SteinbergGuinanStrength.hpp"
+#include "materials/TillotsonEos.hpp"
 
 namespace pecm {
 
@@ -53,6 +54,10 @@ void registerBuiltinMaterials(Catalog& catalog) {
                  "shock Mie-Grueneisen about the Us = c0 + s up Hugoniot, Gamma rho = Gamma0 rho0 "
                  "(metals)",
                  &MieGruneisenEos::fromScene);
+  catalog.addEos("tillotson",
+                 "Tillotson (1962): compressed, expanded-hot and interpolated branches, for "
+                 "hypervelocity impact",
+                 &TillotsonEos::fromScene);
   catalog.addStrength("elastic-plastic",
                       "elastic-perfectly-plastic: constant G and von Mises yield stress Y0",
                       &ElasticPlasticStrength::fromScene);

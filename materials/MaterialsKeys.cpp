@@ -1,9 +1,9 @@
 // The scene keys of the built-in matter classes (fluid, explosive, solid, ray beam), strength
 // models and EOS
-// (ideal-gas, jwl, linear-mie-gruneisen, mie-gruneisen): docs/scene-reference.md. The defaults and
-// allowed values are those of the readers in materials/*.cpp (and of the example plugins' EOS,
-// whose keys a scene may hold once the plugin is loaded). A table keyed by matter name (a beam's
-// absorption) is written with MATTER for the name.
+// (ideal-gas, jwl, linear-mie-gruneisen, mie-gruneisen, tillotson): docs/scene-reference.md. The
+// defaults and allowed values are those of the readers in materials/*.cpp (and of the example
+// plugins' EOS, whose keys a scene may hold once the plugin is loaded). A table keyed by matter
+// name (a beam's absorption) is written with MATTER for the name.
 #include "materials/MaterialsBuiltins.hpp"
 
 namespace pecm {
@@ -113,11 +113,12 @@ void addEosKeys(KeyReference& keys) {
   const std::string ideal = "eos type \"ideal-gas\"", jwl = "eos type \"jwl\"";
   const std::string mg = "eos type \"linear-mie-gruneisen\"";
   const std::string shock = "eos type \"mie-gruneisen\"";
+  const std::string till = "eos type \"tillotson\"";
   const std::string stiffened = "eos type \"stiffened-gas\" (plugin pecm_stiffened_gas)";
   keys.add({
       {e, "type", "string", "", "required",
-       "\"ideal-gas\" | \"jwl\" | \"linear-mie-gruneisen\" | \"mie-gruneisen\" (pecm list: eos; "
-       "plugins add more)",
+       "\"ideal-gas\" | \"jwl\" | \"linear-mie-gruneisen\" | \"mie-gruneisen\" | \"tillotson\" "
+       "(pecm list: eos; plugins add more)",
        "the EOS; its parameters follow", ""},
       {e, "gamma", "number", "", "required", "> 1", "adiabatic index: p = (gamma - 1) rho e",
        ideal},
@@ -148,6 +149,23 @@ void addEosKeys(KeyReference& keys) {
        "reference density of the Hugoniot (eta = 1 - rho0 / rho); below it p = c0^2 (rho - rho0) "
        "+ Gamma0 rho0 e",
        shock},
+      {e, "a", "number", "", "required", ">= 0", "Tillotson a: p_c = (a + b / w) rho e + ...",
+       till},
+      {e, "b", "number", "", "required", ">= 0", "Tillotson b, with w = e / (E0 eta^2) + 1", till},
+      {e, "A", "number", "Pa", "required", "> 0", "bulk modulus term A mu of p_c (and of p_e)",
+       till},
+      {e, "B", "number", "Pa", "required", ">= 0", "the B mu^2 term of p_c", till},
+      {e, "E0", "number", "J/kg", "required", "> 0", "energy scale of w = e / (E0 eta^2) + 1",
+       till},
+      {e, "E_iv", "number", "J/kg", "required", "> 0",
+       "incipient vaporization: below it an expanded state takes p_c", till},
+      {e, "E_cv", "number", "J/kg", "required", "> E_iv",
+       "complete vaporization: above it an expanded state takes p_e (linear in between)", till},
+      {e, "alpha", "number", "", "required", ">= 0",
+       "decay exp(-alpha z^2) of p_e, z = rho0/rho - 1", till},
+      {e, "beta", "number", "", "required", ">= 0", "decay exp(-beta z) of A mu in p_e", till},
+      {e, "rho0", "number", "kg/m^3", "the matter's rho", "> 0",
+       "reference density of eta = rho / rho0", till},
       {e, "gamma", "number", "", "required", "> 1",
        "adiabatic index: p = (gamma - 1) rho e - gamma p_inf", stiffened},
       {e, "p_inf", "number", "Pa", "0", ">= 0", "stiffening pressure (water: 6.0e8)", stiffened},

@@ -1,7 +1,9 @@
 // The metal EOS (materials/MieGruneisenEos.hpp, docs/solids.md): the shock Mie-Grueneisen form
 // holds its own Us-up Hugoniot (every Rankine-Hugoniot state to round-off), passes the whole
 // consistency check across both branches, joins them with the same value and slope at rho0,
-// stops at the Hugoniot's pole, and names bad parameters.
+// stops at the Hugoniot's pole, and names bad parameters. Tillotson (materials/TillotsonEos.hpp)
+// gives its branches' pressures (values computed apart from the code), is continuous across
+// its vaporization energies and passes the consistency check, cold expanded states included.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 
 #include "framework/core/EosConsistency.hpp"
 #include "materials/MieGruneisenEos.hpp"
+#include "materials/TillotsonEos.hpp"
 #include "tests/PecmCommand.hpp"
 
 using namespace pecm;
@@ -114,4 +117,69 @@ TEST(MieGruneisen, AMetalOfItRunsAgainstTheExactRiemannSolution) {
   };
   EXPECT_LT(value("L1_rho"), 20.0);
   EXPECT_LT(std::abs(value("dE_rel")), 1e-4);
+}
+
+namespace {
+
+// Granite (Benz & Asphaug 1999).
+const TillotsonEos kGranite({2680.0, 0.5, 1.3, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 5.0, 5.0});
+
+}  // namespace
+
+TEST(Tillotson, GivesEachBranchsPressure) {
+  const double rho0 = 2680.0;
+  struct Row {
+    double rho, e, p;
+  };
+  for (const Row& r : {Row{rho0, 0.0, 0.0},                           // the reference
+                       Row{1.2 * rho0, 1.0e6, 9934889850.249584},     // compressed
+                       Row{0.8 * rho0, 1.0e6, 731228469.7508904},     // expanded, cold
+                       Row{0.8 * rho0, 1.0e7, 21197489496.99025},     // in between
+                       Row{0.8 * rho0, 2.0e7, 34495576909.32537},     // expanded, hot
+                       Row{2.0 * rho0, 5.0e7, 365592982456.1404}}) {  // strong compression
+    EXPECT_NEAR(kGranite.pressure(r.rho, r.e), r.p, 1e-13 * std::abs(r.p) + 1e-6)
+        << r.rho << " " << r.e;
+  }
+  // At rho0 and e = 0 the sound speed is sqrt(A / rho0).
+  EXPECT_NEAR(kGranite.soundSpeed(rho0, 0.0), std::sqrt(1.8e10 / rho0), 1e-9);
+}
+
+TEST(Tillotson, IsContinuousAcrossTheVaporizationEnergies) {
+  for (double rho : {0.5 * 2680.0, 0.8 * 2680.0, 0.95 * 2680.0}) {
+    for (double e : {3.5e6, 1.8e7}) {
+      const double below = kGranite.pressure(rho, e * (1.0 - 1e-12));
+      const double above = kGranite.pressure(rho, e * (1.0 + 1e-12));
+      EXPECT_NEAR(below, above, 1e-9 * std::abs(above)) << rho << " " << e;
+    }
+  }
+}
+
+TEST(Tillotson, PassesTheConsistencyCheck) {
+  // Around a compressed hot state and a cold one: samples over [0.5, 2] rho0 reach the cold
+  // expanded states without a real sound speed, whose bound minimumEnergy gives.
+  for (double e0 : {1.0e5, 5.0e6}) {
+    const std::vector<double> rho{2680.0}, e{e0};
+    const auto report = checkEosConsistency(kGranite, sampleAround(kGranite, rho, e));
+    EXPECT_TRUE(report.passed()) << e0 << ": " << report.failedChecks();
+    for (const auto& c : report.checks) EXPECT_GT(c.states, 0u) << c.name;
+  }
+  // Granite at half its density has no real sound speed below 1.1087 MJ/kg.
+  EXPECT_TRUE(std::isnan(kGranite.soundSpeed(0.5 * 2680.0, 0.0)));
+  EXPECT_NEAR(kGranite.minimumEnergy(0.5 * 2680.0), 1108744.111344561, 1e-3);
+  // The form's pole w = 0 (e = -E0 eta^2): no state.
+  EXPECT_TRUE(std::isnan(kGranite.soundSpeed(2680.0, -1.6e7)));
+}
+
+TEST(Tillotson, BadParametersNameTheKey) {
+  const std::string scene = std::string(PECM_SOURCE_DIR) + "/scenes/paper/ex4.toml";
+  const std::string granite =
+      "type = \"tillotson\", a = 0.5, b = 1.3, A = 1.8e10, B = 1.8e10, "
+      "E0 = 1.6e7, alpha = 5.0, beta = 5.0, E_iv = 3.5e6";
+  const auto good =
+      test::runPecm("check " + scene + " --set 'matter.0.eos={ " + granite + ", E_cv = 1.8e7 }'");
+  EXPECT_EQ(good.code, 0) << good.output;
+  const auto bad =
+      test::runPecm("check " + scene + " --set 'matter.0.eos={ " + granite + ", E_cv = 1.0e6 }'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("E_cv: must exceed E_iv"), std::string::npos) << bad.output;
 }
