@@ -39,8 +39,7 @@ class MieGruneisenEos final : public Eos {
     const double c2 = consistentSoundSpeed2(rho, e);
     return c2 >= 0.0 ? std::sqrt(c2) : std::numeric_limits<double>::quiet_NaN();
   }
-  Derivatives pressureDerivatives(double rho, double e) const override {
-    (void)e;
+  Derivatives pressureDerivatives(double rho, double /*e*/) const override {
     return {reference(rho).dp, gamma0_ * rho0_};
   }
   double energyFromPressure(double rho, double p) const override {

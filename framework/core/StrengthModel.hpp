@@ -8,9 +8,7 @@
 // Temperature, where a model reads it, is T = T0 + e / c_v (the model's own T0 and c_v):
 // internal energy measured from the reference state at T0, all of it thermal (a first model; the
 // cold compression energy of a strong shock counts as heat here, docs/solids.md).
-#include <cstddef>
 #include <limits>
-#include <span>
 #include <string>
 
 namespace pecm {
@@ -40,15 +38,6 @@ class StrengthModel {
   // The temperature the model takes at specific energy e (NaN for a model without one).
   virtual double temperature(double /*e*/) const {
     return std::numeric_limits<double>::quiet_NaN();
-  }
-
-  // Both at each state of a block: one virtual call per block of a matter's particles.
-  virtual void evaluate(std::span<const StrengthState> states, std::span<double> g,
-                        std::span<double> y) const {
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      g[i] = shearModulus(states[i]);
-      y[i] = yieldStress(states[i]);
-    }
   }
 };
 

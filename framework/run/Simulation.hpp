@@ -280,7 +280,7 @@ class Simulation {
     std::chrono::steady_clock::time_point start;
     // The counts of the integrators that migrations replaced.
     long carriedRhs = 0, carriedImplicit = 0, carriedLinear = 0, carriedRejected = 0;
-    long carriedUpdates = 0;  // this rank's particles' (individual steps)
+    long carriedUpdates = 0;  // this rank's particles' updates
     TimeIntegrator& integrator() const { return **stepper; }
     double wall() const {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

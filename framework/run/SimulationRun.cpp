@@ -230,13 +230,10 @@ RunSummary Simulation<D>::run(const RunOptions& options) {
   if (radial_ || riemann_ || !interfaceGaps_.empty()) gatherCloud();
   summary.steps = integrator.steps();
   summary.rhsEvaluations = integrator.rhsEvaluations() + run.carriedRhs;
-  summary.particleUpdates = summary.rhsEvaluations * static_cast<long>(globalParticles_);
-  if (!distributed_) summary.particleUpdates = integrator.particleUpdates(globalParticles_);
-  // (Individual steps: each rank counts its own particles' updates.)
-  if (distributed_ && scene_.integrator.type == "leapfrog-bins") {
-    summary.particleUpdates =
-        comm.sum(std::int64_t{integrator.particleUpdates(cloud_.size()) + run.carriedUpdates});
-  }
+  // Each rank counts its own particles' updates (individual steps update only some), those of
+  // the integrators that migrations replaced included.
+  summary.particleUpdates =
+      comm.sum(std::int64_t{integrator.particleUpdates(cloud_.size()) + run.carriedUpdates});
   summary.implicitEvaluations = integrator.implicitEvaluations() + run.carriedImplicit;
   summary.linearIterations = integrator.linearIterations() + run.carriedLinear;
   // (A parallel vector counts the lengths of all ranks.)
